@@ -10,9 +10,6 @@
 namespace p9 {
 namespace {
 
-constexpr ParallaxMode kModes[] = {ParallaxMode::kNone, ParallaxMode::kSphere, ParallaxMode::kAabb,
-                                   ParallaxMode::kObb, ParallaxMode::kConvex, ParallaxMode::kConcave};
-
 bool IsVolumeClass(std::string_view classname) {
   return EqualsIgnoreCase(classname, "parallax_obb") || EqualsIgnoreCase(classname, "cubemap_obb");
 }
@@ -169,24 +166,6 @@ void ChooseMode(CubemapSample& s, const VmfEntity& e, const std::vector<const Co
 }
 
 }  // namespace
-
-std::string_view ParallaxModeName(ParallaxMode mode) {
-  switch (mode) {
-    case ParallaxMode::kNone: return "none";
-    case ParallaxMode::kSphere: return "sphere";
-    case ParallaxMode::kAabb: return "aabb";
-    case ParallaxMode::kObb: return "obb";
-    case ParallaxMode::kConvex: return "convex";
-    case ParallaxMode::kConcave: return "concave";
-  }
-  return "none";
-}
-
-std::optional<ParallaxMode> ParseParallaxMode(std::string_view name) {
-  for (ParallaxMode m : kModes)
-    if (EqualsIgnoreCase(name, ParallaxModeName(m))) return m;
-  return std::nullopt;
-}
 
 std::optional<std::array<glm::dvec4, 3>> UnitBoxMatrix(const CompiledBrush& brush) {
   if (brush.sides.size() != 6) return std::nullopt;

@@ -1,6 +1,7 @@
 #include "texture.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 
 #include <glm/geometric.hpp>
@@ -163,12 +164,35 @@ bool CCubemapTexture::IsPointInPriorityVolume(const glm::vec3& point) const {
     case PriorityVolume::kSphere: return glm::length(point - params_.origin) <= params_.influence_radius;
     case PriorityVolume::kObb: {
       const glm::vec3 unit = ToUnitBox(params_.influence_obb, point);
-      return std::abs(unit.x) <= 1.0f && std::abs(unit.y) <= 1.0f && std::abs(unit.z) <= 1.0f;
+      return glm::all(glm::greaterThanEqual(unit, glm::vec3(0.0f))) && glm::all(glm::lessThanEqual(unit, glm::vec3(1.0f)));
     }
   }
   return false;
 }
 
 ICubemapTexture* GetCubemapInterface(ITexture* texture) { return dynamic_cast<ICubemapTexture*>(texture); }
+
+std::string_view ParallaxModeName(ParallaxMode mode) {
+  switch (mode) {
+    case ParallaxMode::kNone: return "none";
+    case ParallaxMode::kSphere: return "sphere";
+    case ParallaxMode::kAabb: return "aabb";
+    case ParallaxMode::kObb: return "obb";
+    case ParallaxMode::kConvex: return "convex";
+    case ParallaxMode::kConcave: return "concave";
+  }
+  return "none";
+}
+
+std::optional<ParallaxMode> ParseParallaxMode(std::string_view name) {
+  constexpr ParallaxMode kModes[] = {ParallaxMode::kNone, ParallaxMode::kSphere, ParallaxMode::kAabb,
+                                     ParallaxMode::kObb,  ParallaxMode::kConvex, ParallaxMode::kConcave};
+  const auto same = [](std::string_view a, std::string_view b) {
+    return std::ranges::equal(a, b, [](char x, char y) { return std::tolower(static_cast<unsigned char>(x)) == std::tolower(static_cast<unsigned char>(y)); });
+  };
+  for (ParallaxMode m : kModes)
+    if (same(name, ParallaxModeName(m))) return m;
+  return std::nullopt;
+}
 
 }  // namespace p9

@@ -121,14 +121,14 @@ TEST_F(CubemapTest, ObbAndNoPriorityVolume) {
   // A box 20 x 10 x 4 centred on (10, 0, 0), rotated 90 degrees about Z: world x spans 5..15
   // (the box's 10-wide axis), world y spans -10..10.
   params.influence = PriorityVolume::kObb;
-  params.influence_obb = {glm::vec4(0, 1.0f / 10, 0, 0), glm::vec4(-1.0f / 5, 0, 0, 2), glm::vec4(0, 0, 1.0f / 2, 0)};
+  params.influence_obb = {glm::vec4(0, 1.0f / 20, 0, 0.5f), glm::vec4(-1.0f / 10, 0, 0, 1.5f), glm::vec4(0, 0, 1.0f / 4, 0.5f)};
   cubemap->SetParallaxParams(params);
   EXPECT_TRUE(cubemap->IsPointInPriorityVolume({10, 0, 0}));
   EXPECT_TRUE(cubemap->IsPointInPriorityVolume({14.9f, 9.9f, 1.9f}));
   EXPECT_FALSE(cubemap->IsPointInPriorityVolume({4.9f, 0, 0}));
   EXPECT_FALSE(cubemap->IsPointInPriorityVolume({10, 10.1f, 0}));
   EXPECT_FALSE(cubemap->IsPointInPriorityVolume({10, 0, 2.1f}));
-  EXPECT_EQ(ToUnitBox(params.influence_obb, {15, 10, 2}), glm::vec3(1, -1, 1));
+  EXPECT_EQ(ToUnitBox(params.influence_obb, {15, 10, 2}), glm::vec3(1, 0, 1));
 }
 
 TEST_F(CubemapTest, MissingParallaxCubemapIsThePlainErrorTexture) {

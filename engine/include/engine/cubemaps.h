@@ -13,12 +13,10 @@
 #include <glm/vec4.hpp>
 
 #include "engine/brush.h"
+#include "materialsystem/icubemaptexture.h"  // ParallaxMode
 
 namespace p9 {
 
-enum class ParallaxMode { kNone, kSphere, kAabb, kObb, kConvex, kConcave };
-std::string_view ParallaxModeName(ParallaxMode mode);
-std::optional<ParallaxMode> ParseParallaxMode(std::string_view name);  // "auto" is nullopt with ok
 
 // Apply-to flags (the dissertation's "types of entity to apply to").
 inline constexpr int kApplyToBrushes = 1;

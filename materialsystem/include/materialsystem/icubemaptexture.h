@@ -7,6 +7,8 @@
 
 #include <array>
 #include <cstdint>
+#include <optional>
+#include <string_view>
 
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
@@ -15,8 +17,13 @@
 
 namespace p9 {
 
-// How the reflection vector is corrected before the cube lookup.
+// How the reflection vector is corrected before the cube lookup. The one definition: the map
+// compiler (engine) chooses it, the texture carries it, the shaders specialise on it.
 enum class ParallaxMode : std::uint8_t { kNone, kSphere, kAabb, kObb, kConvex, kConcave };
+// "none", "sphere", "aabb", "obb", "convex", "concave" (the names maps, VPD files and traces use).
+std::string_view ParallaxModeName(ParallaxMode mode);
+// The mode named `name`, case-insensitively; nullopt for anything else (including "auto").
+std::optional<ParallaxMode> ParseParallaxMode(std::string_view name);
 
 // Which volume, if any, gives the cubemap priority over its neighbours.
 enum class PriorityVolume : std::uint8_t { kNone, kSphere, kObb };
@@ -29,7 +36,8 @@ enum CubemapApplyTo : std::uint32_t {
   CUBEMAP_APPLY_ALL = 0x7,
 };
 
-// Three rows of a 3x4 affine matrix: unit = rows * vec4(world, 1). The unit box is [-1, 1]^3.
+// Three rows of a 3x4 affine matrix: unit = rows * vec4(world, 1). The unit box is [0, 1]^3, as in
+// the dissertation and Mapbase's $envmapparallaxobb1..3.
 using ObbMatrix = std::array<glm::vec4, 3>;
 
 struct CubemapParallaxParams {
@@ -55,7 +63,7 @@ class ICubemapTexture {
   virtual glm::vec3 GetSampleOrigin() const = 0;
   virtual ParallaxMode GetParallaxMode() const = 0;
   virtual bool AppliesTo(std::uint32_t geometry) const = 0;
-  // Inside the sphere (distance to origin <= radius) or the OBB (|unit| <= 1 on every axis);
+  // Inside the sphere (distance to origin <= radius) or the OBB (0 <= unit <= 1 on every axis);
   // always false for PriorityVolume::kNone.
   virtual bool IsPointInPriorityVolume(const glm::vec3& point) const = 0;
   bool IsInPriorityVolume(const glm::vec3& point) const { return IsPointInPriorityVolume(point); }
