@@ -32,7 +32,7 @@ bool SamePlane(const Plane& a, const Plane& b) {
 bool MakePlanes(const VmfSolid& solid, const BrushOwner& owner, const std::string& file, Diagnostics& diagnostics,
                 CompiledBrush& out) {
   for (const VmfSide& side : solid.sides) {
-    BrushSide compiled{side.id, side.material, {}, {}, side.uaxis, side.vaxis, side.has_dispinfo};
+    BrushSide compiled{side.id, side.material, {}, {}, side.uaxis, side.vaxis, side.has_dispinfo, side.dispinfo};
     if (!PlaneFromPoints(side.points[0], side.points[1], side.points[2], compiled.plane)) {
       diagnostics.Error({file, 0, 0}, Where(owner, solid.id, side.id) + ": degenerate plane, the points " + Format(side.points[0]) +
                                           " " + Format(side.points[1]) + " " + Format(side.points[2]) + " are collinear");
@@ -85,6 +85,11 @@ bool BuildBrush(const VmfSolid& solid, const BrushOwner& owner, const std::strin
       }
     }
     if (!w.empty()) ++faces;
+    if (out.sides[i].dispinfo && w.size() != 4) {
+      diagnostics.Error({file, 0, 0}, Where(owner, solid.id, out.sides[i].id) + ": a displacement needs a 4-sided face, this one has " +
+                                          std::to_string(w.size()) + " corners; the displacement is left out");
+      out.sides[i].dispinfo.reset();
+    }
     out.sides[i].winding = std::move(w);
   }
   if (faces < 4) {

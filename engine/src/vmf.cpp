@@ -1,5 +1,6 @@
 #include "engine/vmf.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdlib>
@@ -87,6 +88,116 @@ void ParseAxis(const KeyValues& side, const char* key, VmfTextureAxis& out, cons
   out = {{(*numbers)[0], (*numbers)[1], (*numbers)[2]}, (*numbers)[3], (*numbers)[4]};
 }
 
+// Source's displacement sizes (MIN_MAP_DISP_POWER..MAX_MAP_DISP_POWER in bspfile.h).
+constexpr int kMinDispPower = 2;
+constexpr int kMaxDispPower = 4;
+
+// One `dispinfo` number key; false (reported) when present but not a finite number.
+bool DispNumber(const KeyValues& block, const char* key, double& out, const Context& context) {
+  const KeyValues* kv = block.FindKey(key);
+  if (kv == nullptr) return true;
+  const auto value = ParseFiniteNumber(kv->GetValue());
+  if (!value) {
+    context.Error(std::string("dispinfo \"") + key + "\" " + QuoteForMessage(kv->GetValue()) +
+                  " is not a number; the displacement is left out");
+    return false;
+  }
+  out = *value;
+  return true;
+}
+
+// The rows of one per-vertex block ("normals", "distances"...): each "rowN" (N < size) holds
+// `size` values of `width` numbers. vbsp's loaders (LoadDispNormalsKeyCallback...) work the same
+// way; rows the block leaves out stay zero. Other keys are ignored, as vbsp does.
+bool DispRows(const KeyValues& dispinfo, const char* name, std::size_t size, std::size_t width, std::vector<double>& out,
+              const Context& context) {
+  out.assign(size * size * width, 0.0);
+  const KeyValues* block = dispinfo.FindKey(name);
+  if (block == nullptr) return true;
+  const std::string what = std::string("dispinfo ") + name + " ";
+  for (const KeyValues& row : block->SubKeys()) {
+    const std::string& key = row.GetName();
+    if (key.size() < 3 || !EqualsIgnoreCase(std::string_view(key).substr(0, 3), "row")) continue;
+    const auto index = ParseFiniteNumber(std::string_view(key).substr(3));
+    if (!index || *index != std::floor(*index) || *index < 0 || *index >= static_cast<double>(size)) {
+      context.Error(what + "key " + QuoteForMessage(key) + " is not row0..row" + std::to_string(size - 1) +
+                    "; the displacement is left out");
+      return false;
+    }
+    const std::size_t expected = size * width;
+    std::vector<double> numbers;
+    std::istringstream tokens(row.GetValue());
+    for (std::string token; tokens >> token;) {
+      const auto value = ParseFiniteNumber(token);
+      if (!value) {
+        context.Error(what + key + " value " + QuoteForMessage(token) + " is not a finite number; the displacement is left out");
+        return false;
+      }
+      numbers.push_back(*value);
+    }
+    if (numbers.size() != expected) {
+      context.Error(what + key + " " + QuoteForMessage(row.GetValue()) + " has " + std::to_string(numbers.size()) +
+                    " numbers, not " + std::to_string(expected) + (width == 3 ? " (" + std::to_string(size) + " triples)" : "") +
+                    "; the displacement is left out");
+      return false;
+    }
+    std::copy(numbers.begin(), numbers.end(), out.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(*index) * expected));
+  }
+  return true;
+}
+
+std::vector<glm::dvec3> Triples(const std::vector<double>& numbers) {
+  std::vector<glm::dvec3> out(numbers.size() / 3);
+  for (std::size_t i = 0; i < out.size(); ++i) out[i] = {numbers[i * 3], numbers[i * 3 + 1], numbers[i * 3 + 2]};
+  return out;
+}
+
+// vbsp's LoadDispInfoCallback: power, startposition, elevation, subdiv, flags and the per-vertex
+// blocks. Anything malformed is reported and the displacement (only) is dropped.
+std::optional<VmfDispInfo> ParseDispInfo(const KeyValues& block, const Context& context) {
+  VmfDispInfo disp;
+  const KeyValues* power = block.FindKey("power");
+  const auto power_value = power ? ParseFiniteNumber(power->GetValue()) : std::nullopt;
+  if (!power_value || *power_value != std::floor(*power_value) || *power_value < kMinDispPower ||
+      *power_value > kMaxDispPower) {
+    context.Error("dispinfo power " + (power ? QuoteForMessage(power->GetValue()) : std::string("(missing)")) +
+                  " is not 2, 3 or 4; the displacement is left out");
+    return std::nullopt;
+  }
+  disp.power = static_cast<int>(*power_value);
+  if (const KeyValues* start = block.FindKey("startposition")) {
+    const auto numbers = Numbers(start->GetValue());
+    if (!numbers || numbers->size() != 3) {
+      context.Error("dispinfo startposition " + QuoteForMessage(start->GetValue()) +
+                    " is not \"[x y z]\"; the displacement is left out");
+      return std::nullopt;
+    }
+    disp.start_position = {(*numbers)[0], (*numbers)[1], (*numbers)[2]};
+  }
+  double subdiv = 0, flags = 0;
+  if (!DispNumber(block, "elevation", disp.elevation, context) || !DispNumber(block, "subdiv", subdiv, context) ||
+      !DispNumber(block, "flags", flags, context))
+    return std::nullopt;
+  if (flags != std::floor(flags) || std::fabs(flags) > 2147483647.0) {
+    context.Error("dispinfo flags " + QuoteForMessage(block.GetString("flags")) +
+                  " is not an integer; the displacement is left out");
+    return std::nullopt;
+  }
+  disp.subdiv = subdiv != 0;
+  disp.flags = static_cast<int>(flags);
+  const auto size = static_cast<std::size_t>(disp.VertsPerSide());
+  std::vector<double> normals, offsets, offset_normals;
+  if (!DispRows(block, "normals", size, 3, normals, context) || !DispRows(block, "distances", size, 1, disp.distances, context) ||
+      !DispRows(block, "offsets", size, 3, offsets, context) ||
+      !DispRows(block, "offset_normals", size, 3, offset_normals, context) ||
+      !DispRows(block, "alphas", size, 1, disp.alphas, context))
+    return std::nullopt;
+  disp.normals = Triples(normals);
+  disp.offsets = Triples(offsets);
+  disp.offset_normals = Triples(offset_normals);
+  return disp;
+}
+
 std::optional<VmfSide> ParseSide(const KeyValues& block, Context& context) {
   VmfSide side;
   side.id = ParseId(block, context);
@@ -98,7 +209,13 @@ std::optional<VmfSide> ParseSide(const KeyValues& block, Context& context) {
   side.rotation = block.GetFloat("rotation");
   side.lightmapscale = block.GetInt("lightmapscale", 16);
   side.smoothing_groups = block.GetInt("smoothing_groups");
-  side.has_dispinfo = block.FindKey("dispinfo") != nullptr;
+  if (const KeyValues* dispinfo = block.FindKey("dispinfo"); dispinfo != nullptr && dispinfo->IsBlock()) {
+    side.has_dispinfo = true;
+    side.dispinfo = ParseDispInfo(*dispinfo, context);
+  } else if (dispinfo != nullptr) {
+    side.has_dispinfo = true;
+    context.Error("\"dispinfo\" " + QuoteForMessage(dispinfo->GetValue()) + " is not a block; the displacement is left out");
+  }
   return side;
 }
 

@@ -6,6 +6,8 @@
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 
+#include "engine/displacement.h"
+
 namespace p9 {
 namespace {
 
@@ -16,6 +18,23 @@ std::string Normalised(std::string_view name) {
 }
 
 bool StartsWith(std::string_view s, std::string_view prefix) { return s.substr(0, prefix.size()) == prefix; }
+
+// A displacement side's grid: texture coordinates from the flat (base quad) positions, as
+// CCoreDispInfo::CalcDispSurfCoords interpolates the base face's corner coordinates (the same
+// thing, since Source's coordinates are affine in the position).
+void AddDisplacement(const BrushSide& side, std::vector<std::uint32_t>& indices, glm::ivec2 size, WorldMesh& mesh) {
+  const auto surface = BuildDisplacementSurface(side.winding, side.plane.normal, *side.dispinfo);
+  if (!surface) return;  // BuildBrush already reported a face that is not a quad
+  const auto base = static_cast<std::uint32_t>(mesh.vertices.size());
+  for (std::size_t i = 0; i < surface->positions.size(); ++i) {
+    WorldVertex v;
+    v.position = glm::vec3(surface->positions[i]);
+    v.normal = glm::vec3(surface->normals[i]);
+    v.uv = SideTexCoord(side.uaxis, side.vaxis, surface->flat_positions[i], size);
+    mesh.vertices.push_back(v);
+  }
+  for (const std::uint32_t index : surface->indices) indices.push_back(base + index);
+}
 
 }  // namespace
 
@@ -55,16 +74,26 @@ WorldMesh BuildWorldMesh(const std::vector<CompiledBrush>& brushes, const Materi
   std::unordered_map<std::string, std::vector<std::uint32_t>> per_material;
   std::unordered_map<std::string, glm::ivec2> sizes;
   WorldMesh mesh;
+  auto batch = [&](const std::string& material) -> std::vector<std::uint32_t>& {
+    if (!per_material.count(material)) {
+      order.push_back(material);
+      sizes[material] = material_size ? material_size(material) : glm::ivec2(0);
+    }
+    return per_material[material];
+  };
   for (const CompiledBrush& brush : brushes) {
     if (!IsDrawnBrushEntity(brush.owner.classname)) continue;
+    // vbsp removes a brush with a displacement from the world and keeps only its displacement
+    // surfaces (LoadSolidCallback: HasDispInfo -> DispGetFaceInfo, numsides = 0).
+    bool displaced = false;
+    for (const BrushSide& side : brush.sides) displaced = displaced || side.has_dispinfo;
     for (const BrushSide& side : brush.sides) {
       if (side.winding.size() < 3 || IsToolMaterial(side.material)) continue;
-      if (side.has_dispinfo) continue;
-      if (!per_material.count(side.material)) {
-        order.push_back(side.material);
-        sizes[side.material] = material_size ? material_size(side.material) : glm::ivec2(0);
+      if (displaced) {
+        if (side.dispinfo) AddDisplacement(side, batch(side.material), sizes[side.material], mesh);
+        continue;
       }
-      auto& indices = per_material[side.material];
+      auto& indices = batch(side.material);
       const auto base = static_cast<std::uint32_t>(mesh.vertices.size());
       for (const glm::dvec3& p : side.winding) {
         WorldVertex v;

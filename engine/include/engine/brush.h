@@ -2,6 +2,7 @@
 // side (CreateBrushWindings). Bad brushes are reported with their ids and skipped, never fatal.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +18,7 @@ struct BrushSide {
   Winding winding;  // clockwise seen from outside; empty when other sides clip it away
   VmfTextureAxis uaxis, vaxis;  // carried from the map side, for texture coordinates
   bool has_dispinfo = false;
+  std::optional<VmfDispInfo> dispinfo{};  // left out (reported) when the winding is not a quad
 };
 
 struct BrushOwner {
@@ -34,7 +36,8 @@ struct CompiledBrush {
 // Builds one brush. Reported (naming file, entity, solid and side ids) and returned as false:
 // a side whose three points are collinear; two sides on the same plane; a brush that its sides do
 // not close (a winding reaches the huge base winding) or that has no volume; a vertex outside
-// ±16384 (Source's map limit) or not finite.
+// ±16384 (Source's map limit) or not finite. A displacement side whose winding is not a quad
+// (vbsp's displacements need exactly 4 corners) is reported and loses its displacement only.
 bool BuildBrush(const VmfSolid& solid, const BrushOwner& owner, const std::string& file, Diagnostics& diagnostics,
                 CompiledBrush& out);
 

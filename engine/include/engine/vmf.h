@@ -27,6 +27,26 @@ struct VmfTextureAxis {
   double scale = 0.25;
 };
 
+// A side's `dispinfo` block: Hammer's displacement of the side's face (vbsp's mapdispinfo_t).
+// Per-vertex data is row-major, index = row * (2^power + 1) + column, from the VMF's "rowN" keys:
+// row N runs along the base quad's edge from corner 0 to corner 1, the values of a row along the
+// edge from corner 0 to corner 3 (CCoreDispInfo::GenerateDispSurf). A block or row the file leaves
+// out stays zero, as in vbsp (a zero normal means that vertex has no displacement).
+struct VmfDispInfo {
+  int power = 0;                       // 2, 3 or 4: (2^power + 1)^2 vertices
+  glm::dvec3 start_position{0.0};      // "startposition": picks the base quad's corner 0
+  double elevation = 0;                // along the face normal, for the whole surface
+  bool subdiv = false;                 // Hammer's subdivision flag (editing only)
+  int flags = 0;                       // SURF_NOPHYSICS_COLL... (collision only)
+  std::vector<glm::dvec3> normals;     // "normals": unit directions of the displacement field
+  std::vector<double> distances;       // "distances": how far along each normal
+  std::vector<glm::dvec3> offsets;     // "offsets": added as they are
+  std::vector<glm::dvec3> offset_normals;  // "offset_normals": Hammer's editing data, not geometry
+  std::vector<double> alphas;          // "alphas": blend between the material's two textures (0..255)
+
+  int VertsPerSide() const { return (1 << power) + 1; }
+};
+
 struct VmfSide {
   int id = 0;
   std::array<glm::dvec3, 3> points{};  // "plane": three points, clockwise seen from outside
@@ -35,7 +55,8 @@ struct VmfSide {
   double rotation = 0;
   int lightmapscale = 16;
   int smoothing_groups = 0;
-  bool has_dispinfo = false;
+  bool has_dispinfo = false;  // the side has a `dispinfo` block (even one that was refused)
+  std::optional<VmfDispInfo> dispinfo{};  // the parsed block; nullopt when absent or refused
 };
 
 struct VmfSolid {
@@ -72,8 +93,10 @@ bool EqualsIgnoreCase(std::string_view a, std::string_view b);
 std::optional<double> ParseFiniteNumber(std::string_view text);
 
 // Reads a VMF. Syntax errors (from tier1's KeyValues) and bad values (a "plane" that is not three
-// points, non-numeric ids...) are reported to `diagnostics` naming the file, entity, solid and side
-// ids and the offending value; the offending side or solid is left out. Returns nullopt only when
+// points, non-numeric ids, a dispinfo power other than 2-4 or a row with the wrong number of
+// values...) are reported to `diagnostics` naming the file, entity, solid and side
+// ids and the offending value; the offending side or solid is left out (for a bad `dispinfo`, only
+// the displacement: the side keeps `has_dispinfo` and is not drawn). Returns nullopt only when
 // the file cannot be read or has no `world` block.
 std::optional<VmfMap> LoadVmf(const std::filesystem::path& path, Diagnostics& diagnostics);
 std::optional<VmfMap> LoadVmfFromBuffer(const std::string& name, std::string_view text, Diagnostics& diagnostics);

@@ -49,8 +49,10 @@ using MaterialSizeFn = std::function<glm::ivec2(std::string_view material)>;
 // width, v likewise.
 glm::vec2 SideTexCoord(const VmfTextureAxis& u, const VmfTextureAxis& v, const glm::dvec3& position, glm::ivec2 size);
 
-// Triangulates every drawn face of every drawn brush. Displacement sides are left out (their
-// surfaces come from the displacement, not the brush face).
+// Triangulates every drawn face of every drawn brush. A brush with a displacement side draws only
+// its displacements, as vbsp removes such brushes from the world: each becomes its grid of
+// 2 * 4^power triangles (BuildDisplacementSurface) in the side's material batch, with the side's
+// texture coordinates at the undisplaced positions and per-vertex normals of the displaced surface.
 WorldMesh BuildWorldMesh(const std::vector<CompiledBrush>& brushes, const MaterialSizeFn& material_size = {});
 
 }  // namespace p9
