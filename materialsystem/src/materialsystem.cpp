@@ -5,6 +5,7 @@
 #include <map>
 #include <set>
 
+#include "cmaterialsystem.h"
 #include "texture.h"
 #include "textureloader.h"
 #include "texturesearch.h"
@@ -29,43 +30,7 @@ TextureBits ErrorTextureBits() {
   return BitsFromImages({std::move(image)}, true, ImageFormat::kRGBA8);
 }
 
-class CMaterialSystem final : public IMaterialSystem {
- public:
-  explicit CMaterialSystem(IShaderAPI& api) : api_(api) {}
-
-  void AddSearchPath(const std::string& game_directory) override { paths_.emplace_back(game_directory); }
-
-  ITexture* FindTexture(std::string_view name, std::string_view group, bool complain, int additional_creation_flags) override;
-  bool IsTextureLoaded(std::string_view name) const override {
-    const std::string key = Lowercase(NormalizeTextureName(name));
-    return textures_.contains(key) || textures_.contains(key + kParallaxSuffix);
-  }
-  ITexture* CreateProceduralTexture(std::string_view name, std::string_view group, int width, int height, ImageFormat format,
-                                    int flags) override;
-  ITexture* CreateNamedRenderTargetTextureEx(std::string_view name, int width, int height, RenderTargetSizeMode_t size_mode,
-                                             ImageFormat format, MaterialRenderTargetDepth_t depth, std::uint32_t texture_flags,
-                                             std::uint32_t render_target_flags) override;
-  ITexture* GetErrorTexture() override;
-  int UncacheUnusedTextures() override;
-  int TextureCount() const override { return static_cast<int>(textures_.size()); }
-  void SetWarningHandler(WarningHandler handler) override { warning_handler_ = std::move(handler); }
-  int WarningCount() const override { return warnings_; }
-
- private:
-  static constexpr const char* kParallaxSuffix = "#parallax";
-  void Warning(const std::string& message);
-  // The texture already named `key`, or null. A texture of another kind under the name is kept
-  // (pointers to it stay valid) and returned with a warning.
-  ITexture* Existing(const std::string& key, std::string_view name, bool (ITexture::*same_kind)() const);
-
-  IShaderAPI& api_;
-  std::vector<std::filesystem::path> paths_;
-  std::map<std::string, std::unique_ptr<CTexture>> textures_;  // by lowercase normalised name
-  std::unique_ptr<CTexture> error_texture_;
-  std::set<std::string> warned_;  // names already reported missing or malformed
-  WarningHandler warning_handler_;
-  int warnings_ = 0;
-};
+}  // namespace
 
 void CMaterialSystem::Warning(const std::string& message) {
   ++warnings_;
@@ -89,7 +54,7 @@ ITexture* CMaterialSystem::FindTexture(std::string_view name, std::string_view g
   const std::string normalized = NormalizeTextureName(name);
   const std::string key = Lowercase(normalized) + (parallax ? kParallaxSuffix : "");
   if (const auto it = textures_.find(key); it != textures_.end()) return it->second.get();
-  LoadResult loaded = LoadTexture(paths_, normalized, flags);
+  LoadResult loaded = p9::LoadTexture(paths_, normalized, flags);  // the loader, not IShaderInit::LoadTexture
   if (loaded.status != LoadStatus::kOk) {
     if (complain && warned_.insert(key).second)
       Warning(loaded.status == LoadStatus::kError
@@ -144,8 +109,6 @@ ITexture* CMaterialSystem::GetErrorTexture() {
 int CMaterialSystem::UncacheUnusedTextures() {
   return static_cast<int>(std::erase_if(textures_, [](const auto& entry) { return entry.second->GetReferenceCount() == 0; }));
 }
-
-}  // namespace
 
 std::unique_ptr<IMaterialSystem> CreateMaterialSystem(IShaderAPI& api) { return std::make_unique<CMaterialSystem>(api); }
 

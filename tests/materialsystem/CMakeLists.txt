@@ -8,3 +8,31 @@ target_include_directories(materialsystem_tests PRIVATE ${CMAKE_SOURCE_DIR}/mate
 p9_test(materialsystem_render_tests
   SOURCES render_test.cpp
   LIBS p9::materialsystem p9::testscene)
+
+# VMT reading (files on disk, no device).
+p9_test(materialsystem_vmt_tests
+  SOURCES vmt_test.cpp
+  LIBS p9::materialsystem)
+target_include_directories(materialsystem_vmt_tests PRIVATE ${CMAKE_SOURCE_DIR}/materialsystem/src)
+
+# Materials and the shader system: the test shader library is loaded at run time.
+add_subdirectory(shaderlib)
+p9_test(materialsystem_material_tests
+  SOURCES material_test.cpp
+  LIBS p9::materialsystem p9::testscene)
+add_dependencies(materialsystem_material_tests p9_test_shaders)
+target_compile_definitions(materialsystem_material_tests PRIVATE
+  P9_TEST_SHADER_LIBRARY="$<TARGET_FILE:p9_test_shaders>")
+
+# `parallax9 material`: patches and fallbacks resolved, JSON shape, missing material exit 1.
+set(P9_MATERIAL_GAME ${CMAKE_CURRENT_SOURCE_DIR}/data/game)
+add_test(NAME cli.material_json
+  COMMAND $<TARGET_FILE:parallax9> material maps/room/DEV_MEASUREGENERIC01B_0_0_48 --game ${P9_MATERIAL_GAME} --json)
+set_tests_properties(cli.material_json PROPERTIES PASS_REGULAR_EXPRESSION
+  "\"shader\": \"LightmappedGeneric\",\n  \"implemented\": false,.*\"\\$envmap\": \"maps/room/c0_0_48\",\n    \"\\$envmaptint\": \"{128 128 128}\".*\"files\": \\[\n[^\n]*dev_measuregeneric01b_0_0_48.vmt\",\n[^\n]*DEV/dev_measuregeneric01b.vmt\"")
+add_test(NAME cli.material_implemented_by_library
+  COMMAND $<TARGET_FILE:parallax9> material test/tint --game ${CMAKE_CURRENT_SOURCE_DIR}/data/game --shaders $<TARGET_FILE:p9_test_shaders> --json)
+set_tests_properties(cli.material_implemented_by_library PROPERTIES PASS_REGULAR_EXPRESSION "\"shader\": \"TestTint\",[^}]*\"implemented\": true")
+add_test(NAME cli.material_missing
+  COMMAND sh -c "$<TARGET_FILE:parallax9> material dev/none --game '${P9_MATERIAL_GAME}' 2>&1; test $? -eq 1")
+set_tests_properties(cli.material_missing PROPERTIES PASS_REGULAR_EXPRESSION "materials/dev/none.vmt: error: material 'dev/none' not found")

@@ -10,8 +10,11 @@
 #include <memory>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "materialsystem/icubemaptexture.h"
+#include "materialsystem/imaterial.h"
+#include "materialsystem/ishader.h"
 #include "materialsystem/itexture.h"
 #include "materialsystem/textureflags.h"
 #include "shaderapi/ishaderapi.h"
@@ -92,10 +95,46 @@ class IMaterialSystem {
   virtual int UncacheUnusedTextures() = 0;
   virtual int TextureCount() const = 0;
 
-  // Warnings (missing and malformed textures); the default prints "materialsystem: warning: ...".
+  // ---- materials (Source: FindMaterial; files are <game>/materials/NAME.vmt) -------------------
+  // Resolves the VMT (patches, fallbacks for a DX9 ps_3_0 card at dxlevel 95; see vmt.h) and binds
+  // it to the shader it names, case-insensitively, SDK_ prefix dropped. A missing or malformed
+  // material returns the error material with one warning naming it (when `complain`). A material
+  // whose shader no loaded library implements is returned (GetShader() is null) and draws as the
+  // error material.
+  virtual IMaterial* FindMaterial(std::string_view name, std::string_view texture_group, bool complain = true) = 0;
+  virtual bool IsMaterialLoaded(std::string_view name) const = 0;
+  // Source's error material: UnlitGeneric with the error texture as $basetexture.
+  virtual IMaterial* GetErrorMaterial() = 0;
+  // Destroys unreferenced materials, then unreferenced textures (Source: UncacheUnusedMaterials).
+  // Returns how many materials were destroyed.
+  virtual int UncacheUnusedMaterials() = 0;
+  virtual int MaterialCount() const = 0;
+
+  // ---- shader libraries (Source: the shader DLLs the shader system loads) ----------------------
+  // Loads a shader library by path, or by name ("stdshaders" -> libp9_stdshaders.so in
+  // P9_SHADER_PATH, then beside libp9_materialsystem.so). False with `error` set on failure.
+  virtual bool LoadShaderLibrary(const std::string& name_or_path, std::string* error = nullptr) = 0;
+  virtual IShader* FindShader(std::string_view name) const = 0;
+  virtual std::vector<std::string> ShaderNames() const = 0;
+
+  // ---- drawing (Source: IMatRenderContext::Bind, then IMesh::Draw) -----------------------------
+  virtual void Bind(IMaterial* material) = 0;
+  // Draws `mesh` (whose vertex format is `format`) with the bound material: snapshot when needed,
+  // then the shader's dynamic step, one device draw per pass. `instance` is the model instance
+  // (null for world geometry). Returns false when nothing was drawn (warned once per material).
+  virtual bool DrawMesh(MeshHandle mesh, VertexFormat_t format, const InstanceContext* instance = nullptr) = 0;
+  // Shadow snapshots taken so far (tests: once per material, again after a var changes).
+  virtual int SnapshotCount(IMaterial* material) const = 0;
+
+  // Warnings (missing and malformed textures and materials); the default prints
+  // "materialsystem: warning: ...".
   virtual void SetWarningHandler(WarningHandler handler) = 0;
   virtual int WarningCount() const = 0;
 };
+
+// The shaders every library loaded so far through this function implements (loads
+// `name_or_path` as LoadShaderLibrary would; no device needed). False with `error` on failure.
+bool ListLibraryShaders(const std::string& name_or_path, std::vector<std::string>& names, std::string& error);
 
 // The material system on `api`, which must outlive it.
 std::unique_ptr<IMaterialSystem> CreateMaterialSystem(IShaderAPI& api);

@@ -1,0 +1,99 @@
+// `parallax9 material NAME --game DIR [--game DIR]... [--shaders LIB]... [--json]`: a material as
+// its shader will see it, after patches, fallbacks and conditionals.
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+
+#include <nlohmann/json.hpp>
+
+#include "command.h"
+#include "materialsystem/imaterialsystem.h"
+#include "materialsystem/vmt.h"
+
+namespace p9::tools {
+namespace {
+
+bool EqualsIgnoreCase(std::string_view a, std::string_view b) {
+  return std::ranges::equal(a, b, [](char x, char y) { return std::tolower(static_cast<unsigned char>(x)) == std::tolower(static_cast<unsigned char>(y)); });
+}
+
+struct MaterialOptions {
+  std::string name;
+  std::vector<std::string> games;
+  std::vector<std::string> libraries{"stdshaders"};
+  bool libraries_given = false;
+  bool json = false;
+};
+
+// Shaders the libraries implement; a missing default library only means "none implemented".
+bool ImplementedShaders(const MaterialOptions& o, std::vector<std::string>& names) {
+  for (const std::string& library : o.libraries) {
+    std::vector<std::string> found;
+    std::string error;
+    if (!ListLibraryShaders(library, found, error)) {
+      if (o.libraries_given) {
+        std::fprintf(stderr, "error: %s\n", error.c_str());
+        return false;
+      }
+      continue;
+    }
+    names.insert(names.end(), found.begin(), found.end());
+  }
+  return true;
+}
+
+void PrintText(const MaterialOptions& o, const VmtMaterial& m, const std::string& shader, bool implemented) {
+  std::printf("%s: shader %s (%s)\n", NormalizeMaterialName(o.name).c_str(), shader.c_str(),
+              implemented ? "implemented" : "not implemented by the loaded shader libraries");
+  std::size_t width = 0;
+  for (const VmtParam& p : m.params) width = std::max(width, p.key.size());
+  for (const VmtParam& p : m.params) std::printf("  %-*s  %s\n", static_cast<int>(width), p.key.c_str(), p.value.c_str());
+  for (const auto& file : m.files) std::printf("  file: %s\n", file.string().c_str());
+  for (const std::string& note : m.notes) std::printf("  note: %s\n", note.c_str());
+}
+
+int RunMaterial(const MaterialOptions& o) {
+  std::vector<std::filesystem::path> games(o.games.begin(), o.games.end());
+  Diagnostics diagnostics;
+  const std::optional<VmtMaterial> material = LoadVmt(o.name, GameDirectoryResolver(games), diagnostics);
+  for (const Diagnostic& d : diagnostics.All()) std::fprintf(stderr, "%s\n", d.ToString().c_str());
+  if (!material) return kExitFailed;
+  std::vector<std::string> implemented_names;
+  if (!ImplementedShaders(o, implemented_names)) return kExitUsage;
+  std::string shader = NormalizeShaderName(material->shader);
+  bool implemented = false;
+  for (const std::string& name : implemented_names)
+    if (EqualsIgnoreCase(NormalizeShaderName(name), shader)) {
+      implemented = true;
+      shader = name;  // the implementing library's spelling is canonical
+    }
+  if (!o.json) {
+    PrintText(o, *material, shader, implemented);
+    return kExitOk;
+  }
+  nlohmann::ordered_json params = nlohmann::ordered_json::object();
+  for (const VmtParam& p : material->params) params[p.key] = p.value;
+  nlohmann::ordered_json files = nlohmann::ordered_json::array();
+  for (const auto& file : material->files) files.push_back(file.string());
+  nlohmann::ordered_json out = {{"name", NormalizeMaterialName(o.name)}, {"shader", shader},   {"implemented", implemented},
+                                {"params", params},                      {"files", files},     {"proxies", material->proxies},
+                                {"notes", material->notes}};
+  std::printf("%s\n", out.dump(2).c_str());
+  return kExitOk;
+}
+
+const bool registered = RegisterCommand({[](CLI::App& app) {
+  auto* sub = app.add_subcommand("material", "Show a material's shader and parameters after patches and fallbacks (dxlevel 95)");
+  auto o = std::make_shared<MaterialOptions>();
+  sub->add_option("name", o->name, "Material name, e.g. dev/dev_measuregeneric01b (case and slashes as Hammer writes them)")->required();
+  sub->add_option("--game", o->games, "Game directory holding materials/ (repeatable; earlier ones win)")->required()->check(CLI::ExistingDirectory);
+  auto* shaders = sub->add_option("--shaders", o->libraries, "Shader library (name or path) deciding \"implemented\" (default: stdshaders)");
+  sub->add_flag("--json", o->json, "Machine-readable output");
+  return std::function<int()>([o, shaders] {
+    o->libraries_given = shaders->count() > 0;
+    return RunMaterial(*o);
+  });
+}});
+
+}  // namespace
+}  // namespace p9::tools
