@@ -16,8 +16,8 @@ namespace {
 constexpr int kErrorTextureSize = 32;
 constexpr int kErrorCheckSize = 4;
 
-// Pink (255, 0, 255) and black checks, as Source's error texture.
-TextureBits ErrorTextureBits() {
+// Pink (255, 0, 255) and black checks, as Source's error texture; `faces` 6 makes a cube.
+TextureBits ErrorTextureBits(int faces = 1) {
   Image image(kErrorTextureSize, kErrorTextureSize);
   for (int y = 0; y < image.height; ++y)
     for (int x = 0; x < image.width; ++x) {
@@ -27,7 +27,7 @@ TextureBits ErrorTextureBits() {
       p[1] = 0.0f;
       p[3] = 1.0f;
     }
-  return BitsFromImages({std::move(image)}, true, ImageFormat::kRGBA8);
+  return BitsFromImages(std::vector<Image>(static_cast<std::size_t>(faces), image), true, ImageFormat::kRGBA8);
 }
 
 }  // namespace
@@ -60,7 +60,12 @@ ITexture* CMaterialSystem::FindTexture(std::string_view name, std::string_view g
       Warning(loaded.status == LoadStatus::kError
                   ? "texture '" + std::string(name) + "' (" + std::string(group) + "): " + loaded.error + "; using the error texture"
                   : "texture '" + std::string(name) + "' (" + std::string(group) + ") not found in any search path; using the error texture");
-    return GetErrorTexture();
+    if (!parallax) return GetErrorTexture();
+    // The cubemap's parallax data must reach the shader even before its faces are built (map load
+    // runs before buildcubemaps): an error-checker cube that still carries ICubemapTexture.
+    auto cubemap = std::make_unique<CCubemapTexture>(api_, normalized, CTexture::Kind::kError, flags | TEXTUREFLAGS_ENVMAP,
+                                                     ErrorTextureBits(6));
+    return textures_.emplace(key, std::move(cubemap)).first->second.get();
   }
   std::unique_ptr<CTexture> texture;
   if (parallax)

@@ -131,11 +131,21 @@ TEST_F(CubemapTest, ObbAndNoPriorityVolume) {
   EXPECT_EQ(ToUnitBox(params.influence_obb, {15, 10, 2}), glm::vec3(1, 0, 1));
 }
 
-TEST_F(CubemapTest, MissingParallaxCubemapIsThePlainErrorTexture) {
+TEST_F(CubemapTest, MissingParallaxCubemapIsAnErrorCubeThatStillCarriesItsData) {
   ITexture* texture = materials->FindTexture("maps/none", TEXTURE_GROUP_CUBE_MAP, true, TEXTUREFLAGS_PARALLAX_CUBEMAP);
   EXPECT_TRUE(texture->IsError());
-  EXPECT_EQ(GetCubemapInterface(texture), nullptr);
+  EXPECT_TRUE(texture->IsCubeMap());
+  EXPECT_NE(texture, materials->GetErrorTexture());
+  ICubemapTexture* cubemap = GetCubemapInterface(texture);
+  ASSERT_NE(cubemap, nullptr);  // map load fills it before buildcubemaps has made the faces
+  CubemapParallaxParams params;
+  params.origin = {1, 2, 3};
+  cubemap->SetParallaxParams(params);
+  EXPECT_EQ(cubemap->GetSampleOrigin(), glm::vec3(1, 2, 3));
+  EXPECT_EQ(materials->FindTexture("MAPS/NONE", TEXTURE_GROUP_CUBE_MAP, true, TEXTUREFLAGS_PARALLAX_CUBEMAP), texture);
   EXPECT_EQ(warnings.size(), 1u);
+  // Without the flag a missing texture is still the shared error texture.
+  EXPECT_EQ(materials->FindTexture("maps/other", TEXTURE_GROUP_CUBE_MAP), materials->GetErrorTexture());
 }
 
 }  // namespace

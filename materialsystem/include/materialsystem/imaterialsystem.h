@@ -72,7 +72,9 @@ class IMaterialSystem {
   // (a vertical strip) or "latlong", or a 2:1 image asked for with TEXTUREFLAGS_ENVMAP or
   // TEXTUREFLAGS_PARALLAX_CUBEMAP, becomes a cubemap. With TEXTUREFLAGS_PARALLAX_CUBEMAP the
   // result is a CCubemapTexture (see GetCubemapInterface). A missing or unreadable texture
-  // returns the error texture (IsError()) with one warning naming it (when `complain`).
+  // returns the error texture (IsError()) with one warning naming it (when `complain`); with
+  // TEXTUREFLAGS_PARALLAX_CUBEMAP it is an error-checker cube that is still a CCubemapTexture, so
+  // parallax data can be attached before the cubemap's faces exist.
   virtual ITexture* FindTexture(std::string_view name, std::string_view group, bool complain = true,
                                 int additional_creation_flags = 0) = 0;
   virtual bool IsTextureLoaded(std::string_view name) const = 0;
