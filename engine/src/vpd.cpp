@@ -67,7 +67,7 @@ VpdData MakeVpd(const CubemapSample& s, int geometry_row) {
           geometry_row, s.apply_to, s.priority, s.influence, s.influence_radius, s.require_inside, s.volume_name};
 }
 
-std::string WriteVpd(const std::filesystem::path& path, const VpdData& d) {
+std::string VpdText(const VpdData& d) {
   DmxDocument doc;
   doc.format = "vpd";
   doc.format_version = 1;
@@ -89,7 +89,30 @@ std::string WriteVpd(const std::filesystem::path& path, const VpdData& d) {
   e->SetFloat("influence_radius", static_cast<float>(d.influence_radius));
   e->SetBool("require_inside", d.require_inside);
   e->SetString("volume", d.volume_name);
-  return WriteFileAtomically(path, doc.SaveToString());
+  return doc.SaveToString();
+}
+
+std::string WriteVpd(const std::filesystem::path& path, const VpdData& d) { return WriteFileAtomically(path, VpdText(d)); }
+
+VpdData RoundedAsStored(VpdData d) {
+  // Through a volatile float: GCC 12.2's SLP vectorizer drops double->float->double round trips of
+  // adjacent values at -O2 (a paired cvtpd2ps/cvtps2pd is treated as a no-op), which left
+  // y unrounded here while x and z were rounded.
+  auto f = [](double v) {
+    volatile float stored = static_cast<float>(v);
+    return static_cast<double>(stored);
+  };
+  auto f3 = [&](glm::dvec3& v) {
+    for (int i = 0; i < 3; ++i) v[i] = f(v[i]);
+  };
+  f3(d.origin);
+  f3(d.aabb_min);
+  f3(d.aabb_max);
+  for (glm::dvec4& row : d.obb_rows)
+    for (int i = 0; i < 4; ++i) row[i] = f(row[i]);
+  d.sphere_radius = f(d.sphere_radius);
+  d.influence_radius = f(d.influence_radius);
+  return d;
 }
 
 std::optional<VpdData> ReadVpd(const std::filesystem::path& path, Diagnostics& diagnostics) {

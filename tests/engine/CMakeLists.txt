@@ -1,5 +1,5 @@
 p9_test(engine_tests
-  SOURCES winding_test.cpp vmf_test.cpp brush_test.cpp worldmesh_test.cpp cubemaps_test.cpp vpd_test.cpp displacement_test.cpp
+  SOURCES winding_test.cpp vmf_test.cpp brush_test.cpp worldmesh_test.cpp cubemaps_test.cpp vpd_test.cpp mapcompile_test.cpp displacement_test.cpp
   LIBS p9::engine)
 target_compile_definitions(engine_tests PRIVATE P9_ENGINE_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
@@ -19,5 +19,8 @@ add_test(NAME cli.inspect_cubemap_modes
 set_tests_properties(cli.inspect_cubemap_modes PROPERTIES
   PASS_REGULAR_EXPRESSION "2 cubemap samples.*env_cubemap 4 at \\(0 0 48\\), 32 px: aabb \\(auto\\), volume room.*env_cubemap 5 at \\(512 0 48\\), 32 px: none")
 add_test(NAME cli.compile_writes_vpds
-  COMMAND sh -c "rm -rf '${CMAKE_CURRENT_BINARY_DIR}/compile_out' && $<TARGET_FILE:parallax9> compile ${CMAKE_CURRENT_SOURCE_DIR}/data/obb_room.vmf -o '${CMAKE_CURRENT_BINARY_DIR}/compile_out' && grep -l 'aabb' '${CMAKE_CURRENT_BINARY_DIR}/compile_out/maps/obb_room/c0_0_48.vpd' && test -f '${CMAKE_CURRENT_BINARY_DIR}/compile_out/maps/obb_room/c512_0_48.vpd'")
-set_tests_properties(cli.compile_writes_vpds PROPERTIES PASS_REGULAR_EXPRESSION "\\[1/2\\] [^ ]*c0_0_48\\.vpd \\(aabb\\)")
+  COMMAND sh -c "rm -rf '${CMAKE_CURRENT_BINARY_DIR}/compile_out' && $<TARGET_FILE:parallax9> compile ${CMAKE_CURRENT_SOURCE_DIR}/data/obb_room.vmf -o '${CMAKE_CURRENT_BINARY_DIR}/compile_out' && grep -l 'aabb' '${CMAKE_CURRENT_BINARY_DIR}/compile_out/cubemaps/c0_0_48.vpd' && test -f '${CMAKE_CURRENT_BINARY_DIR}/compile_out/cubemaps/c512_0_48.vpd' && grep -l c512_0_48 '${CMAKE_CURRENT_BINARY_DIR}/compile_out/maps/obb_room.json'")
+set_tests_properties(cli.compile_writes_vpds PROPERTIES PASS_REGULAR_EXPRESSION "\\[1/3\\] [^ ]*cubemaps/c0_0_48\\.vpd.*c0_0_48: aabb")
+add_test(NAME cli.compile_bad_precision_is_usage
+  COMMAND sh -c "$<TARGET_FILE:parallax9> compile ${CMAKE_CURRENT_SOURCE_DIR}/data/obb_room.vmf --precision rgba8 -o '${CMAKE_CURRENT_BINARY_DIR}/unused' 2>&1; test $? -eq 2")
+set_tests_properties(cli.compile_bad_precision_is_usage PROPERTIES PASS_REGULAR_EXPRESSION "rgba8")

@@ -6,45 +6,20 @@
 
 #include <glm/geometric.hpp>
 
+#include "map_builders.h"
+
 namespace p9 {
 namespace {
 
-using Transform = glm::dvec3 (*)(glm::dvec3);
-glm::dvec3 Identity(glm::dvec3 p) { return p; }
-glm::dvec3 Rotate30(glm::dvec3 p) {
-  const double c = std::cos(0.5235987755982988), s = std::sin(0.5235987755982988);
-  return {c * p.x - s * p.y + 100, s * p.x + c * p.y - 50, p.z};
-}
-
-VmfSolid Box(int id, glm::dvec3 lo, glm::dvec3 hi, Transform t = Identity) {
-  VmfSolid s{id, {}};
-  auto side = [&](int sid, glm::dvec3 a, glm::dvec3 b, glm::dvec3 c) { s.sides.push_back({sid, {t(a), t(b), t(c)}, "x", {}, {}, 0, 16, 0, false}); };
-  side(1, {lo.x, hi.y, hi.z}, {hi.x, hi.y, hi.z}, {hi.x, lo.y, hi.z});
-  side(2, {lo.x, lo.y, lo.z}, {hi.x, lo.y, lo.z}, {hi.x, hi.y, lo.z});
-  side(3, {lo.x, hi.y, hi.z}, {lo.x, lo.y, hi.z}, {lo.x, lo.y, lo.z});
-  side(4, {hi.x, hi.y, lo.z}, {hi.x, lo.y, lo.z}, {hi.x, lo.y, hi.z});
-  side(5, {hi.x, hi.y, hi.z}, {lo.x, hi.y, hi.z}, {lo.x, hi.y, lo.z});
-  side(6, {hi.x, lo.y, lo.z}, {lo.x, lo.y, lo.z}, {lo.x, lo.y, hi.z});
-  return s;
-}
+using test::Box;
+using test::MapWithCubemap;
+using test::Rotate30;
 
 CompiledBrush Compile(const VmfSolid& solid, const std::string& classname, const std::string& name) {
   Diagnostics d;
   CompiledBrush b;
   EXPECT_TRUE(BuildBrush(solid, {10 + solid.id, classname, name}, "t.vmf", d, b)) << d.ToString();
   return b;
-}
-
-VmfMap MapWithCubemap(std::vector<VmfKeyValue> keys) {
-  VmfMap map;
-  map.file = "t.vmf";
-  map.world.classname = "worldspawn";
-  VmfEntity cubemap;
-  cubemap.id = 7;
-  cubemap.classname = "env_cubemap";
-  cubemap.keys = std::move(keys);
-  map.entities.push_back(cubemap);
-  return map;
 }
 
 glm::dvec3 ToUnit(const CubemapSample& s, glm::dvec3 p) {

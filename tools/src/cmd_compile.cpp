@@ -1,47 +1,61 @@
-// `parallax9 compile MAP.vmf -o OUTDIR`: the vbsp step as far as it is built — brushes, cubemap
-// samples with their modes, one VPD per sample under OUTDIR/maps/<map>/ (written atomically).
+// `parallax9 compile MAP.vmf [--game DIR]... -o OUTDIR [--precision rgba32f|rgba16f]`: the vbsp
+// step — brushes, cubemap samples and their modes, VPD files, the geometry texture, patched
+// materials and the manifest map load reads (engine/mapcompile.h), replaced together at the end.
 #include <cstdio>
 #include <filesystem>
 
 #include "command.h"
-#include "engine/brush.h"
-#include "engine/cubemaps.h"
-#include "engine/vpd.h"
+#include "engine/mapcompile.h"
 
 namespace p9::tools {
 namespace {
 
-int RunCompile(const std::string& path, const std::string& out_dir) {
+struct CompileArgs {
+  std::string map;
+  std::vector<std::string> games;
+  std::string out = "out";
+  std::string precision = "rgba32f";
+};
+
+int RunCompile(const CompileArgs& args) {
   Diagnostics diagnostics;
-  const auto map = LoadVmf(path, diagnostics);
+  const auto map = LoadVmf(args.map, diagnostics);
   if (!map) {
     for (const Diagnostic& d : diagnostics.All()) std::fprintf(stderr, "%s\n", d.ToString().c_str());
     return kExitFailed;
   }
-  const auto brushes = BuildMapBrushes(*map, diagnostics);
-  const auto samples = CollectCubemapSamples(*map, brushes, diagnostics);
+  CompileOptions options;
+  options.games.assign(args.games.begin(), args.games.end());
+  options.precision = args.precision == "rgba16f" ? GeometryPrecision::kRGBA16F : GeometryPrecision::kRGBA32F;
+  const CompiledMap compiled = CompileMap(*map, options, diagnostics);
   for (const Diagnostic& d : diagnostics.All()) std::fprintf(stderr, "%s\n", d.ToString().c_str());
-  const auto dir = std::filesystem::path(out_dir) / "maps" / std::filesystem::path(path).stem();
-  std::printf("parallax9 compile: %s: %zu brushes, %zu cubemap samples\n", path.c_str(), brushes.size(), samples.size());
-  for (std::size_t i = 0; i < samples.size(); ++i) {
-    const VpdData vpd = MakeVpd(samples[i]);
-    const auto file = dir / (vpd.name + ".vpd");
-    if (const std::string error = WriteVpd(file, vpd); !error.empty()) {
-      std::fprintf(stderr, "parallax9 compile: error: %s\n", error.c_str());
-      return kExitUsage;
-    }
-    std::printf("  [%zu/%zu] %s (%s)\n", i + 1, samples.size(), file.string().c_str(), std::string(ParallaxModeName(vpd.mode)).c_str());
+  std::printf("parallax9 compile: %s: %zu brushes, %zu cubemap samples, %zu geometry rows, %zu patched materials\n", args.map.c_str(),
+              compiled.brushes.size(), compiled.samples.size(), static_cast<std::size_t>(compiled.geometry.rows), compiled.materials.size());
+  const std::size_t total = compiled.vpds.size() + compiled.materials.size() + (compiled.geometry.rows > 0 ? 1 : 0) + 1;
+  std::size_t done = 0;
+  const std::string error = WriteCompiledMap(compiled, args.out, [&](const std::string& file) {
+    std::printf("  [%zu/%zu] %s\n", ++done, total, file.c_str());
+  });
+  if (!error.empty()) {
+    std::fprintf(stderr, "parallax9 compile: error: %s (nothing under %s was changed)\n", error.c_str(), args.out.c_str());
+    return kExitUsage;
   }
-  return diagnostics.HasErrors() ? kExitFailed : kExitOk;
+  for (std::size_t i = 0; i < compiled.vpds.size(); ++i)
+    std::printf("  %s: %s%s\n", compiled.vpds[i].name.c_str(), std::string(ParallaxModeName(compiled.vpds[i].mode)).c_str(),
+                compiled.vpds[i].auto_mode ? "" : " (forced)");
+  if (diagnostics.HasErrors())
+    std::printf("parallax9 compile: done with %zu errors: the solids, sides or keys named above were skipped\n", diagnostics.ErrorCount());
+  return kExitOk;
 }
 
 const bool registered = RegisterCommand({[](CLI::App& app) {
-  auto* sub = app.add_subcommand("compile", "Compile a VMF: brushes, cubemap samples and their VPD files");
-  auto path = std::make_shared<std::string>();
-  auto out = std::make_shared<std::string>("out");
-  sub->add_option("map", *path, "Hammer map (.vmf)")->required();
-  sub->add_option("-o,--out", *out, "Output folder (VPDs go in OUT/maps/<map>/)")->capture_default_str();
-  return std::function<int()>([=] { return RunCompile(*path, *out); });
+  auto* sub = app.add_subcommand("compile", "Compile a VMF: cubemap samples, VPD files, geometry texture, patched materials");
+  auto args = std::make_shared<CompileArgs>();
+  sub->add_option("map", args->map, "Hammer map (.vmf)")->required();
+  sub->add_option("--game", args->games, "Game directory holding materials/ (repeatable; earlier ones win)")->check(CLI::ExistingDirectory);
+  sub->add_option("-o,--out", args->out, "Output folder (cubemaps/, materials/maps/<map>/, maps/<map>.json)")->capture_default_str();
+  sub->add_option("--precision", args->precision, "Geometry texture format")->check(CLI::IsMember({"rgba32f", "rgba16f"}))->capture_default_str();
+  return std::function<int()>([args] { return RunCompile(*args); });
 }});
 
 }  // namespace

@@ -39,6 +39,11 @@ struct VpdData {
 
 VpdData MakeVpd(const CubemapSample& sample, int geometry_row = -1);
 
+// The file's text (KeyValues2, element type DmeCubemapParallaxData; docs/compile.md).
+std::string VpdText(const VpdData& data);
+// `data` with every value rounded as the file stores it (floats), so that what the compiler keeps
+// in memory equals what map load reads back.
+VpdData RoundedAsStored(VpdData data);
 // Writes atomically (tier1's WriteFileAtomically). Returns an empty string or the error.
 std::string WriteVpd(const std::filesystem::path& path, const VpdData& data);
 // Reads a VPD; malformed files and missing or mistyped attributes are reported naming the file.

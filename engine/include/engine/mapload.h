@@ -1,0 +1,44 @@
+// Map load: reads what the compile step wrote (it recomputes nothing) and gives every cubemap
+// sample its texture, made with FindTexture(..., TEXTUREFLAGS_PARALLAX_CUBEMAP), with the sample's
+// parallax data in its ICubemapTexture (the dissertation's "Attempt #2").
+#pragma once
+
+#include <filesystem>
+#include <map>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "engine/facecubemaps.h"
+#include "engine/vpd.h"
+#include "materialsystem/imaterialsystem.h"
+#include "texturepack/layout.h"
+
+namespace p9 {
+
+struct LoadedCubemap {
+  VpdData vpd;
+  ITexture* texture = nullptr;          // "maps/<map>/c<x>_<y>_<z>"
+  ICubemapTexture* cubemap = nullptr;   // its parallax interface (never null after a load)
+};
+
+struct LoadedMap {
+  std::string name;
+  std::vector<LoadedCubemap> cubemaps;  // in the manifest's order (the compile's sample order)
+  std::optional<GeometryTexture> geometry;
+  std::vector<FaceCubemap> faces;
+  std::map<int, std::string> side_materials;  // side id -> patched material
+};
+
+// The CCubemapTexture data a VPD describes: origin, mode, unit-box rows (for aabb as well as obb),
+// radius, bounds, geometry row, apply-to, priority and the priority volume (sphere around the
+// origin, or the parallax volume as an OBB — its box rows, or its bounds for other shapes).
+CubemapParallaxParams ParallaxParamsFromVpd(const VpdData& vpd);
+
+// Reads OUTDIR/maps/<map>.json and the files it names. Missing or malformed files are reported
+// naming them; returns nullopt when the manifest or a VPD cannot be read.
+std::optional<LoadedMap> LoadCompiledMap(const std::filesystem::path& out_dir, std::string_view map_name, IMaterialSystem& materials,
+                                         Diagnostics& diagnostics);
+
+}  // namespace p9

@@ -1,0 +1,261 @@
+// The compile step end to end: face assignment, patched materials, the geometry texture, staged
+// outputs, and map load reading it all back into CCubemapTextures.
+#include "engine/mapcompile.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "engine/mapload.h"
+#include "map_builders.h"
+#include "materialsystem/vmt.h"
+
+namespace p9 {
+
+// Failure messages show a VPD as its file's text.
+void PrintTo(const VpdData& vpd, std::ostream* os);
+void PrintTo(const VpdData& vpd, std::ostream* os) { *os << "\n" << VpdText(vpd); }
+
+namespace {
+
+using test::Box;
+
+std::filesystem::path TestDir() {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  auto dir = std::filesystem::path(P9_TEST_BINARY_DIR) / "mapcompile_tests" / info->name();
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir;
+}
+
+std::string Read(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void WriteText(const std::filesystem::path& path, const std::string& text) {
+  std::filesystem::create_directories(path.parent_path());
+  std::ofstream(path, std::ios::binary) << text;
+}
+
+CompiledBrush Compiled(const VmfSolid& solid, const std::string& classname = "worldspawn") {
+  Diagnostics d;
+  CompiledBrush b;
+  EXPECT_TRUE(BuildBrush(solid, {1, classname, ""}, "t.vmf", d, b)) << d.ToString();
+  return b;
+}
+
+CubemapSample Sample(glm::dvec3 origin, std::vector<int> sides = {}) {
+  CubemapSample s;
+  s.origin = origin;
+  s.sides = std::move(sides);
+  return s;
+}
+
+// A floor slab (sides 1..6) under two samples; its top (side 1) faces them, its bottom (2) does not.
+TEST(FaceCubemaps, NearestSampleInFrontThenNearestThenForcedSides) {
+  const std::vector<CompiledBrush> brushes = {Compiled(Box(1, {-200, -10, -10}, {200, 10, 0}))};
+  const std::vector<CubemapSample> samples = {Sample({-150, 0, 48}), Sample({300, 0, -400})};
+  const auto faces = AssignFaceCubemaps(brushes, samples);
+  ASSERT_EQ(faces.size(), 6u);
+  auto of = [&](int side) {
+    for (const FaceCubemap& f : faces)
+      if (f.side_id == side) return f.sample;
+    return -2;
+  };
+  EXPECT_EQ(of(1), 0) << "the top face: only sample 0 is above it, although sample 1 is nearer its centre's x";
+  EXPECT_EQ(of(2), 1) << "the bottom face: only sample 1 is below it";
+  EXPECT_EQ(of(4), 1) << "+x face (x = 200): only sample 1 (x = 300) is in front, although sample 0 is nearer";
+  EXPECT_EQ(of(3), 0) << "-x face (x = -200): no sample in front, so the nearest";
+
+  const std::vector<CubemapSample> forced = {Sample({-150, 0, 48}), Sample({300, 0, -400}, {1})};
+  EXPECT_EQ(AssignFaceCubemaps(brushes, forced)[0].sample, 1) << "a sample's sides list wins";
+  EXPECT_TRUE(AssignFaceCubemaps(brushes, {}).empty());
+
+  const std::vector<CompiledBrush> triggers = {Compiled(Box(1, {0, 0, 0}, {8, 8, 8}), "trigger_multiple"),
+                                               Compiled(Box(2, {0, 0, 0}, {8, 8, 8}, test::Identity, "tools/toolsnodraw"))};
+  EXPECT_TRUE(AssignFaceCubemaps(triggers, samples).empty()) << "trigger brushes and tool faces are not drawn";
+}
+
+TEST(FaceCubemaps, PatchedNamesAndTextFollowVbspAndMapbase) {
+  EXPECT_EQ(PatchedMaterialName("room", "DEV\\Dev_Shiny", {10.7, -3.2, 48}), "maps/room/dev/dev_shiny_10_-3_48");
+  VpdData vpd;
+  vpd.name = "c0_0_48";
+  vpd.origin = {0.4, 0, 48.9};
+  vpd.mode = ParallaxMode::kObb;
+  vpd.obb_rows = {glm::dvec4(0.5, 0, 0, 0.25), glm::dvec4(0, 0.125, 0, 0.5), glm::dvec4(0, 0, 1.0 / 96, 0)};
+  const std::string text = PatchedMaterialText("dev/shiny", "room", vpd);
+  EXPECT_NE(text.find("\"include\" \"materials/dev/shiny.vmt\""), std::string::npos) << text;
+  EXPECT_NE(text.find("\"$envmap\" \"maps/room/c0_0_48\""), std::string::npos) << text;
+  EXPECT_NE(text.find("\"$envmapparallax\" \"1\""), std::string::npos) << text;
+  EXPECT_NE(text.find("\"$envmapparallaxobb1\" \"[0.5 0 0 0.25]\""), std::string::npos) << text;
+  EXPECT_NE(text.find("\"$envmapparallaxobb3\" \"[0 0 0.010416666"), std::string::npos) << text;
+  EXPECT_NE(text.find("\"$envmaporigin\" \"[0 0 48]\""), std::string::npos) << text;
+  vpd.mode = ParallaxMode::kNone;
+  EXPECT_EQ(PatchedMaterialText("dev/shiny", "room", vpd).find("$envmapparallax"), std::string::npos) << "no correction: only $envmap";
+}
+
+// A room: floor (reflective), a matte wall, a face with a missing material; one box volume.
+VmfMap RoomMap() {
+  VmfMap map = test::EmptyMap("room.vmf");
+  map.world.solids.push_back(Box(1, {-128, -64, -16}, {128, 64, 0}, test::Identity, "DEV/DEV_SHINY", 1));
+  map.world.solids.push_back(Box(2, {128, -64, 0}, {144, 64, 96}, test::Identity, "dev/matte", 11));
+  map.world.solids.push_back(Box(3, {-144, -64, 0}, {-128, 64, 96}, test::Identity, "dev/not_installed", 21));
+  test::AddVolume(map, 30, "room", {Box(31, {-128, -64, 0}, {128, 64, 96}, test::Identity, "tools/toolstrigger", 31)});
+  test::AddCubemap(map, 40, {{"origin", "0 0 48"}, {"parallaxobb", "room"}});
+  return map;
+}
+
+std::filesystem::path RoomGame(const std::filesystem::path& dir) {
+  const auto game = dir / "game";
+  WriteText(game / "materials/dev/dev_shiny.vmt", "LightmappedGeneric { $basetexture dev/dev_shiny $envmap env_cubemap }");
+  WriteText(game / "materials/dev/matte.vmt", "LightmappedGeneric { $basetexture dev/matte }");
+  return game;
+}
+
+TEST(MapCompile, PatchedMaterialsOnlyForEnvCubemapFacesWithOneWarningPerMissingMaterial) {
+  const auto dir = TestDir();
+  const auto game = RoomGame(dir);
+  Diagnostics d;
+  const CompiledMap compiled = CompileMap(RoomMap(), {{game}}, d);
+  ASSERT_FALSE(d.HasErrors()) << d.ToString();
+  ASSERT_EQ(compiled.samples.size(), 1u);
+  EXPECT_EQ(compiled.samples[0].mode, ParallaxMode::kAabb);
+  ASSERT_EQ(compiled.materials.size(), 1u);
+  EXPECT_EQ(compiled.materials[0].name, "maps/room/dev/dev_shiny_0_0_48");
+  EXPECT_EQ(compiled.side_materials.size(), 6u) << "every drawn face of the shiny floor";
+  std::size_t missing_warnings = 0;
+  for (const Diagnostic& w : d.All()) missing_warnings += w.message.find("dev/not_installed") != std::string::npos ? 1u : 0u;
+  EXPECT_EQ(missing_warnings, 1u) << d.ToString();
+
+  const auto out = dir / "out";
+  ASSERT_EQ(WriteCompiledMap(compiled, out), "");
+  // The patched material resolves through the output folder and the game, like a mod over a game.
+  Diagnostics vmt_d;
+  const auto vmt = LoadVmt("maps/room/dev/dev_shiny_0_0_48", GameDirectoryResolver({out, game}), vmt_d);
+  ASSERT_TRUE(vmt) << vmt_d.ToString();
+  EXPECT_EQ(vmt->Find("$basetexture").value_or(""), "dev/dev_shiny");
+  EXPECT_EQ(vmt->Find("$envmap").value_or(""), "maps/room/c0_0_48");
+  EXPECT_EQ(vmt->Find("$envmapparallax").value_or(""), "1");
+  EXPECT_EQ(vmt->Find("$envmaporigin").value_or(""), "[0 0 48]");
+  EXPECT_EQ(vmt->Find("$envmapparallaxobb1").value_or(""), "[0.00390625 0 0 0.5]");  // x: -128..128 -> 0..1
+}
+
+// Five samples, one per mode that needs data: aabb, obb, convex, concave, and none.
+VmfMap EveryModeMap() {
+  VmfMap map = test::EmptyMap("modes.vmf");
+  test::AddVolume(map, 10, "box", {Box(11, {-64, -64, 0}, {64, 64, 64})});
+  test::AddVolume(map, 20, "hall", {Box(21, {0, 0, 0}, {200, 100, 50}, test::Rotate30)});
+  VmfSolid cut = Box(31, {1000, 0, 0}, {1016, 16, 16});
+  VmfSide corner;
+  corner.id = 7;
+  corner.points = {glm::dvec3(1016, 16, 8), glm::dvec3(1016, 8, 16), glm::dvec3(1008, 16, 16)};
+  corner.material = "x";
+  cut.sides.push_back(corner);
+  test::AddVolume(map, 30, "corner", {cut});
+  test::AddVolume(map, 40, "ell", {Box(41, {2000, 0, 0}, {2064, 16, 16}), Box(42, {2000, 16, 0}, {2016, 64, 16})});
+  test::AddCubemap(map, 50, {{"origin", "0 0 32"}, {"parallaxobb", "box"}, {"influence", "volume"}, {"priority", "2"}});
+  test::AddCubemap(map, 51, {{"origin", "150 20 25"}, {"target", "hall"}, {"applyto", "3"}});
+  test::AddCubemap(map, 52, {{"origin", "1004 4 4"}, {"parallaxobb", "corner"}});
+  test::AddCubemap(map, 53, {{"origin", "2008 8 8"}, {"parallaxobb", "ell"}, {"influence", "sphere"}, {"influenceradius", "40"}, {"requireinside", "1"}});
+  test::AddCubemap(map, 54, {{"origin", "-3000 0 0"}});
+  return map;
+}
+
+TEST(MapCompile, CompileThenLoadGivesEverySampleItsDataInACubemapTexture) {
+  const auto dir = TestDir();
+  Diagnostics d;
+  const CompiledMap compiled = CompileMap(EveryModeMap(), {}, d);
+  ASSERT_FALSE(d.HasErrors()) << d.ToString();
+  ASSERT_EQ(compiled.vpds.size(), 5u);
+  const ParallaxMode expected[] = {ParallaxMode::kAabb, ParallaxMode::kObb, ParallaxMode::kConvex, ParallaxMode::kConcave, ParallaxMode::kNone};
+  for (std::size_t i = 0; i < 5; ++i) EXPECT_EQ(compiled.vpds[i].mode, expected[i]) << i;
+  EXPECT_EQ(compiled.vpds[2].geometry_row, 0);
+  EXPECT_EQ(compiled.vpds[3].geometry_row, 1);
+  EXPECT_EQ(compiled.vpds[0].geometry_row, -1);
+  EXPECT_EQ(compiled.geometry.rows, 2);
+
+  const auto out = dir / "out";
+  std::vector<std::string> written;
+  ASSERT_EQ(WriteCompiledMap(compiled, out, [&](const std::string& f) { written.push_back(f); }), "");
+  EXPECT_EQ(written.size(), 5u + 1u + 1u) << "5 VPDs, the geometry texture and the manifest";
+  EXPECT_TRUE(std::filesystem::exists(out / "cubemaps" / "c150_20_25.vpd"));
+  EXPECT_TRUE(std::filesystem::exists(out / "cubemaps" / "geometry.exr"));
+
+  auto api = CreateShaderAPIOSMesa();
+  auto materials = CreateMaterialSystem(*api);
+  materials->SetWarningHandler([](std::string_view) {});  // the cubemap faces are not built yet
+  Diagnostics load_d;
+  const std::optional<LoadedMap> loaded = LoadCompiledMap(out, "modes", *materials, load_d);
+  ASSERT_TRUE(loaded) << load_d.ToString();
+  ASSERT_EQ(loaded->cubemaps.size(), 5u);
+  for (std::size_t i = 0; i < 5; ++i) {
+    const LoadedCubemap& c = loaded->cubemaps[i];
+    EXPECT_EQ(c.vpd, compiled.vpds[i]) << "sample " << i << " differs after the round trip";
+    ASSERT_NE(c.cubemap, nullptr) << i;
+    EXPECT_EQ(std::string(c.texture->GetName()), "maps/modes/" + compiled.vpds[i].name);
+    const CubemapParallaxParams want = ParallaxParamsFromVpd(compiled.vpds[i]);
+    const CubemapParallaxParams& got = c.cubemap->GetParallaxParams();
+    EXPECT_EQ(got.origin, want.origin) << i;
+    EXPECT_EQ(got.mode, compiled.vpds[i].mode) << i;
+    EXPECT_EQ(got.obb, want.obb) << i;
+    EXPECT_EQ(got.geometry_row, compiled.vpds[i].geometry_row) << i;
+    EXPECT_EQ(got.apply_to, static_cast<std::uint32_t>(compiled.vpds[i].apply_to)) << i;
+    EXPECT_EQ(got.influence, want.influence) << i;
+    EXPECT_EQ(got.require_inside, compiled.vpds[i].require_inside) << i;
+  }
+  const ICubemapTexture& box = *loaded->cubemaps[0].cubemap;
+  EXPECT_TRUE(box.IsPointInPriorityVolume({60, -60, 1})) << "influence = the box volume";
+  EXPECT_FALSE(box.IsPointInPriorityVolume({70, 0, 32}));
+  const ICubemapTexture& ell = *loaded->cubemaps[3].cubemap;
+  EXPECT_FALSE(ell.MayApplyAt({2008 + 41, 8, 8})) << "require-inside, outside the 40-unit sphere";
+  EXPECT_TRUE(ell.MayApplyAt({2008 + 39, 8, 8}));
+  EXPECT_TRUE(loaded->cubemaps[1].cubemap->AppliesTo(CUBEMAP_APPLY_STATIC_PROPS));
+  EXPECT_FALSE(loaded->cubemaps[1].cubemap->AppliesTo(CUBEMAP_APPLY_DYNAMIC_PROPS));
+  ASSERT_TRUE(loaded->geometry.has_value());
+  EXPECT_EQ(loaded->geometry->texels, compiled.geometry.texels) << "geometry texture bit for bit";
+}
+
+TEST(MapCompile, AFailedWriteLeavesTheEarlierOutputUntouched) {
+  const auto dir = TestDir();
+  const auto game = RoomGame(dir);
+  Diagnostics d;
+  CompiledMap compiled = CompileMap(RoomMap(), {{game}}, d);
+  const auto out = dir / "out";
+  ASSERT_EQ(WriteCompiledMap(compiled, out), "");
+  const std::string vpd_before = Read(out / "cubemaps" / "c0_0_48.vpd");
+  const std::string manifest_before = Read(ManifestPath(out, "room"));
+
+  compiled.vpds[0].priority = 99;  // a changed compile ...
+  std::filesystem::remove_all(out / "materials");
+  WriteText(out / "materials", "a file where the materials folder should be");  // ... whose writing fails part-way
+  const std::string error = WriteCompiledMap(compiled, out);
+  EXPECT_NE(error, "");
+  EXPECT_EQ(Read(out / "cubemaps" / "c0_0_48.vpd"), vpd_before) << "the staged VPD was not committed";
+  EXPECT_EQ(Read(ManifestPath(out, "room")), manifest_before);
+  for (const auto& entry : std::filesystem::recursive_directory_iterator(out))
+    EXPECT_EQ(entry.path().filename().string().find(".c0_0_48.vpd"), std::string::npos) << "temporary left: " << entry.path();
+}
+
+TEST(MapCompile, LoadReportsMissingAndMalformedFiles) {
+  const auto dir = TestDir();
+  auto api = CreateShaderAPIOSMesa();
+  auto materials = CreateMaterialSystem(*api);
+  Diagnostics d;
+  EXPECT_FALSE(LoadCompiledMap(dir, "nothing", *materials, d));
+  EXPECT_NE(d.ToString().find("nothing.json"), std::string::npos) << d.ToString();
+  WriteText(dir / "maps" / "bad.json", "{\"format\": \"parallax9-map\", \"samples\": [\"c1_2_3\"], \"faces\": []}");
+  Diagnostics d2;
+  EXPECT_FALSE(LoadCompiledMap(dir, "bad", *materials, d2));
+  EXPECT_NE(d2.ToString().find("c1_2_3.vpd"), std::string::npos) << d2.ToString();
+  WriteText(dir / "maps" / "worse.json", "{\"format\": \"parallax9-map\", \"samples\": 7}");
+  Diagnostics d3;
+  EXPECT_FALSE(LoadCompiledMap(dir, "worse", *materials, d3));
+  EXPECT_NE(d3.ToString().find("malformed manifest"), std::string::npos) << d3.ToString();
+}
+
+}  // namespace
+}  // namespace p9
