@@ -6,6 +6,8 @@
 #include <sstream>
 
 #include <glm/geometric.hpp>
+#include <glm/mat3x3.hpp>
+#include <glm/matrix.hpp>
 
 namespace p9 {
 namespace {
@@ -167,39 +169,89 @@ void ChooseMode(CubemapSample& s, const VmfEntity& e, const std::vector<const Co
 
 }  // namespace
 
+namespace {
+
+// Faces of a box made in Hammer can be off parallel by a vertex snapped 0.007 units away; 1e-4 of
+// cos(angle) is about 0.8 degrees, far beyond that and far below any intended non-box wedge.
+constexpr double kParallelTolerance = 1e-4;
+
+std::optional<glm::dvec3> Intersect(const Plane& a, const Plane& b, const Plane& c) {
+  const glm::dmat3 m = glm::transpose(glm::dmat3(a.normal, b.normal, c.normal));
+  if (std::fabs(glm::determinant(m)) < 1e-12) return std::nullopt;
+  return glm::inverse(m) * glm::dvec3(a.dist, b.dist, c.dist);
+}
+
+// Rows of the affine map taking `corner` to 0 and corner + edges[i] to the unit axis i.
+std::optional<std::array<glm::dvec4, 3>> RowsFromCorner(const glm::dvec3& corner, const std::array<glm::dvec3, 3>& edges) {
+  const glm::dmat3 basis(edges[0], edges[1], edges[2]);  // columns
+  if (std::fabs(glm::determinant(basis)) < 1e-9) return std::nullopt;
+  const glm::dmat3 inverse = glm::inverse(basis);
+  std::array<glm::dvec4, 3> rows{};
+  for (int i = 0; i < 3; ++i) {
+    const glm::dvec3 r(inverse[0][i], inverse[1][i], inverse[2][i]);  // row i of the inverse
+    rows[static_cast<std::size_t>(i)] = glm::dvec4(r, -glm::dot(r, corner)) + 0.0;  // + 0.0: no "-0" in files
+  }
+  return rows;
+}
+
+}  // namespace
+
 std::optional<std::array<glm::dvec4, 3>> UnitBoxMatrix(const CompiledBrush& brush) {
   if (brush.sides.size() != 6) return std::nullopt;
+  // Three pairs of opposite faces; in each, `lo` is the face whose normal points down its main axis.
+  std::array<const Plane*, 3> lo{}, hi{};
   std::vector<bool> used(6, false);
-  std::array<glm::dvec4, 3> rows{};
   int found = 0;
   for (std::size_t i = 0; i < 6 && found < 3; ++i) {
     if (used[i]) continue;
     for (std::size_t j = i + 1; j < 6; ++j) {
       const Plane* a = &brush.sides[i].plane;
       const Plane* b = &brush.sides[j].plane;
-      if (used[j] || glm::dot(a->normal, b->normal) > -1.0 + 1e-9) continue;
-      // Orient the row along the positive direction of its main axis, so an axis-aligned box's
-      // minimum corner maps to 0.
+      if (used[j] || glm::dot(a->normal, b->normal) > -1.0 + kParallelTolerance) continue;
       const glm::dvec3 n = a->normal, m = glm::abs(n);
       const double main = m.x >= m.y && m.x >= m.z ? n.x : (m.y >= m.z ? n.y : n.z);
-      if (main < 0) std::swap(a, b);
-      // Pair (a, b) with b's normal opposite: along a.normal the box spans [-b.dist, a.dist].
-      const double lo = -b->dist, hi = a->dist;
-      if (!(hi - lo > 1e-9)) return std::nullopt;
-      // + 0.0 turns -0 into 0, so files and traces never show "-0".
-      rows[static_cast<std::size_t>(found++)] = glm::dvec4(a->normal / (hi - lo), -lo / (hi - lo)) + 0.0;
+      if (main > 0) std::swap(a, b);
+      lo[static_cast<std::size_t>(found)] = a;
+      hi[static_cast<std::size_t>(found++)] = b;
       used[i] = used[j] = true;
       break;
     }
   }
   if (found != 3) return std::nullopt;
-  // Order rows by the axis each is most along (x, y, z), so an axis-aligned box maps x to x.
-  auto axis = [](const glm::dvec4& r) {
-    const glm::dvec3 a = glm::abs(glm::dvec3(r));
+  // Order the pairs by the axis their normals are most along, so an axis-aligned box maps x to x.
+  std::array<int, 3> order{0, 1, 2};
+  auto axis = [&](int k) {
+    const glm::dvec3 a = glm::abs(lo[static_cast<std::size_t>(k)]->normal);
     return a.x >= a.y && a.x >= a.z ? 0 : (a.y >= a.z ? 1 : 2);
   };
-  std::sort(rows.begin(), rows.end(), [&](const glm::dvec4& p, const glm::dvec4& q) { return axis(p) < axis(q); });
-  return rows;
+  std::sort(order.begin(), order.end(), [&](int p, int q) { return axis(p) < axis(q); });
+  const Plane& l0 = *lo[static_cast<std::size_t>(order[0])];
+  const Plane& l1 = *lo[static_cast<std::size_t>(order[1])];
+  const Plane& l2 = *lo[static_cast<std::size_t>(order[2])];
+  const auto corner = Intersect(l0, l1, l2);
+  const auto e0 = Intersect(*hi[static_cast<std::size_t>(order[0])], l1, l2);
+  const auto e1 = Intersect(l0, *hi[static_cast<std::size_t>(order[1])], l2);
+  const auto e2 = Intersect(l0, l1, *hi[static_cast<std::size_t>(order[2])]);
+  if (!corner || !e0 || !e1 || !e2) return std::nullopt;
+  return RowsFromCorner(*corner, {*e0 - *corner, *e1 - *corner, *e2 - *corner});
+}
+
+std::optional<std::array<glm::dvec4, 3>> UnitBoxMatrixFromWindings(const CompiledBrush& brush) {
+  if (brush.sides.size() != 6) return std::nullopt;
+  const Winding& first = brush.sides[0].winding;
+  const Winding& third = brush.sides[2].winding;
+  if (first.size() != 4 || third.size() != 4) return std::nullopt;
+  const glm::dvec3 corner = first[0];
+  // The third face must meet the first at the corner; its other neighbour of the corner is the
+  // third edge. With Hammer's side order (top, bottom, -x, ...) it does; otherwise this fails.
+  for (std::size_t k = 0; k < 4; ++k) {
+    if (glm::distance(third[k], corner) > 1e-6) continue;
+    for (const glm::dvec3& candidate : {third[(k + 1) % 4], third[(k + 3) % 4]}) {
+      const bool on_first = glm::distance(candidate, first[1]) < 1e-6 || glm::distance(candidate, first[3]) < 1e-6;
+      if (!on_first) return RowsFromCorner(corner, {first[1] - corner, first[3] - corner, candidate - corner});
+    }
+  }
+  return std::nullopt;
 }
 
 bool IsAxisAlignedBox(const CompiledBrush& brush) {

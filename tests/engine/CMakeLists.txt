@@ -24,3 +24,9 @@ set_tests_properties(cli.compile_writes_vpds PROPERTIES PASS_REGULAR_EXPRESSION 
 add_test(NAME cli.compile_bad_precision_is_usage
   COMMAND sh -c "$<TARGET_FILE:parallax9> compile ${CMAKE_CURRENT_SOURCE_DIR}/data/obb_room.vmf --precision rgba8 -o '${CMAKE_CURRENT_BINARY_DIR}/unused' 2>&1; test $? -eq 2")
 set_tests_properties(cli.compile_bad_precision_is_usage PROPERTIES PASS_REGULAR_EXPRESSION "rgba8")
+# Hammer output (srctools' test maps): compiles without errors; the displacement map writes its manifest.
+foreach(map test_regression cube_clip_up)
+  add_test(NAME cli.compile_${map}
+    COMMAND $<TARGET_FILE:parallax9> compile ${CMAKE_CURRENT_SOURCE_DIR}/data/${map}.vmf -o ${CMAKE_CURRENT_BINARY_DIR}/compile_${map})
+  set_tests_properties(cli.compile_${map} PROPERTIES PASS_REGULAR_EXPRESSION "maps/${map}\\.json" FAIL_REGULAR_EXPRESSION "error")
+endforeach()

@@ -124,3 +124,91 @@ TEST(Cubemaps, BadKeysNameTheEntityAndTheValue) {
 
 }  // namespace
 }  // namespace p9
+
+namespace p9 {
+namespace {
+
+std::vector<glm::dvec3> Corners(const CompiledBrush& b) {
+  std::vector<glm::dvec3> out;
+  for (const BrushSide& side : b.sides)
+    for (const glm::dvec3& v : side.winding) {
+      bool seen = false;
+      for (const glm::dvec3& u : out) seen = seen || glm::distance(u, v) < 1e-3;
+      if (!seen) out.push_back(v);
+    }
+  return out;
+}
+
+glm::dvec3 Apply(const std::array<glm::dvec4, 3>& rows, glm::dvec3 p) {
+  return {glm::dot(glm::dvec3(rows[0]), p) + rows[0].w, glm::dot(glm::dvec3(rows[1]), p) + rows[1].w,
+          glm::dot(glm::dvec3(rows[2]), p) + rows[2].w};
+}
+
+// Largest distance from a mapped corner to the nearest unit-cube corner, and whether all 8 unit
+// corners are hit.
+double CornerError(const std::array<glm::dvec4, 3>& rows, const std::vector<glm::dvec3>& corners) {
+  double worst = 0;
+  std::vector<bool> hit(8, false);
+  for (const glm::dvec3& c : corners) {
+    const glm::dvec3 u = Apply(rows, c);
+    const glm::dvec3 snapped = glm::round(u);
+    worst = std::max(worst, glm::distance(u, snapped));
+    if (glm::all(glm::greaterThanEqual(snapped, glm::dvec3(0))) && glm::all(glm::lessThanEqual(snapped, glm::dvec3(1))))
+      hit[static_cast<std::size_t>(snapped.x + 2 * snapped.y + 4 * snapped.z)] = true;
+  }
+  for (bool h : hit)
+    if (!h) return 1e9;
+  return worst;
+}
+
+TEST(Cubemaps, BothObbConstructionsMapHammerBoxesOntoTheUnitCube) {
+  for (test::Transform t : {static_cast<test::Transform>(test::Identity), static_cast<test::Transform>(test::Rotate30)}) {
+    const CompiledBrush box = Compile(Box(1, {-40, -20, 0}, {200, 100, 50}, t), "parallax_obb", "hall");
+    const auto corners = Corners(box);
+    ASSERT_EQ(corners.size(), 8u);
+    const auto independent = UnitBoxMatrix(box);
+    const auto from_windings = UnitBoxMatrixFromWindings(box);
+    ASSERT_TRUE(independent && from_windings);
+    EXPECT_LT(CornerError(*independent, corners), 1e-9);
+    EXPECT_LT(CornerError(*from_windings, corners), 1e-9);
+    // They describe the same box: any point is inside for both or for neither.
+    for (double x = -60; x <= 220; x += 7)
+      for (double y = -60; y <= 160; y += 9) {
+        const glm::dvec3 p = t({x, y, 25});
+        auto inside = [&](const std::array<glm::dvec4, 3>& rows) {
+          const glm::dvec3 u = Apply(rows, p);
+          return glm::all(glm::greaterThanEqual(u, glm::dvec3(-1e-12))) && glm::all(glm::lessThanEqual(u, glm::dvec3(1 + 1e-12)));
+        };
+        EXPECT_EQ(inside(*independent), inside(*from_windings)) << x << " " << y;
+      }
+  }
+}
+
+TEST(Cubemaps, OnlyTheOrderIndependentObbSurvivesAnotherSideOrder) {
+  VmfSolid solid = Box(1, {0, 0, 0}, {64, 32, 16}, test::Rotate30);
+  std::swap(solid.sides[1], solid.sides[2]);  // first and third sides now opposite faces
+  const CompiledBrush box = Compile(solid, "parallax_obb", "b");
+  EXPECT_FALSE(UnitBoxMatrixFromWindings(box).has_value());
+  ASSERT_TRUE(UnitBoxMatrix(box).has_value());
+  EXPECT_LT(CornerError(*UnitBoxMatrix(box), Corners(box)), 1e-9);
+}
+
+TEST(Cubemaps, ABoxWithAVertexOffByASevenThousandthIsStillAnObb) {
+  VmfSolid solid = Box(1, {-128, -64, 0}, {128, 64, 96});
+  solid.sides[0].points[1].z += 0.007;  // the top face tilts by 0.007 over 256 units, as real maps do
+  const CompiledBrush box = Compile(solid, "parallax_obb", "room");
+  const auto rows = UnitBoxMatrix(box);
+  ASSERT_TRUE(rows.has_value()) << "not exactly parallel, but a box";
+  EXPECT_FALSE(IsAxisAlignedBox(box));
+  EXPECT_LT(CornerError(*rows, Corners(box)), 1e-3) << "the 8 corners land on the unit cube within the tilt";
+  Diagnostics d;
+  const auto samples = CollectCubemapSamples(MapWithCubemap({{"origin", "0 0 48"}, {"parallaxobb", "room"}}), {box}, d);
+  EXPECT_EQ(samples[0].mode, ParallaxMode::kObb);
+  // A real wedge (tilted by 10 degrees) is not a box.
+  VmfSolid wedge = Box(2, {-128, -64, 0}, {128, 64, 96});
+  wedge.sides[0].points[1].z += 45;
+  EXPECT_FALSE(UnitBoxMatrix(Compile(wedge, "parallax_obb", "w")).has_value());
+}
+
+}  // namespace
+}  // namespace p9

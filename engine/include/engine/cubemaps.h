@@ -51,9 +51,18 @@ struct CubemapSample {
   bool require_inside = false;
 };
 
-// The unit-box matrix of a brush whose sides are three pairs of parallel opposite planes (a box or
-// any parallelepiped): row i maps the pair's planes to 0 and 1. nullopt for other shapes.
+// The unit-box matrix of a brush whose six sides are three pairs of opposite planes (a box or any
+// parallelepiped), independent of side order: the corner where the three "low" planes meet maps to
+// 0 and its three neighbouring corners to the unit axes, so row i maps pair i's planes to 0 and 1.
+// Pairs may be off parallel by up to ~0.8 degrees (Hammer snaps vertices; real boxes are off by a
+// few thousandths), in which case the other four corners land on the unit cube within that error.
+// nullopt for other shapes.
 std::optional<std::array<glm::dvec4, 3>> UnitBoxMatrix(const CompiledBrush& brush);
+// The dissertation's and Mapbase's construction, kept to compare against: the corner and two edges
+// from the first side's winding, the third edge from the third side's. It depends on Hammer's side
+// order (nullopt when the first and third sides do not meet at the first winding's first vertex),
+// and its unit axes may be a permutation or mirror of UnitBoxMatrix's.
+std::optional<std::array<glm::dvec4, 3>> UnitBoxMatrixFromWindings(const CompiledBrush& brush);
 // True when the brush is a box whose faces are all axis-aligned.
 bool IsAxisAlignedBox(const CompiledBrush& brush);
 
