@@ -23,6 +23,9 @@ struct Reporter {
   void Error(const std::string& message) const {
     diagnostics.Error({file, 0, 0}, "env_cubemap entity " + std::to_string(entity_id) + ": " + message);
   }
+  void Warning(const std::string& message) const {
+    diagnostics.Warning({file, 0, 0}, "env_cubemap entity " + std::to_string(entity_id) + ": " + message);
+  }
 };
 
 // Reads key `name` as a number; reports and returns `fallback` when it is not one.
@@ -263,6 +266,32 @@ bool IsAxisAlignedBox(const CompiledBrush& brush) {
   return true;
 }
 
+namespace {
+
+bool VolumeEntityExists(const VmfMap& map, std::string_view name) {
+  for (const VmfEntity& e : map.entities)
+    if (IsVolumeClass(e.classname) && EqualsIgnoreCase(e.GetOr("targetname", ""), name)) return true;
+  return false;
+}
+
+// Inside (or on) at least one of the brushes, with vbsp's epsilon.
+bool InsideAny(const std::vector<const CompiledBrush*>& brushes, const glm::dvec3& p) {
+  for (const CompiledBrush* b : brushes) {
+    bool inside = true;
+    for (const BrushSide& side : b->sides) inside = inside && glm::dot(side.plane.normal, p) <= side.plane.dist + kClipEpsilon;
+    if (inside) return true;
+  }
+  return false;
+}
+
+std::string FormatPoint(const glm::dvec3& p) {
+  std::ostringstream out;
+  out << p.x << " " << p.y << " " << p.z;
+  return out.str();
+}
+
+}  // namespace
+
 std::vector<CubemapSample> CollectCubemapSamples(const VmfMap& map, const std::vector<CompiledBrush>& brushes,
                                                  Diagnostics& diagnostics) {
   std::vector<CubemapSample> samples;
@@ -282,7 +311,11 @@ std::vector<CubemapSample> CollectCubemapSamples(const VmfMap& map, const std::v
     s.volume_name = std::string(link);
     const auto volume = link.empty() ? std::vector<const CompiledBrush*>{} : VolumeBrushes(brushes, link);
     if (!link.empty() && volume.empty())
-      r.Error("parallax volume " + QuoteForMessage(link) + " not found (no parallax_obb or cubemap_obb with that targetname)");
+      r.Error(VolumeEntityExists(map, link) ? "parallax volume " + QuoteForMessage(link) + " has no valid brush (see the errors for its solids)"
+                                            : "parallax volume " + QuoteForMessage(link) + " not found (no parallax_obb or cubemap_obb with that targetname)");
+    if (!volume.empty() && !InsideAny(volume, s.origin))
+      r.Warning("origin (" + FormatPoint(s.origin) + ") is outside its parallax volume " + QuoteForMessage(link) +
+                "; reflections are corrected as if seen from the nearest point inside");
     FillVolumeData(s, volume);
     ChooseMode(s, e, volume, r);
     samples.push_back(std::move(s));

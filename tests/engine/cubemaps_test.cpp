@@ -210,5 +210,23 @@ TEST(Cubemaps, ABoxWithAVertexOffByASevenThousandthIsStillAnObb) {
   EXPECT_FALSE(UnitBoxMatrix(Compile(wedge, "parallax_obb", "w")).has_value());
 }
 
+TEST(Cubemaps, VolumesThatMissTheirSampleOrHaveNoValidBrushAreReported) {
+  const std::vector<CompiledBrush> brushes = {Compile(Box(1, {0, 0, 0}, {64, 64, 64}), "parallax_obb", "room")};
+  Diagnostics d;
+  auto samples = CollectCubemapSamples(MapWithCubemap({{"origin", "100 32 32"}, {"parallaxobb", "room"}}), brushes, d);
+  EXPECT_FALSE(d.HasErrors()) << "a warning, not an error";
+  EXPECT_NE(d.ToString().find("env_cubemap entity 7: origin (100 32 32) is outside its parallax volume 'room'"), std::string::npos)
+      << d.ToString();
+  Diagnostics inside;
+  CollectCubemapSamples(MapWithCubemap({{"origin", "64 32 32"}, {"parallaxobb", "room"}}), brushes, inside);
+  EXPECT_TRUE(inside.Empty()) << "on a face is inside: " << inside.ToString();
+
+  VmfMap map = MapWithCubemap({{"origin", "0 0 0"}, {"parallaxobb", "broken"}});
+  test::AddVolume(map, 9, "broken", {});  // its only solid was degenerate and skipped
+  Diagnostics b;
+  CollectCubemapSamples(map, {}, b);
+  EXPECT_NE(b.ToString().find("'broken' has no valid brush"), std::string::npos) << b.ToString();
+}
+
 }  // namespace
 }  // namespace p9
