@@ -49,7 +49,8 @@ class CMaterialSystem final : public IMaterialSystem, public IShaderInit {
   IShader* FindShader(std::string_view name) const override { return shaders_.Find(name); }
   std::vector<std::string> ShaderNames() const override { return shaders_.ShaderNames(); }
   void Bind(IMaterial* material) override { bound_ = material; }
-  bool DrawMesh(MeshHandle mesh, VertexFormat_t format, const InstanceContext* instance) override;
+  int DrawMesh(MeshHandle mesh, VertexFormat_t format, const InstanceContext* instance) override;
+  void SetViewState(const MaterialViewState& view) override { view_ = view; }
   int SnapshotCount(IMaterial* material) const override;
 
   // IShaderInit
@@ -78,6 +79,8 @@ class CMaterialSystem final : public IMaterialSystem, public IShaderInit {
   std::unique_ptr<CMaterial> error_material_;
   std::map<std::string, ShaderHandle> programs_;  // "<library>|<stage>|<name>|<static>" -> device shader
   IMaterial* bound_ = nullptr;
+  MaterialViewState view_;
+  void SetStandardVertexConstants(const InstanceContext* instance);
   WarningHandler warning_handler_;
   int warnings_ = 0;
 };

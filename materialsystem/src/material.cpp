@@ -94,12 +94,12 @@ bool CMaterial::Snapshot(const ProgramResolver& resolve, const MaterialWarning& 
   return true;
 }
 
-void CMaterial::DrawPass(IShaderAPI& api, const PassSnapshot& pass, MeshHandle mesh, VertexFormat_t mesh_format,
+bool CMaterial::DrawPass(IShaderAPI& api, const PassSnapshot& pass, MeshHandle mesh, VertexFormat_t mesh_format,
                          const MaterialWarning& warn) {
   if ((pass.vertex_format & ~mesh_format) != 0) {
     warn("material '" + name_ + "': shader " + shader_name_ + " needs vertex format " + Hex(pass.vertex_format) + ", the mesh has " +
          Hex(mesh_format) + "; not drawn");
-    return;
+    return false;
   }
   api.SetShadowState(pass.state);
   for (int stage = 0; stage < kPixelSamplers; ++stage)
@@ -107,24 +107,26 @@ void CMaterial::DrawPass(IShaderAPI& api, const PassSnapshot& pass, MeshHandle m
   api.SetVertexShader(pass.vertex_shader.handle);
   api.SetPixelShader(pass.pixel_shader.handle);
   api.Draw(mesh);
+  return true;
 }
 
-bool CMaterial::Draw(IShaderAPI& api, MeshHandle mesh, VertexFormat_t mesh_format, const InstanceContext* instance,
-                     const ProgramResolver& resolve, const MaterialWarning& warn) {
-  if (shader_ == nullptr) return false;
+int CMaterial::Draw(IShaderAPI& api, MeshHandle mesh, VertexFormat_t mesh_format, const InstanceContext* instance,
+                    const ProgramResolver& resolve, const MaterialWarning& warn) {
+  if (shader_ == nullptr) return 0;
   if (needs_snapshot_) drawable_ = Snapshot(resolve, warn);
-  if (!drawable_) return false;
+  if (!drawable_) return 0;
   std::size_t pass = 0;
+  int drawn = 0;
   ShaderDrawContext context{[&] {
                               if (pass < passes_.size())
-                                DrawPass(api, passes_[pass], mesh, mesh_format, warn);
+                                drawn += DrawPass(api, passes_[pass], mesh, mesh_format, warn) ? 1 : 0;
                               else
                                 warn("material '" + name_ + "': shader " + shader_name_ + " drew more passes than it snapshotted");
                               ++pass;
                             },
                             instance, &context_data_};
   shader_->DrawElements(params_.data(), nullptr, &api, context);
-  return true;
+  return drawn;
 }
 
 }  // namespace p9

@@ -42,8 +42,8 @@ class CMaterial final : public IMaterial {
   void Initialize(IShaderInit& init);
   // Snapshots if needed, then runs the dynamic step, which draws `mesh` once per pass. Returns
   // false (after warning) when the material cannot be drawn.
-  bool Draw(IShaderAPI& api, MeshHandle mesh, VertexFormat_t mesh_format, const InstanceContext* instance,
-            const ProgramResolver& resolve, const MaterialWarning& warn);
+  int Draw(IShaderAPI& api, MeshHandle mesh, VertexFormat_t mesh_format, const InstanceContext* instance,
+           const ProgramResolver& resolve, const MaterialWarning& warn);
   int SnapshotCount() const { return snapshots_; }
 
  private:
@@ -51,7 +51,7 @@ class CMaterial final : public IMaterial {
   CMaterialVar* Lookup(std::string_view name) const;
   void OnVarChanged();
   bool Snapshot(const ProgramResolver& resolve, const MaterialWarning& warn);
-  void DrawPass(IShaderAPI& api, const PassSnapshot& pass, MeshHandle mesh, VertexFormat_t mesh_format, const MaterialWarning& warn);
+  bool DrawPass(IShaderAPI& api, const PassSnapshot& pass, MeshHandle mesh, VertexFormat_t mesh_format, const MaterialWarning& warn);
 
   std::string name_, group_, shader_name_;
   IShader* shader_;

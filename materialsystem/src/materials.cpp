@@ -78,28 +78,63 @@ ShaderHandle CMaterialSystem::ResolveProgram(IShader& shader, const ProgramRef& 
   }
   char library[32];
   std::snprintf(library, sizeof library, "%p", static_cast<void*>(dll));
-  const std::string key = std::string(library) + "|" + (stage == ShaderStage::kVertex ? "vs" : "ps") + "|" + Lowercase(ref.name) + "|" +
-                          std::to_string(ref.static_index);
+  std::string key = std::string(library) + "|" + (stage == ShaderStage::kVertex ? "vs" : "ps") + "|" + Lowercase(ref.name) + "|" +
+                    std::to_string(ref.static_index);
+  for (const SpecConstant& c : ref.spec_constants) key += "|" + std::to_string(c.id) + "=" + std::to_string(c.value);
   if (const auto it = programs_.find(key); it != programs_.end()) return it->second;
   ShaderDesc desc;
   if (!dll->GetShaderProgram(ref.name, stage, ref.static_index, desc, error)) return kInvalidHandle;
   desc.stage = stage;
+  for (const SpecConstant& c : ref.spec_constants) {  // the pass's values override the library's defaults
+    std::erase_if(desc.spec_constants, [&](const SpecConstant& d) { return d.id == c.id; });
+    desc.spec_constants.push_back(c);
+  }
   const ShaderHandle handle = api_.CreateShader(desc);
   if (handle == kInvalidHandle) error = "shaderapi refused program '" + ref.name + "' static combo " + std::to_string(ref.static_index);
   else programs_.emplace(key, handle);
   return handle;
 }
 
-bool CMaterialSystem::DrawMesh(MeshHandle mesh, VertexFormat_t format, const InstanceContext* instance) {
+namespace {
+
+// rows(a) · rows(b) for 4x4 row-major matrices.
+std::array<float, 16> Multiply(const std::array<float, 16>& a, const std::array<float, 16>& b) {
+  std::array<float, 16> out{};
+  for (std::size_t r = 0; r < 4; ++r)
+    for (std::size_t c = 0; c < 4; ++c)
+      for (std::size_t k = 0; k < 4; ++k) out[r * 4 + c] += a[r * 4 + k] * b[k * 4 + c];
+  return out;
+}
+
+}  // namespace
+
+void CMaterialSystem::SetStandardVertexConstants(const InstanceContext* instance) {
+  const std::array<float, 12> identity{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0};
+  const std::array<float, 12>& model = instance != nullptr ? instance->model_to_world : identity;
+  std::array<float, 16> model4{};
+  std::copy(model.begin(), model.end(), model4.begin());
+  model4[15] = 1;
+  const std::array<float, 16> mvp = Multiply(view_.view_projection, model4);
+  const float math[4] = {0, 1, 2, 0.5f};
+  const float eye[4] = {view_.eye_position[0], view_.eye_position[1], view_.eye_position[2], 1};
+  api_.SetVertexShaderConstant(VERTEX_SHADER_MATH_CONSTANTS0, math, 1);
+  api_.SetVertexShaderConstant(VERTEX_SHADER_EYE_POSITION, eye, 1);
+  api_.SetVertexShaderConstant(VERTEX_SHADER_MODELVIEWPROJ, mvp.data(), 4);
+  api_.SetVertexShaderConstant(VERTEX_SHADER_VIEWPROJ, view_.view_projection.data(), 4);
+  api_.SetVertexShaderConstant(VERTEX_SHADER_MODEL, model.data(), 3);
+}
+
+int CMaterialSystem::DrawMesh(MeshHandle mesh, VertexFormat_t format, const InstanceContext* instance) {
   auto* material = dynamic_cast<CMaterial*>(bound_ != nullptr ? bound_ : GetErrorMaterial());
-  if (material == nullptr) return false;
+  if (material == nullptr) return 0;
   if (material->GetShader() == nullptr) {
     if (warned_.insert("shader:" + Lowercase(material->GetName())).second)
       Warning("material '" + std::string(material->GetName()) + "': no loaded shader library implements shader '" +
               material->GetShaderName() + "'; drawing the error material");
     material = static_cast<CMaterial*>(GetErrorMaterial());
-    if (material->GetShader() == nullptr) return false;  // no UnlitGeneric loaded either
+    if (material->GetShader() == nullptr) return 0;  // no UnlitGeneric loaded either
   }
+  SetStandardVertexConstants(instance);
   const auto resolve = [this](IShader& shader, const ProgramRef& ref, ShaderStage stage, std::string& error) {
     return ResolveProgram(shader, ref, stage, error);
   };

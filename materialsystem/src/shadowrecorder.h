@@ -13,6 +13,7 @@ namespace p9 {
 struct ProgramRef {
   std::string name;  // empty: the pass named none
   int static_index = 0;
+  std::vector<SpecConstant> spec_constants;
   ShaderHandle handle = kInvalidHandle;  // resolved by the material system
 };
 
@@ -50,8 +51,17 @@ class CShaderShadow final : public IShaderShadow {
   void EnableSRGBRead(Sampler_t sampler, bool enable) override;
   void SetSamplerState(Sampler_t sampler, const SamplerState& state) override;
   void VertexShaderVertexFormat(VertexFormat_t format) override { current_.vertex_format = format; }
-  void SetVertexShader(const char* name, int static_index) override { current_.vertex_shader = {name, static_index}; }
-  void SetPixelShader(const char* name, int static_index) override { current_.pixel_shader = {name, static_index}; }
+  void SetVertexShader(const char* name, int static_index) override {
+    current_.vertex_shader.name = name;
+    current_.vertex_shader.static_index = static_index;
+  }
+  void SetPixelShader(const char* name, int static_index) override {
+    current_.pixel_shader.name = name;
+    current_.pixel_shader.static_index = static_index;
+  }
+  void SetPixelShaderSpecialization(std::vector<SpecConstant> constants) override {
+    current_.pixel_shader.spec_constants = std::move(constants);
+  }
 
   // Out-of-range sampler stages named in the shadow step (reported by the material system).
   const std::vector<int>& BadSamplers() const { return bad_samplers_; }

@@ -90,9 +90,12 @@ class CCubemapTexture final : public CTexture, public ICubemapTexture {
   bool IsPointInPriorityVolume(const glm::vec3& point) const override;
   bool MayApplyAt(const glm::vec3& point) const override { return !params_.require_inside || IsPointInPriorityVolume(point); }
   ITexture* GetTexture() override { return this; }
+  ITexture* GetGeometryTexture() const override { return geometry_; }
+  void SetGeometryTexture(ITexture* texture) override { geometry_ = texture; }
 
  private:
   CubemapParallaxParams params_;
+  ITexture* geometry_ = nullptr;  // owned by the material system
 };
 
 }  // namespace p9

@@ -39,7 +39,7 @@ class MaterialTest : public MaterialSystemTest {
     const float black[4] = {0, 0, 0, 0};
     api->ClearBuffers(true, true, black, 1.0f);
     materials->Bind(material);
-    const bool ok = materials->DrawMesh(quad, VERTEX_POSITION | VERTEX_TEXCOORD_SIZE(0, 2), instance);
+    const bool ok = materials->DrawMesh(quad, VERTEX_POSITION | VERTEX_TEXCOORD_SIZE(0, 2), instance) > 0;
     if (drawn != nullptr) *drawn = ok;
     const Image image = api->ReadRenderTarget(target->GetTextureHandle());
     const float* p = image.At(4, 4);
@@ -141,7 +141,7 @@ TEST_F(MaterialTest, MeshWithoutTheShadersVertexFormatIsNotDrawn) {
   Vmt("test/t.vmt", "TestTint { }");
   IMaterial* material = materials->FindMaterial("test/t", TEXTURE_GROUP_OTHER);
   materials->Bind(material);
-  EXPECT_TRUE(materials->DrawMesh(quad, VERTEX_POSITION));
+  EXPECT_EQ(materials->DrawMesh(quad, VERTEX_POSITION), 0) << "no pass drawn";
   ASSERT_EQ(warnings.size(), 1u);
   EXPECT_NE(warnings[0].find("needs vertex format"), std::string::npos) << warnings[0];
 }

@@ -70,6 +70,10 @@ class ICubemapTexture {
   // Whether the cubemap may be used at `point`: false only with require_inside outside the volume.
   virtual bool MayApplyAt(const glm::vec3& point) const = 0;
   virtual ITexture* GetTexture() = 0;
+  // The geometry texture holding this sample's convex planes or concave triangles (row
+  // GetParallaxParams().geometry_row); null when the mode needs none. Set by map load.
+  virtual ITexture* GetGeometryTexture() const { return nullptr; }
+  virtual void SetGeometryTexture(ITexture* /*texture*/) {}
 
  protected:
   virtual ~ICubemapTexture() = default;

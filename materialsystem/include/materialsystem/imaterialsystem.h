@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <array>
 #include <functional>
 #include <memory>
 #include <string>
@@ -58,6 +59,22 @@ enum : std::uint32_t {
 };
 
 using WarningHandler = std::function<void(std::string_view message)>;
+
+// Vertex constants every draw gets before the shader's dynamic step, at the registers Source's
+// common_vs_fxc.h declares them (shaderapidx9 uploads them from its matrix stacks on commit).
+enum StandardVertexConstant : int {
+  VERTEX_SHADER_MATH_CONSTANTS0 = 0,  // (0, 1, 2, 0.5)
+  VERTEX_SHADER_EYE_POSITION = 2,     // cEyePosWaterZ: (eye, 1)
+  VERTEX_SHADER_MODELVIEWPROJ = 4,    // c4..c7: clip = rows · (model position, 1)
+  VERTEX_SHADER_VIEWPROJ = 8,         // c8..c11: clip = rows · (world position, 1)
+  VERTEX_SHADER_MODEL = 58,           // c58..c60: model -> world (matrix3x4_t rows)
+};
+
+// The camera those constants come from (Source: MatrixMode/LoadMatrix on the render context).
+struct MaterialViewState {
+  std::array<float, 16> view_projection{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};  // rows, world -> clip
+  std::array<float, 3> eye_position{0, 0, 0};
+};
 
 class IMaterialSystem {
  public:
@@ -121,10 +138,12 @@ class IMaterialSystem {
 
   // ---- drawing (Source: IMatRenderContext::Bind, then IMesh::Draw) -----------------------------
   virtual void Bind(IMaterial* material) = 0;
+  virtual void SetViewState(const MaterialViewState& view) = 0;
   // Draws `mesh` (whose vertex format is `format`) with the bound material: snapshot when needed,
   // then the shader's dynamic step, one device draw per pass. `instance` is the model instance
-  // (null for world geometry). Returns false when nothing was drawn (warned once per material).
-  virtual bool DrawMesh(MeshHandle mesh, VertexFormat_t format, const InstanceContext* instance = nullptr) = 0;
+  // (null for world geometry: identity model matrix). Returns the number of device draws (passes)
+  // issued; 0 when nothing was drawn (warned once per material).
+  virtual int DrawMesh(MeshHandle mesh, VertexFormat_t format, const InstanceContext* instance = nullptr) = 0;
   // Shadow snapshots taken so far (tests: once per material, again after a var changes).
   virtual int SnapshotCount(IMaterial* material) const = 0;
 

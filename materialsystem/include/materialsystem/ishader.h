@@ -18,6 +18,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "materialsystem/imaterialvar.h"
 #include "shaderapi/instancecontext.h"
@@ -89,6 +90,9 @@ class IShaderShadow {
   // through IShaderDLL::GetShaderProgram.
   virtual void SetVertexShader(const char* name, int static_index) = 0;
   virtual void SetPixelShader(const char* name, int static_index) = 0;
+  // SPIR-V specialisation constants for the pass's pixel shader (GL_ARB_gl_spirv), e.g. a loop
+  // bound specialised to the scene; a program is created per distinct set.
+  virtual void SetPixelShaderSpecialization(std::vector<SpecConstant> constants) = 0;
 
  protected:
   virtual ~IShaderShadow() = default;
