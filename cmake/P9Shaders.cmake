@@ -1,7 +1,8 @@
 # Build-time shader compilation (Source: the shadercompile step of the SDK's build).
 #
 #   p9_compile_shaders(TARGET name SOURCES a_ps30.glsl b_vs30.glsl ...
-#                      [PROFILE ps_3_0] [OUTPUT_DIR dir])
+#                      [PROFILE ps_3_0] [OUTPUT_DIR dir]
+#                      [INCLUDE_DIRS dir ...] [DEPENDS file ...])
 #
 # Compiles every non-skipped combo of each source with p9-shadercompile into
 #   <OUTPUT_DIR>/<stem>.p9ca          the combo archive (p9::ComboArchive::ReadFile)
@@ -12,10 +13,13 @@
 # Creates the ALL target <name> (property P9_SHADER_DIR = OUTPUT_DIR) and the INTERFACE library
 # <name>_headers, whose include path holds the .inc files and which depends on <name>.
 # The profile comes from PROFILE, else each shader's `// PROFILE:` line or _ps30-style suffix.
+# INCLUDE_DIRS are passed as -I (searched by `#include`, after the including file's folder);
+# DEPENDS lists files the shaders include, so editing one recompiles them. When DEPENDS is not
+# given, every *.inc / *.glsl file under the INCLUDE_DIRS is a dependency (CONFIGURE_DEPENDS glob).
 set(P9_SHADERCOMPILE_JOBS 0 CACHE STRING "Threads per p9-shadercompile run (0 = all cores)")
 
 function(p9_compile_shaders)
-  cmake_parse_arguments(ARG "" "TARGET;PROFILE;OUTPUT_DIR" "SOURCES" ${ARGN})
+  cmake_parse_arguments(ARG "" "TARGET;PROFILE;OUTPUT_DIR" "SOURCES;INCLUDE_DIRS;DEPENDS" ${ARGN})
   if(NOT ARG_TARGET OR NOT ARG_SOURCES)
     message(FATAL_ERROR "p9_compile_shaders: TARGET and SOURCES are required")
   endif()
@@ -26,6 +30,16 @@ function(p9_compile_shaders)
   if(ARG_PROFILE)
     set(profile_args --profile ${ARG_PROFILE})
   endif()
+  set(include_args)
+  set(include_depends ${ARG_DEPENDS})
+  foreach(dir ${ARG_INCLUDE_DIRS})
+    get_filename_component(dir ${dir} ABSOLUTE)
+    list(APPEND include_args -I ${dir})
+    if(NOT ARG_DEPENDS)
+      file(GLOB_RECURSE found CONFIGURE_DEPENDS ${dir}/*.inc ${dir}/*.glsl)
+      list(APPEND include_depends ${found})
+    endif()
+  endforeach()
   set(outputs)
   foreach(source ${ARG_SOURCES})
     get_filename_component(path ${source} ABSOLUTE)
@@ -35,8 +49,8 @@ function(p9_compile_shaders)
     add_custom_command(
       OUTPUT ${archive} ${header}
       COMMAND p9-shadercompile ${path} -o ${ARG_OUTPUT_DIR} --header-dir ${ARG_OUTPUT_DIR}/include
-              -j ${P9_SHADERCOMPILE_JOBS} ${profile_args}
-      DEPENDS ${path} p9-shadercompile
+              -j ${P9_SHADERCOMPILE_JOBS} ${profile_args} ${include_args}
+      DEPENDS ${path} ${include_depends} p9-shadercompile
       COMMENT "Compiling shader combos of ${stem}"
       VERBATIM)
     list(APPEND outputs ${archive} ${header})

@@ -117,7 +117,7 @@ class Checker : public glslang::TIntermTraverser {
 
   void Report(Rule rule, const glslang::TSourceLoc& loc, std::string message, Severity severity = Severity::kError) {
     if (out_ == nullptr) return;
-    out_->push_back({file_, loc.line, loc.column > 0 ? loc.column : 1, severity, rule, std::move(message)});
+    out_->push_back({LocFile(loc, file_), loc.line, loc.column > 0 ? loc.column : 1, severity, rule, std::move(message)});
   }
 
   void ReportOnce(long long id, Rule rule, const glslang::TSourceLoc& loc, std::string message) {

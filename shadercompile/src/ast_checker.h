@@ -28,6 +28,11 @@ struct AstFacts {
   int main_column = 1;
 };
 
+// The file a node comes from: an #include'd file's resolved name, else `main_file`.
+inline std::string LocFile(const glslang::TSourceLoc& loc, const std::string& main_file) {
+  return loc.name != nullptr && !loc.name->empty() ? std::string(loc.name->c_str()) : main_file;
+}
+
 // Checks `root`; appends diagnostics unless `diagnostics` is null (used to re-derive the unroll
 // decisions on a second parse of the same source).
 AstFacts CheckAst(TIntermNode* root, const ProfileLimits& limits, const std::string& file,

@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -88,13 +89,15 @@ std::vector<std::string> ShaderFiles(const std::vector<std::string>& inputs, std
 
 // 1 = the shader violates its profile, 2 = I/O.
 int CompileOne(const std::string& file, const ShaderCompileCommand& command, std::optional<Profile> profile,
-               std::ostream& out, std::ostream& err) {
+               std::ostream& out, std::ostream& err, std::vector<std::string>& included) {
   std::string source;
   if (!ReadText(file, source)) return err << "shadercompile: error: cannot read " << file << "\n", kUsage;
   ShaderCompileOptions options;
   options.profile = profile;
   options.jobs = command.jobs;
+  options.include_dirs = command.include_dirs;
   const ShaderCompileResult result = CompileShaderCombos(source, file, options);
+  included.insert(included.end(), result.included_files.begin(), result.included_files.end());
   for (const ShaderDiagnostic& d : result.diagnostics) err << FormatDiagnostic(d) << "\n";
   if (!result.ok) return kViolates;
   const std::filesystem::path archive = std::filesystem::path(command.output_dir) / (result.shader_name + ".p9ca");
@@ -125,6 +128,7 @@ int RunValidate(const ValidateCommand& command, std::ostream& out, std::ostream&
   ValidateOptions options;
   options.profile = *profile;
   options.file_name = command.file;
+  options.include_dirs = command.include_dirs;
   for (const std::string& define : command.defines) {
     const std::size_t eq = define.find('=');
     options.defines.emplace_back(define.substr(0, eq), eq == std::string::npos ? "1" : define.substr(eq + 1));
@@ -152,11 +156,15 @@ int RunShaderCompile(const ShaderCompileCommand& command, std::ostream& out, std
   std::filesystem::create_directories(command.output_dir, ec);
   if (ec) return err << "shadercompile: error: cannot create " << command.output_dir << "\n", kUsage;
   int status = inputs_ok ? kFits : kUsage;
-  for (const std::string& file : files) status = std::max(status, CompileOne(file, command, profile, out, err));
+  std::vector<std::string> included;
+  for (const std::string& file : files) status = std::max(status, CompileOne(file, command, profile, out, err, included));
   if (status == kFits && !command.depfile.empty()) {
+    std::sort(included.begin(), included.end());
+    included.erase(std::unique(included.begin(), included.end()), included.end());
     std::ofstream dep(command.depfile, std::ios::trunc);
     dep << command.output_dir << ":";
     for (const std::string& file : files) dep << " " << file;
+    for (const std::string& file : included) dep << " " << file;
     dep << "\n";
   }
   return status;

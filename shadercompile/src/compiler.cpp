@@ -20,16 +20,18 @@ std::optional<Profile> ProfileFromSuffix(const std::string& stem) {
 struct ComboOutcome {
   std::vector<ShaderDiagnostic> diagnostics;
   std::vector<std::uint32_t> spirv;
+  std::vector<std::string> included_files;
 };
 
 ComboOutcome CompileCombo(const std::string& source, const std::string& path, Profile profile, const ComboHeader& header,
-                          const Combo& combo) {
+                          const Combo& combo, const std::vector<std::string>& include_dirs) {
   ValidateOptions options;
   options.profile = profile;
   options.file_name = path;
   options.defines = ComboDefines(header, combo);
+  options.include_dirs = include_dirs;
   ValidationResult result = ValidateShader(source, options);
-  ComboOutcome outcome{std::move(result.diagnostics), {}};
+  ComboOutcome outcome{std::move(result.diagnostics), {}, std::move(result.included_files)};
   if (result.ok()) outcome.spirv = std::move(result.spirv);
   return outcome;
 }
@@ -81,28 +83,30 @@ ShaderCompileResult CompileShaderCombos(const std::string& source, const std::st
   const std::size_t jobs = std::min<std::size_t>(options.jobs > 0 ? static_cast<std::size_t>(options.jobs) : hardware,
                                                  std::max<std::size_t>(1, combos.size()));
   auto work = [&] {
-    for (std::size_t i = next++; i < combos.size(); i = next++) outcomes[i] = CompileCombo(source, path, *profile, result.header, combos[i]);
+    for (std::size_t i = next++; i < combos.size(); i = next++) outcomes[i] = CompileCombo(source, path, *profile, result.header, combos[i], options.include_dirs);
   };
   std::vector<std::thread> threads;
   for (std::size_t t = 1; t < jobs; ++t) threads.emplace_back(work);
   work();
   for (std::thread& thread : threads) thread.join();
 
-  std::set<std::string> seen;
+  std::set<std::string> seen, included;
   for (std::size_t i = 0; i < combos.size(); ++i) {
+    included.insert(outcomes[i].included_files.begin(), outcomes[i].included_files.end());
     Merge(result.header, combos[i], outcomes[i].diagnostics, seen, result.diagnostics);
     if (!outcomes[i].spirv.empty()) {
       result.archive.Add(combos[i].index(), std::move(outcomes[i].spirv));
       ++result.combos_compiled;
     }
   }
+  result.included_files.assign(included.begin(), included.end());
   result.ok = std::none_of(result.diagnostics.begin(), result.diagnostics.end(),
                            [](const ShaderDiagnostic& d) { return d.severity == Severity::kError; });
   return result;
 }
 
-ComboCache::ComboCache(std::string source, std::string path, Profile profile)
-    : source_(std::move(source)), path_(std::move(path)), profile_(profile),
+ComboCache::ComboCache(std::string source, std::string path, Profile profile, std::vector<std::string> include_dirs)
+    : source_(std::move(source)), path_(std::move(path)), profile_(profile), include_dirs_(std::move(include_dirs)),
       header_(ParseComboHeader(source_, path_, profile_, nullptr)) {}
 
 std::span<const std::uint32_t> ComboCache::Get(std::int64_t static_index, std::int64_t dynamic_index,
@@ -132,7 +136,7 @@ std::span<const std::uint32_t> ComboCache::Get(std::int64_t static_index, std::i
   combo.static_index = static_index;
   combo.dynamic_index = dynamic_index;
   if (!valid || IsSkipped(header_, combo)) return {};
-  ComboOutcome outcome = CompileCombo(source_, path_, profile_, header_, combo);
+  ComboOutcome outcome = CompileCombo(source_, path_, profile_, header_, combo, include_dirs_);
   if (diagnostics) diagnostics->insert(diagnostics->end(), outcome.diagnostics.begin(), outcome.diagnostics.end());
   if (outcome.spirv.empty()) return {};
   std::lock_guard lock(mutex_);

@@ -8,7 +8,8 @@ namespace p9 {
 
 GlslCompileResult CompileGlslToSpirv(const std::string& source, ShaderStage stage, const GlslCompileOptions& options) {
   GlslCompileResult result;
-  ParsedShader parsed = ParseGlsl(source, stage, options.file_name, options.defines, false, true);
+  ParsedShader parsed = ParseGlsl(source, stage, options.file_name, options.defines, false, true, options.include_dirs);
+  result.included_files = parsed.included_files;
   if (!parsed.ok) {
     result.diagnostics = parsed.shader->getInfoLog();
     return result;

@@ -9,6 +9,8 @@
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <regex>
 #pragma GCC diagnostic pop
+#include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -22,6 +24,7 @@ namespace p9 {
 namespace {
 
 struct GlslangMessage {
+  std::string file;  // empty when glslang named none
   int line = 0;
   std::string token;
   std::string text;
@@ -35,9 +38,9 @@ std::vector<GlslangMessage> ParseInfoLog(const std::string& log) {
   std::smatch match;
   while (std::getline(in, line)) {
     if (line.find("compilation terminated") != std::string::npos) continue;
-    if (std::regex_match(line, match, kLine)) messages.push_back({std::stoi(match[2]), match[3], match[4]});
+    if (std::regex_match(line, match, kLine)) messages.push_back({match[1], std::stoi(match[2]), match[3], match[4]});
     else if (line.rfind("ERROR: ", 0) == 0 && line.find("compilation errors") == std::string::npos)
-      messages.push_back({0, "", line.substr(7)});
+      messages.push_back({"", 0, "", line.substr(7)});
   }
   return messages;
 }
@@ -53,6 +56,18 @@ Rule Classify(const GlslangMessage& m, ShaderStage stage) {
   return Rule::kGlslang;
 }
 
+// The text of an included file (for columns), read once per validation.
+const std::string& IncludedText(const std::string& file, std::map<std::string, std::string>& cache) {
+  auto [it, inserted] = cache.try_emplace(file);
+  if (inserted) {
+    std::ifstream in(file, std::ios::binary);
+    std::ostringstream buffer;
+    buffer << in.rdbuf();
+    it->second = buffer.str();
+  }
+  return it->second;
+}
+
 std::string LineOf(const std::string& source, int line) {
   std::istringstream in(source);
   std::string text;
@@ -63,10 +78,12 @@ std::string LineOf(const std::string& source, int line) {
 
 // glslang's messages carry no column: take the loop's own on loop rules, else the first '[' for
 // indexing, else the line's first non-blank character.
-int ColumnFor(Rule rule, int line, const std::string& source, const AstFacts& facts) {
+int ColumnFor(Rule rule, const std::string& file, int line, const std::string& source, const std::string& main_file,
+              const AstFacts& facts) {
   if (rule == Rule::kNonInductiveLoop || rule == Rule::kWhileLoop) {
     for (const AstLoop& loop : facts.loops) {
-      if (loop.node->getLoc().line == line) return std::max(1, loop.node->getLoc().column);
+      const glslang::TSourceLoc& loc = loop.node->getLoc();
+      if (loc.line == line && LocFile(loc, main_file) == file) return std::max(1, loc.column);
     }
   }
   const std::string text = LineOf(source, line);
@@ -93,7 +110,7 @@ void CheckEstimate(const SlotEstimate& e, const ProfileLimits& limits, const Sha
 // Second parse in the OpenGL SPIR-V environment: what runs, and what the estimate counts.
 void CompileAndEstimate(const std::string& source, const ValidateOptions& options, const ProfileLimits& limits,
                         const ShaderDiagnostic& main_loc, ValidationResult& result) {
-  ParsedShader parsed = ParseGlsl(source, limits.stage, options.file_name, options.defines, false, true);
+  ParsedShader parsed = ParseGlsl(source, limits.stage, options.file_name, options.defines, false, true, options.include_dirs);
   std::string log;
   if (parsed.ok) {
     const AstFacts facts = CheckAst(parsed.shader->getIntermediate()->getTreeRoot(), limits, options.file_name, nullptr);
@@ -129,7 +146,8 @@ bool ValidationResult::ok() const {
 ValidationResult ValidateShader(const std::string& source, const ValidateOptions& options) {
   const ProfileLimits& limits = GetProfileLimits(options.profile);
   ValidationResult result;
-  ParsedShader parsed = ParseGlsl(source, limits.stage, options.file_name, options.defines, true, false);
+  ParsedShader parsed = ParseGlsl(source, limits.stage, options.file_name, options.defines, true, false, options.include_dirs);
+  result.included_files = parsed.included_files;
   TIntermNode* root = parsed.shader->getIntermediate() ? parsed.shader->getIntermediate()->getTreeRoot() : nullptr;
   const auto messages = ParseInfoLog(parsed.shader->getInfoLog());
   const bool blocking = std::any_of(messages.begin(), messages.end(), [&](const GlslangMessage& m) {
@@ -147,15 +165,20 @@ ValidationResult ValidateShader(const std::string& source, const ValidateOptions
       result.loops.push_back(report);
     }
   }
-  std::set<int> classified_lines;
+  std::map<std::string, std::string> included_text;
+  std::set<std::pair<std::string, int>> classified_lines;
   for (const GlslangMessage& m : messages) {
     const Rule rule = Classify(m, limits.stage);
     const int line = std::max(1, m.line);
     // A generic error after a classified one on the same line is glslang's cascade from it.
-    if (rule != Rule::kGlslang) classified_lines.insert(line);
-    else if (classified_lines.count(line)) continue;
+    if (rule != Rule::kGlslang) classified_lines.insert({m.file, line});
+    else if (classified_lines.count({m.file, line})) continue;
     std::string text = m.token.empty() || m.token.rfind("limitation", 0) == 0 ? m.text : "'" + m.token + "': " + m.text;
-    result.diagnostics.push_back({options.file_name, line, ColumnFor(rule, line, source, facts), Severity::kError, rule, text});
+    // Messages inside an #include'd file name it (glslang uses the includer's resolved name).
+    const std::string file = m.file.empty() ? options.file_name : m.file;
+    const std::string& file_text = file == options.file_name ? source : IncludedText(file, included_text);
+    result.diagnostics.push_back(
+        {file, line, ColumnFor(rule, file, line, file_text, options.file_name, facts), Severity::kError, rule, text});
   }
   if (!blocking && options.estimate_slots) {
     const ShaderDiagnostic main_loc{options.file_name, facts.main_line, std::max(1, facts.main_column), Severity::kError,

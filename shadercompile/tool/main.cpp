@@ -14,6 +14,8 @@ int main(int argc, char** argv) {
   app.add_option("--header-dir", command.header_dir, "directory for the generated <shader>.inc");
   app.add_option("--profile", command.profile, "profile override (vs_2_0 vs_3_0 ps_2_0 ps_2_b ps_3_0)");
   app.add_option("-j,--jobs", command.jobs, "worker threads (default: all cores)");
+  app.add_option("-I,--include-dir", command.include_dirs, "directory searched by #include (repeatable, in order)")
+      ->allow_extra_args(false);  // -I DIR FILE: FILE stays an input
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -2,15 +2,18 @@
 include(P9Shaders)
 
 # The build step under test: compiles every combo of these shaders at build time.
-p9_compile_shaders(TARGET p9_test_shaders
+p9_compile_shaders(TARGET p9_shadercompile_test_shaders
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/shaders/example_model_ps20b.glsl
-          ${CMAKE_CURRENT_SOURCE_DIR}/shaders/tinted_ps30.glsl)
+          ${CMAKE_CURRENT_SOURCE_DIR}/shaders/tinted_ps30.glsl
+          ${CMAKE_CURRENT_SOURCE_DIR}/shaders/included_ps20b.glsl
+  INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}/shaders/include)
 
 file(GLOB P9_SHADERCOMPILE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-p9_test(shadercompile_tests SOURCES ${P9_SHADERCOMPILE_TEST_SOURCES} LIBS p9::shadercompile p9_test_shaders_headers)
+p9_test(shadercompile_tests SOURCES ${P9_SHADERCOMPILE_TEST_SOURCES} LIBS p9::shadercompile p9_shadercompile_test_shaders_headers)
 target_compile_definitions(shadercompile_tests PRIVATE
-  P9_TEST_SHADER_DIR="$<TARGET_PROPERTY:p9_test_shaders,P9_SHADER_DIR>"
-  P9_TEST_SHADER_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/shaders")
+  P9_TEST_SHADER_DIR="$<TARGET_PROPERTY:p9_shadercompile_test_shaders,P9_SHADER_DIR>"
+  P9_TEST_SHADER_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/shaders"
+  P9_TEST_SHADER_INCLUDE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/shaders/include")
 
 # A combo that breaks its profile fails the build step (exit 1) with diagnostics.
 add_test(NAME shadercompile_rejects_broken_combo

@@ -26,13 +26,13 @@ TEST(ValidateCommand, ExitCodes) {
   const std::string bad = WriteTemp("p9_cli_bad.frag",
                                     "#version 450\nlayout(location = 0) out vec4 c;\nvoid main() {\n"
                                     "  for (float a = 0.0; a != 20.0; a -= 2.0) c += vec4(a);\n}\n");
-  EXPECT_EQ(RunValidate({"ps_3_0", good, {}, "", false}, out, err), 0);
-  EXPECT_EQ(RunValidate({"ps_3_0", bad, {}, "", false}, out, err), 1);
+  EXPECT_EQ(RunValidate({"ps_3_0", good, {}, "", false, {}}, out, err), 0);
+  EXPECT_EQ(RunValidate({"ps_3_0", bad, {}, "", false, {}}, out, err), 1);
   EXPECT_NE(err.str().find(":4:3: error P9011:"), std::string::npos) << err.str();
-  EXPECT_EQ(RunValidate({"ps_9_9", good, {}, "", false}, out, err), 2);          // unknown profile
-  EXPECT_EQ(RunValidate({"ps_3_0", "/nonexistent.frag", {}, "", false}, out, err), 2);
-  EXPECT_EQ(RunValidate({"vs_3_0", good, {}, "", false}, out, err), 2);          // .frag vs a vs profile
-  EXPECT_EQ(RunValidate({"ps_3_0", good, {}, "gs", false}, out, err), 2);        // bad --stage
+  EXPECT_EQ(RunValidate({"ps_9_9", good, {}, "", false, {}}, out, err), 2);          // unknown profile
+  EXPECT_EQ(RunValidate({"ps_3_0", "/nonexistent.frag", {}, "", false, {}}, out, err), 2);
+  EXPECT_EQ(RunValidate({"vs_3_0", good, {}, "", false, {}}, out, err), 2);          // .frag vs a vs profile
+  EXPECT_EQ(RunValidate({"ps_3_0", good, {}, "gs", false, {}}, out, err), 2);        // bad --stage
 }
 
 TEST(ValidateCommand, JsonHasLoopsRegistersAndSlots) {
@@ -41,7 +41,7 @@ TEST(ValidateCommand, JsonHasLoopsRegistersAndSlots) {
                                      "#version 450\nlayout(location = 0) out vec4 c;\n"
                                      "layout(std140, binding = 1) uniform P { vec4 k[8]; };\n"
                                      "void main() { c = vec4(0.0); for (int i = 0; i < N; i++) c += k[i]; }\n");
-  ASSERT_EQ(RunValidate({"ps_2_0", file, {"N=5"}, "ps", true}, out, err), 0) << err.str();
+  ASSERT_EQ(RunValidate({"ps_2_0", file, {"N=5"}, "ps", true, {}}, out, err), 0) << err.str();
   const auto j = nlohmann::json::parse(out.str());
   EXPECT_EQ(j["loops"][0]["trip_count"], 5);
   EXPECT_EQ(j["loops"][0]["unrolled"], true);

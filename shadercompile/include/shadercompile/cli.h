@@ -18,6 +18,7 @@ struct ValidateCommand {
   std::vector<std::string> defines;  // NAME=VALUE (or NAME, meaning 1)
   std::string stage;                 // "vs" / "ps" / "" (from the extension or the profile)
   bool json = false;
+  std::vector<std::string> include_dirs;  // -I DIR: `#include` search directories, in order
 };
 
 struct ShaderCompileCommand {
@@ -26,7 +27,8 @@ struct ShaderCompileCommand {
   std::string header_dir;  // where <shader>.inc goes; default output_dir
   std::string profile;     // optional override
   int jobs = 0;
-  std::string depfile;     // optional Makefile-style depfile for the build step
+  std::string depfile;     // optional Makefile-style depfile for the build step (lists included files too)
+  std::vector<std::string> include_dirs;  // -I DIR: `#include` search directories, in order
 };
 
 int RunValidate(const ValidateCommand& command, std::ostream& out, std::ostream& err);

@@ -20,6 +20,7 @@ namespace p9 {
 struct ShaderCompileOptions {
   std::optional<Profile> profile;  // overrides `// PROFILE:` and the file-name suffix
   int jobs = 0;                    // worker threads; 0 = hardware concurrency
+  std::vector<std::string> include_dirs;  // `#include` search directories (ValidateOptions::include_dirs)
 };
 
 struct ShaderCompileResult {
@@ -31,6 +32,7 @@ struct ShaderCompileResult {
   std::vector<ShaderDiagnostic> diagnostics;  // deduplicated over combos, each naming its first combo
   int combos_compiled = 0;
   int combos_skipped = 0;
+  std::vector<std::string> included_files;  // every file an #include opened in any combo, sorted, unique
 };
 
 // The profile of a shader: `explicit_profile`, else its `// PROFILE:` line, else a Source-style
@@ -45,7 +47,7 @@ ShaderCompileResult CompileShaderCombos(const std::string& source, const std::st
 // Compiles combos on first use and keeps them, so a scene pays only for the combos it draws.
 class ComboCache {
  public:
-  ComboCache(std::string source, std::string path, Profile profile);
+  ComboCache(std::string source, std::string path, Profile profile, std::vector<std::string> include_dirs = {});
   // SPIR-V of (static index, dynamic index); empty if skipped, out of range or invalid, with the
   // reasons appended to `diagnostics`. Thread-safe; the span stays valid while the cache lives.
   std::span<const std::uint32_t> Get(std::int64_t static_index, std::int64_t dynamic_index,
@@ -56,6 +58,7 @@ class ComboCache {
   std::string source_;
   std::string path_;
   Profile profile_;
+  std::vector<std::string> include_dirs_;
   ComboHeader header_;
   std::mutex mutex_;
   std::map<std::int64_t, std::vector<std::uint32_t>> compiled_;

@@ -18,6 +18,9 @@ struct ValidateOptions {
   std::string file_name = "<source>";
   std::vector<std::pair<std::string, std::string>> defines;  // -D NAME=VALUE, in order
   bool estimate_slots = true;  // compile to SPIR-V and estimate instruction slots
+  // `#include` search directories (GlslCompileOptions::include_dirs). Diagnostics inside an
+  // included file name that file and its line.
+  std::vector<std::string> include_dirs;
 };
 
 // One loop as fxc would see it.
@@ -55,6 +58,7 @@ struct ValidationResult {
   ResourceUsage usage;
   SlotEstimate slots;
   std::vector<std::uint32_t> spirv;  // the module that runs (GL_ARB_gl_spirv), when produced
+  std::vector<std::string> included_files;  // files #include opened (first parse), as diagnostics name them
   bool ok() const;                   // no errors (warnings and notes allowed)
 };
 
