@@ -1,0 +1,199 @@
+// Parallax correction of cubemap lookups: the corrected direction for every mode of
+// docs/parallax.md, shared by the standard shaders (#include "common/parallax_correct.inc").
+//
+// Every function takes the shaded point's world position, the world reflection vector (any
+// length > 0) and the cubemap sample origin, plus the mode's data, and returns
+//   xyz = the lookup direction (hit point - sample origin; not normalised: texture(samplerCube)
+//         does not need it), w = the edge fade in [0, 1] (1 inside the volume, falling to 0 at
+//         P9_PARALLAX_FADE_DISTANCE-style distances outside it; multiply the reflection by it).
+// The CPU reference of each function, in double, is mathlib/include/mathlib/parallax.h.
+//
+// Rules the functions keep (docs/parallax.md, "Numerics"):
+// * everything is computed relative to the sample origin (worldPos - origin first), so a volume
+//   at |x| = 16384 and beyond keeps the precision of one at the world origin;
+// * no division can be by ~0: denominators are max(|x|, P9_PARALLAX_EPSILON) and the chosen
+//   distance is finite (at most P9_PARALLAX_FAR), so no NaN/Inf reaches the direction for finite
+//   inputs (|reflection| < 1e18, coordinates < 1e7 from the origin);
+// * the position is clamped into the volume before the ray is cast (dissertation, "Accounting
+//   for Volume Edges"), and the fade comes from the clamped distance;
+// * the exit is the nearest EXIT face along the ray: a plane counts only where the ray leaves
+//   through it (dot(normal, ray) > 0) — the dissertation's convex prototype ranked hits by
+//   unsigned distance, so a plane behind the point could win (docs/parallax.md, "Exit planes");
+// * loops have compile-time bounds (P9_MAX_PLANES, P9_MAX_TRIANGLES) with an early break on the
+//   row's count, so they stay ps_3_0 `loop`s (DX9 has no other kind).
+//
+// Profiles: none/sphere/aabb/obb fit ps_2_b (no loops, no flow control); convex/concave need
+// ps_3_0 (loops, tex2Dlod). Define P9_PARALLAX_GEOMETRY (ps_3_0 only) to get the geometry-texture
+// modes; it includes "texturepack/geometry_texel.inc" (CMake: P9_TEXTUREPACK_GLSL_INCLUDE_DIR).
+// They are opt-in because the validator checks every function of a source, called or not, and
+// their loops' run-time break has no ps_2_x form.
+#ifndef P9_PARALLAX_CORRECT_INC
+#define P9_PARALLAX_CORRECT_INC
+
+// Distance (world units) over which the reflection fades out outside the volume.
+#ifndef P9_PARALLAX_FADE_DISTANCE
+#define P9_PARALLAX_FADE_DISTANCE 8.0
+#endif
+// Smallest |denominator|: a ray component at or below it counts as parallel to the face, and a
+// parallel face never bounds the ray.
+#define P9_PARALLAX_EPSILON 1.0e-8
+// The distance along the ray when nothing is hit (an open volume): a far point, i.e. no parallax.
+// Both stay inside fp24 range (ps_2_0's minimum precision, about 1e-19..1e19).
+#define P9_PARALLAX_FAR 1.0e8
+
+// The direction of `v`, or 0 for a zero vector (never NaN).
+vec3 p9ParallaxDirection(vec3 v) {
+  return v * inversesqrt(max(dot(v, v), 1.0e-18));
+}
+
+// 1 inside (outside = 0), 0 at `fadeDistance` and beyond.
+float p9ParallaxFade(float outside, float fadeDistance) {
+  return clamp(1.0 - outside / max(fadeDistance, 1.0e-4), 0.0, 1.0);
+}
+
+// Mode "none": infinite parallax, the reflection vector itself.
+vec4 p9ParallaxNone(vec3 reflectWorld) {
+  return vec4(reflectWorld, 1.0);
+}
+
+// Mode "sphere": the sphere of `radius` (> 0) around the sample origin. The stable root of
+// |q + t r|^2 = radius^2 for the clamped position q (c <= 0, so the far root is >= 0).
+vec4 p9ParallaxSphere(vec3 worldPos, vec3 reflectWorld, vec3 origin, float radius, float fadeDistance) {
+  vec3 r = p9ParallaxDirection(reflectWorld);
+  vec3 q = worldPos - origin;
+  float qq = dot(q, q);
+  float outside = max(sqrt(qq) - radius, 0.0);
+  q *= min(1.0, radius * inversesqrt(max(qq, 1.0e-18)));
+  float b = dot(q, r);
+  float c = dot(q, q) - radius * radius;
+  float s = sqrt(max(b * b - c, 0.0));
+  // b > 0: -b + s cancels; -c / (b + s) is the same root without cancellation.
+  float t = b > 0.0 ? -c / max(b + s, P9_PARALLAX_EPSILON) : s - b;
+  return vec4(q + r * max(t, 0.0), p9ParallaxFade(outside, fadeDistance));
+}
+
+// Mode "aabb": the world box [boxMin, boxMax] (Czuba 2010; dissertation, "AABB" listing).
+vec4 p9ParallaxAabb(vec3 worldPos, vec3 reflectWorld, vec3 origin, vec3 boxMin, vec3 boxMax, float fadeDistance) {
+  vec3 r = p9ParallaxDirection(reflectWorld);
+  vec3 lo = boxMin - origin;
+  vec3 hi = boxMax - origin;
+  vec3 q = worldPos - origin;
+  vec3 qc = min(max(q, lo), hi);
+  // Per axis, the distance to the face the ray leaves through (>= 0 after the clamp).
+  vec3 gap = mix(qc - lo, hi - qc, step(0.0, r));
+  vec3 t3 = gap / max(abs(r), vec3(P9_PARALLAX_EPSILON));
+  // A parallel axis (|r| <= epsilon) never bounds the ray, even from a point on its face.
+  t3 = max(t3, P9_PARALLAX_FAR * step(abs(r), vec3(P9_PARALLAX_EPSILON)));
+  float t = min(min(t3.x, t3.y), min(t3.z, P9_PARALLAX_FAR));
+  return vec4(qc + r * t, p9ParallaxFade(length(q - qc), fadeDistance));
+}
+
+// Mode "obb": the box whose world->unit-box [0,1]^3 rows are obb1..3 (u_i = dot(obb_i, (p, 1));
+// Mapbase's c22..c24, Lagarde & Zanuttini 2012 with the dissertation's 0..1 bounds). The rows
+// must be orthogonal (a box, as the map compiler's UnitBoxMatrix gives): the clamp maps the
+// unit-space correction back with inverse = transpose / |row|^2.
+vec4 p9ParallaxObb(vec3 worldPos, vec3 reflectWorld, vec3 origin, vec4 obb1, vec4 obb2, vec4 obb3, float fadeDistance) {
+  vec3 r = p9ParallaxDirection(reflectWorld);
+  vec3 q = worldPos - origin;
+  vec4 o = vec4(origin, 1.0);
+  // u(p) = u(origin) + M (p - origin): the large terms cancel once, per draw, not per pixel.
+  vec3 u = vec3(dot(obb1, o), dot(obb2, o), dot(obb3, o)) + vec3(dot(obb1.xyz, q), dot(obb2.xyz, q), dot(obb3.xyz, q));
+  vec3 du = clamp(u, 0.0, 1.0) - u;
+  vec3 inv2 = du / max(vec3(dot(obb1.xyz, obb1.xyz), dot(obb2.xyz, obb2.xyz), dot(obb3.xyz, obb3.xyz)), vec3(1.0e-18));
+  vec3 w = obb1.xyz * inv2.x + obb2.xyz * inv2.y + obb3.xyz * inv2.z;
+  vec3 uc = u + du;
+  vec3 ray = vec3(dot(obb1.xyz, r), dot(obb2.xyz, r), dot(obb3.xyz, r));
+  vec3 gap = mix(uc, 1.0 - uc, step(0.0, ray));
+  vec3 t3 = max(gap, 0.0) / max(abs(ray), vec3(P9_PARALLAX_EPSILON));
+  t3 = max(t3, P9_PARALLAX_FAR * step(abs(ray), vec3(P9_PARALLAX_EPSILON)));
+  float t = min(min(t3.x, t3.y), min(t3.z, P9_PARALLAX_FAR));
+  return vec4(q + w + r * t, p9ParallaxFade(length(w), fadeDistance));
+}
+
+// The OBB mode from Mapbase's pixel registers: c21 = (origin, 1 when correction is on, else 0),
+// c22..c24 = the rows. With c21.w = 0 the reflection is returned as it is.
+vec4 p9ParallaxEnvmap(vec3 worldPos, vec3 reflectWorld, vec4 c21, vec4 c22, vec4 c23, vec4 c24) {
+  vec4 corrected = p9ParallaxObb(worldPos, reflectWorld, c21.xyz, c22, c23, c24, P9_PARALLAX_FADE_DISTANCE);
+  return c21.w > 0.5 ? corrected : vec4(reflectWorld, 1.0);
+}
+
+#ifdef P9_PARALLAX_GEOMETRY
+#include "texturepack/geometry_texel.inc"
+
+// Loop bounds: the largest plane / triangle count of the scene's rows (a static combo or -D).
+#ifndef P9_MAX_PLANES
+#define P9_MAX_PLANES 32
+#endif
+#ifndef P9_MAX_TRIANGLES
+#define P9_MAX_TRIANGLES 64
+#endif
+// ps_3_0 loops run at most 255 times: the triangle walk is blocks of at most 255.
+#define P9_TRIANGLE_LOOP_INNER (P9_MAX_TRIANGLES < 255 ? P9_MAX_TRIANGLES : 255)
+#define P9_TRIANGLE_LOOP_BLOCKS ((P9_MAX_TRIANGLES + 254) / 255)
+
+// Mode "convex": the planes of geometry-texture row `row` ((unit normal, distance from the sample
+// origin), normals out of the volume; docs/texturepack.md). Two fixed-bound loops: clamp the
+// position into the volume, then the nearest exit plane.
+vec4 p9ParallaxConvex(vec3 worldPos, vec3 reflectWorld, vec3 origin, sampler2D geometry, vec2 geometrySize, int row,
+                      float fadeDistance) {
+  vec3 r = p9ParallaxDirection(reflectWorld);
+  vec3 q = worldPos - origin;
+  int count = p9GeometryHeader(geometry, geometrySize, row).x;
+  // Clamp: project onto every plane the point is outside of (exact for a face; near edges and
+  // corners of non-orthogonal planes it may stay a little outside, which the exit test absorbs).
+  vec3 qc = q;
+  for (int i = 0; i < P9_MAX_PLANES; i++) {
+    if (i >= count) break;
+    vec4 plane = p9GeometryPlane(geometry, geometrySize, row, i);
+    qc -= plane.xyz * max(dot(plane.xyz, qc) - plane.w, 0.0);
+  }
+  // Nearest exit: only planes the ray leaves through (dot(n, r) > 0) bound the ray; entry planes
+  // and planes behind the point never do.
+  float t = P9_PARALLAX_FAR;
+  for (int i = 0; i < P9_MAX_PLANES; i++) {
+    if (i >= count) break;
+    vec4 plane = p9GeometryPlane(geometry, geometrySize, row, i);
+    float along = dot(plane.xyz, r);
+    float s = max(plane.w - dot(plane.xyz, qc), 0.0) / max(along, P9_PARALLAX_EPSILON);
+    t = along > P9_PARALLAX_EPSILON ? min(t, s) : t;
+  }
+  return vec4(qc + r * t, p9ParallaxFade(length(q - qc), fadeDistance));
+}
+
+// Mode "concave": the triangles of row `row` (vertices relative to the sample origin, any
+// winding). The nearest hit at t > tmin (which skips the surface the ray starts on) by
+// Moller-Trumbore with edge-inclusive barycentrics, so a ray through a shared edge hits one of
+// its triangles. No hit (the ray leaves through a gap): a far point along the ray. A concave
+// mesh has no cheap clamp (inside needs a parity count), so w is always 1.
+vec4 p9ParallaxConcave(vec3 worldPos, vec3 reflectWorld, vec3 origin, sampler2D geometry, vec2 geometrySize, int row) {
+  vec3 r = p9ParallaxDirection(reflectWorld);
+  vec3 q = worldPos - origin;
+  int count = p9GeometryHeader(geometry, geometrySize, row).x;
+  float tmin = 1.0e-3 + 1.0e-5 * (abs(q.x) + abs(q.y) + abs(q.z));
+  float t = P9_PARALLAX_FAR;
+  for (int block = 0; block < P9_TRIANGLE_LOOP_BLOCKS; block++) {
+    for (int k = 0; k < P9_TRIANGLE_LOOP_INNER; k++) {
+      int i = block * P9_TRIANGLE_LOOP_INNER + k;
+      if (i >= count) break;
+      vec3 v0 = p9GeometryVertex(geometry, geometrySize, row, i, 0);
+      vec3 e1 = p9GeometryVertex(geometry, geometrySize, row, i, 1) - v0;
+      vec3 e2 = p9GeometryVertex(geometry, geometrySize, row, i, 2) - v0;
+      vec3 pv = cross(r, e2);
+      float det = dot(e1, pv);
+      // Parallel to the triangle (or a degenerate one): det ~ 0, skipped without dividing by it.
+      bool facing = abs(det) > 1.0e-12 * dot(e1, e1) + 1.0e-30;
+      float inv = 1.0 / (facing ? det : 1.0);
+      vec3 tv = q - v0;
+      vec3 qv = cross(tv, e1);
+      float u = dot(tv, pv) * inv;
+      float v = dot(r, qv) * inv;
+      float s = dot(e2, qv) * inv;
+      bool hit = facing && u >= -1.0e-6 && v >= -1.0e-6 && u + v <= 1.0 + 1.0e-6 && s > tmin && s < t;
+      t = hit ? s : t;
+    }
+  }
+  return vec4(q + r * t, 1.0);
+}
+#endif  // P9_PARALLAX_GEOMETRY
+
+#endif  // P9_PARALLAX_CORRECT_INC
