@@ -6,8 +6,11 @@
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <regex>
 #pragma GCC diagnostic pop
+#include <charconv>
+#include <limits>
 #include <set>
 #include <sstream>
+#include <string_view>
 
 namespace p9 {
 namespace {
@@ -50,6 +53,33 @@ void Report(std::vector<ShaderDiagnostic>* out, const std::string& file, int lin
   if (out) out->push_back({file, line, 1, severity, rule, std::move(message)});
 }
 
+// A combo bound as written ("-?\d+"), or nullopt when it does not fit in an int.
+std::optional<int> ParseBound(const std::string& text) {
+  int value = 0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (ec != std::errc() || end != text.data() + text.size()) return std::nullopt;
+  return value;
+}
+
+// `// STATIC`, `// DYNAMIC`, `// SKIP` or `// PROFILE` after optional blanks: the only lines the
+// header regexes below can match (checked without a regex, so other lines cost nothing).
+bool IsComboLine(std::string_view line) {
+  std::size_t i = line.find_first_not_of(" \t\r\f\v");
+  if (i == std::string_view::npos || line.compare(i, 2, "//") != 0) return false;
+  i = line.find_first_not_of(" \t\r\f\v", i + 2);
+  if (i == std::string_view::npos) return false;
+  for (std::string_view word : {"STATIC", "DYNAMIC", "SKIP", "PROFILE"}) {
+    if (line.compare(i, word.size(), word) == 0) return true;
+  }
+  return false;
+}
+
+// Far longer than any real header line, short enough for the regex matcher's recursion.
+constexpr std::size_t kMaxComboLineLength = 4096;
+
+// Source's generated index classes return the combo index as an int.
+constexpr std::int64_t kMaxComboCount = std::numeric_limits<std::int32_t>::max();
+
 std::int64_t Product(const std::vector<ComboVar>& vars) {
   std::int64_t product = 1;
   for (const ComboVar& var : vars) product *= var.count();
@@ -85,6 +115,13 @@ ComboHeader ParseComboHeader(const std::string& source, const std::string& file,
   std::smatch m;
   std::vector<std::pair<std::string, int>> skip_texts;
   for (int number = 1; std::getline(in, line); ++number) {
+    if (!IsComboLine(line)) continue;
+    // libstdc++'s regex matcher recurses per character: bound the line before matching.
+    if (line.size() > kMaxComboLineLength) {
+      Report(diagnostics, file, number, Rule::kComboSyntax,
+             "combo line is longer than " + std::to_string(kMaxComboLineLength) + " characters (" + std::to_string(line.size()) + "); the line is ignored");
+      continue;
+    }
     if (std::regex_match(line, m, kProfile)) {
       header.declared_profile = ParseProfile(m[1].str());
       if (!header.declared_profile) Report(diagnostics, file, number, Rule::kComboSyntax, "unknown profile '" + m[1].str() + "'");
@@ -92,9 +129,22 @@ ComboHeader ParseComboHeader(const std::string& source, const std::string& file,
     } else if (std::regex_match(line, m, kVar)) {
       const Tags tags = ParseTags(m[5], nullptr);
       if (!Applies(tags, profile)) continue;
-      ComboVar var{m[2], std::stoi(m[3]), std::stoi(m[4]), tags.default_expr, number};
+      const std::optional<int> min = ParseBound(m[3]), max = ParseBound(m[4]);
+      if (!min || !max) {
+        Report(diagnostics, file, number, Rule::kComboRange, "range \"" + m[3].str() + ".." + m[4].str() + "\" does not fit in an int");
+        continue;
+      }
+      ComboVar var{m[2], *min, *max, tags.default_expr, number};
       if (var.max < var.min) {
         Report(diagnostics, file, number, Rule::kComboRange, "range \"" + m[3].str() + ".." + m[4].str() + "\" is empty");
+        continue;
+      }
+      // Every count and product below stays within int64 once the total is capped here.
+      const std::int64_t count = std::int64_t{var.max} - var.min + 1;
+      const std::int64_t total = Product(header.statics) * Product(header.dynamics);
+      if (count > kMaxComboCount / total) {
+        Report(diagnostics, file, number, Rule::kComboRange,
+               "combo '" + var.name + "' makes more than " + std::to_string(kMaxComboCount) + " combos");
         continue;
       }
       if (!names.insert(var.name).second) {

@@ -1,5 +1,10 @@
 // `// SKIP:` expressions: a recursive-descent parser with C precedence over $NAME and integers.
+// Bounded for hostile input: literals fit in 32 bits, trees are at most kMaxDepth deep (so
+// neither the parser nor Evaluate can exhaust the stack) and arithmetic wraps instead of
+// overflowing.
 #include <cctype>
+#include <algorithm>
+#include <limits>
 
 #include "shadercompile/combo.h"
 
@@ -10,11 +15,15 @@ struct SkipExpr::Node {
   std::int64_t value = 0;
   std::string name;
   std::shared_ptr<const Node> a, b;
+  int depth = 1;  // of the subtree
 };
 
 namespace {
 
 using NodePtr = std::shared_ptr<const SkipExpr::Node>;
+
+// Far beyond any real SKIP line (Source's deepest have a few levels of parentheses).
+constexpr int kMaxDepth = 256;
 
 class Parser {
  public:
@@ -47,18 +56,33 @@ class Parser {
       if (op.empty()) break;
       NodePtr right = Binary(level + 1);
       if (!right) return nullptr;
-      left = std::make_shared<SkipExpr::Node>(SkipExpr::Node{op, 0, {}, left, right});
+      left = MakeNode(op, left, right);
     }
     return left;
+  }
+
+  NodePtr MakeNode(const std::string& op, NodePtr a, NodePtr b) {
+    const int depth = 1 + std::max(a->depth, b ? b->depth : 0);
+    if (depth > kMaxDepth) return Fail("expression nests deeper than " + std::to_string(kMaxDepth) + " levels");
+    return std::make_shared<SkipExpr::Node>(SkipExpr::Node{op, 0, {}, std::move(a), std::move(b), depth});
+  }
+
+  // Parentheses and prefix operators recurse before any node exists; this bounds that recursion.
+  bool Enter() {
+    if (++nesting_ <= kMaxDepth) return true;
+    Fail("expression nests deeper than " + std::to_string(kMaxDepth) + " levels");
+    return false;
   }
 
   NodePtr Unary() {
     Skip();
     if (pos_ < s_.size() && (s_[pos_] == '!' || s_[pos_] == '-') && s_.compare(pos_, 2, "!=") != 0) {
       const std::string op(1, s_[pos_++]);
+      if (!Enter()) return nullptr;
       NodePtr operand = Unary();
+      --nesting_;
       if (!operand) return nullptr;
-      return std::make_shared<SkipExpr::Node>(SkipExpr::Node{op == "-" ? "neg" : "!", 0, {}, operand, nullptr});
+      return MakeNode(op == "-" ? "neg" : "!", operand, nullptr);
     }
     return Primary();
   }
@@ -69,7 +93,9 @@ class Parser {
     const char c = s_[pos_];
     if (c == '(') {
       ++pos_;
+      if (!Enter()) return nullptr;
       NodePtr inner = Binary(0);
+      --nesting_;
       Skip();
       if (!inner) return nullptr;
       if (pos_ >= s_.size() || s_[pos_] != ')') return Fail("missing ')'");
@@ -80,12 +106,19 @@ class Parser {
       const std::size_t start = ++pos_;
       while (pos_ < s_.size() && (std::isalnum(static_cast<unsigned char>(s_[pos_])) || s_[pos_] == '_')) ++pos_;
       if (pos_ == start) return Fail("'$' without a combo name");
-      return std::make_shared<SkipExpr::Node>(SkipExpr::Node{"$", 0, s_.substr(start, pos_ - start), nullptr, nullptr});
+      return std::make_shared<SkipExpr::Node>(SkipExpr::Node{"$", 0, s_.substr(start, pos_ - start), nullptr, nullptr, 1});
     }
     if (std::isdigit(static_cast<unsigned char>(c))) {
+      const std::size_t start = pos_;
       std::int64_t value = 0;
-      while (pos_ < s_.size() && std::isdigit(static_cast<unsigned char>(s_[pos_]))) value = value * 10 + (s_[pos_++] - '0');
-      return std::make_shared<SkipExpr::Node>(SkipExpr::Node{"", value, {}, nullptr, nullptr});
+      while (pos_ < s_.size() && std::isdigit(static_cast<unsigned char>(s_[pos_]))) {
+        value = value * 10 + (s_[pos_++] - '0');
+        if (value > std::numeric_limits<std::int32_t>::max()) {
+          pos_ = start;
+          return Fail("integer does not fit in 32 bits");
+        }
+      }
+      return std::make_shared<SkipExpr::Node>(SkipExpr::Node{"", value, {}, nullptr, nullptr, 1});
     }
     return Fail(std::string("unexpected '") + c + "'");
   }
@@ -112,8 +145,12 @@ class Parser {
 
   const std::string& s_;
   std::size_t pos_ = 0;
+  int nesting_ = 0;
   std::string error_;
 };
+
+// Two's-complement wrapping instead of signed overflow (undefined behaviour).
+std::int64_t Wrap(std::uint64_t value) { return static_cast<std::int64_t>(value); }
 
 std::int64_t Eval(const SkipExpr::Node& n, const std::map<std::string, int>& values) {
   if (n.op.empty()) return n.value;
@@ -123,7 +160,7 @@ std::int64_t Eval(const SkipExpr::Node& n, const std::map<std::string, int>& val
   }
   const std::int64_t a = Eval(*n.a, values);
   if (n.op == "!") return !a;
-  if (n.op == "neg") return -a;
+  if (n.op == "neg") return Wrap(0u - static_cast<std::uint64_t>(a));
   if (n.op == "&&") return a && Eval(*n.b, values);
   if (n.op == "||") return a || Eval(*n.b, values);
   const std::int64_t b = Eval(*n.b, values);
@@ -133,10 +170,13 @@ std::int64_t Eval(const SkipExpr::Node& n, const std::map<std::string, int>& val
   if (n.op == ">") return a > b;
   if (n.op == "<=") return a <= b;
   if (n.op == ">=") return a >= b;
-  if (n.op == "+") return a + b;
-  if (n.op == "-") return a - b;
-  if (n.op == "*") return a * b;
-  return b == 0 ? 0 : a / b;  // "/": division by zero reads as 0 rather than trapping
+  if (n.op == "+") return Wrap(static_cast<std::uint64_t>(a) + static_cast<std::uint64_t>(b));
+  if (n.op == "-") return Wrap(static_cast<std::uint64_t>(a) - static_cast<std::uint64_t>(b));
+  if (n.op == "*") return Wrap(static_cast<std::uint64_t>(a) * static_cast<std::uint64_t>(b));
+  // "/": division by zero reads as 0 rather than trapping; INT64_MIN / -1 wraps like negation.
+  if (b == 0) return 0;
+  if (b == -1) return Wrap(0u - static_cast<std::uint64_t>(a));
+  return a / b;
 }
 
 }  // namespace

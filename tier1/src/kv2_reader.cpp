@@ -45,6 +45,9 @@ class Kv2Reader {
   void ReadAttribute(DmElement& element, const Token& name, int depth);
   void ReadElementArray(DmElement& element, const std::string& name, int depth);
   void ReadValueArray(DmElement& element, const std::string& name, DmTypeName type);
+  // Before an attribute given twice is replaced: references still to resolve into the old value
+  // would land in the new one (another type, maybe fewer values).
+  void ForgetPending(const DmElement& element, std::string_view name);
   std::optional<Token> ExpectText(const std::string& what);
   bool Expect(TokenKind kind, const std::string& what);
 
@@ -158,6 +161,7 @@ void Kv2Reader::ReadAttribute(DmElement& element, const Token& name, int depth) 
   const std::optional<DmTypeName> parsed = ParseDmAttributeType(type->text);
   if (!parsed) {  // "name" "DmeSomething" { ... }: an element written inline
     DmElement* child = ReadElement(type->text, depth + 1);
+    ForgetPending(element, name.text);
     element.SetElement(name.text, child);
     return;
   }
@@ -171,9 +175,11 @@ void Kv2Reader::ReadAttribute(DmElement& element, const Token& name, int depth) 
     Error(*value, "expected " + expected + " for " + type->text + " attribute " + QuoteForMessage(name.text) +
                       ", got " + Describe(*value));
   }
-  element.Set(name.text, parsed->type, false, {std::move(parsed_value)});
+  ForgetPending(element, name.text);
+  const DmAttribute& attribute = element.Set(name.text, parsed->type, false, {std::move(parsed_value)});
   if (parsed->type == DmAttributeType::Element && !value->text.empty()) {
-    pending_.push_back({&element, element.Attributes().size() - 1, 0, value->text, *value});
+    const std::size_t index = static_cast<std::size_t>(&attribute - element.Attributes().data());
+    pending_.push_back({&element, index, 0, value->text, *value});
   }
 }
 
@@ -196,7 +202,15 @@ void Kv2Reader::ReadValueArray(DmElement& element, const std::string& name, DmTy
     }
     values.push_back(std::move(value));
   }
+  ForgetPending(element, name);
   element.Set(name, type.type, true, std::move(values));
+}
+
+void Kv2Reader::ForgetPending(const DmElement& element, std::string_view name) {
+  const DmAttribute* old = element.Find(name);
+  if (!old) return;
+  const auto index = static_cast<std::size_t>(old - element.Attributes().data());
+  std::erase_if(pending_, [&](const PendingRef& ref) { return ref.owner == &element && ref.attribute == index; });
 }
 
 void Kv2Reader::ReadElementArray(DmElement& element, const std::string& name, int depth) {
@@ -221,6 +235,7 @@ void Kv2Reader::ReadElementArray(DmElement& element, const std::string& name, in
     }
     values.emplace_back(ReadElement(token.text, depth + 1));
   }
+  ForgetPending(element, name);
   const DmAttribute& attribute = element.Set(name, DmAttributeType::Element, true, std::move(values));
   const std::size_t index = static_cast<std::size_t>(&attribute - element.Attributes().data());
   for (auto& [value_index, id] : refs) pending_.push_back({&element, index, value_index, id.text, id});

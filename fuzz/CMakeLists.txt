@@ -1,0 +1,48 @@
+# libFuzzer targets (issue 8): one executable per parser, built only with -DP9_BUILD_FUZZERS=ON and
+# clang. scripts/fuzz configures build-fuzz/ this way (with P9_SANITIZE for ASan + UBSan), builds
+# the `p9_fuzzers` target and runs each fuzzer on a copy of fuzz/corpus/<name>/.
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "P9_BUILD_FUZZERS needs clang (libFuzzer); configure with CXX=clang++ (scripts/fuzz does)")
+endif()
+
+# The libraries the fuzzers reach get coverage instrumentation (-fsanitize=fuzzer-no-link); they
+# are otherwise built as usual. shaderapi is linked (materialsystem needs it) but not fuzzed.
+set(P9_FUZZED_LIBRARIES tier1 engine materialsystem texturepack shadercompile)
+foreach(lib ${P9_FUZZED_LIBRARIES})
+  target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link)
+endforeach()
+# P9_WARNINGS has GCC-only entries (-Wduplicated-cond, -Wlogical-op); silence clang's note on them.
+foreach(lib ${P9_FUZZED_LIBRARIES} shaderapi)
+  target_compile_options(${lib} PRIVATE -Wno-unknown-warning-option)
+endforeach()
+
+add_custom_target(p9_fuzzers)
+
+# p9_fuzzer(name LIBS ...): fuzz_<name>.cpp -> bin/fuzz_<name>.
+function(p9_fuzzer name)
+  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  add_executable(fuzz_${name} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_${name}.cpp)
+  target_link_libraries(fuzz_${name} PRIVATE ${ARG_LIBS})
+  target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+  target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+  p9_warnings(fuzz_${name})
+  target_compile_options(fuzz_${name} PRIVATE -Wno-unknown-warning-option)
+  add_dependencies(p9_fuzzers fuzz_${name})
+endfunction()
+
+p9_fuzzer(keyvalues LIBS p9::tier1)
+p9_fuzzer(keyvalues2 LIBS p9::tier1)
+p9_fuzzer(vmf LIBS p9::engine)
+p9_fuzzer(vmt LIBS p9::materialsystem)
+p9_fuzzer(vtf LIBS p9::materialsystem)
+p9_fuzzer(exr LIBS p9::texturepack)
+p9_fuzzer(combo LIBS p9::shadercompile)
+p9_fuzzer(validator LIBS p9::shadercompile)
+
+# Writes the binary seeds (VTF, EXR) with the project's own writers: run by hand when the formats
+# change (`build-fuzz/bin/p9_fuzz_make_seeds fuzz/corpus`); the output is committed.
+add_executable(p9_fuzz_make_seeds ${CMAKE_CURRENT_SOURCE_DIR}/make_seeds.cpp)
+target_link_libraries(p9_fuzz_make_seeds PRIVATE p9::materialsystem p9::texturepack)
+target_include_directories(p9_fuzz_make_seeds PRIVATE ${CMAKE_SOURCE_DIR}/tests/materialsystem)
+p9_warnings(p9_fuzz_make_seeds)
+target_compile_options(p9_fuzz_make_seeds PRIVATE -Wno-unknown-warning-option)
