@@ -9,3 +9,7 @@ foreach(lib shadercompile tier1 texturepack materialsystem engine reference)
   endif()
 endforeach()
 p9_warnings(parallax9)
+# Shader libraries are loaded at run time, not linked; building the tool builds them.
+if(TARGET stdshaders)
+  add_dependencies(parallax9 stdshaders)
+endif()

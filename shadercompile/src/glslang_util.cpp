@@ -97,6 +97,10 @@ ParsedShader ParseGlsl(const std::string& source, ShaderStage stage, const std::
   ParsedShader parsed;
   parsed.shader = std::make_unique<glslang::TShader>(language);
   parsed.preamble = DefinesPreamble(defines);
+  // P9_SPEC_CONSTANT(id) declares a SPIR-V specialisation constant; the DX9 checks see a plain
+  // constant with its default value, so a shader is validated at the largest value it may be
+  // specialised to (callers only ever specialise downwards).
+  parsed.preamble += for_spirv ? "#define P9_SPEC_CONSTANT(id) layout(constant_id = id)\n" : "#define P9_SPEC_CONSTANT(id)\n";
   // glslang accepts #include only with GL_GOOGLE_include_directive; enabling it only for sources
   // that include keeps every other source's parse exactly as before.
   if (HasIncludeLine(source)) parsed.preamble = "#extension GL_GOOGLE_include_directive : enable\n" + parsed.preamble;

@@ -29,7 +29,7 @@ set(P9_MATERIAL_GAME ${CMAKE_CURRENT_SOURCE_DIR}/data/game)
 add_test(NAME cli.material_json
   COMMAND $<TARGET_FILE:parallax9> material maps/room/DEV_MEASUREGENERIC01B_0_0_48 --game ${P9_MATERIAL_GAME} --json)
 set_tests_properties(cli.material_json PROPERTIES PASS_REGULAR_EXPRESSION
-  "\"shader\": \"LightmappedGeneric\",\n  \"implemented\": false,.*\"\\$envmap\": \"maps/room/c0_0_48\",\n    \"\\$envmaptint\": \"{128 128 128}\".*\"files\": \\[\n[^\n]*dev_measuregeneric01b_0_0_48.vmt\",\n[^\n]*DEV/dev_measuregeneric01b.vmt\"")
+  "\"shader\": \"LightmappedGeneric\",\n  \"implemented\": true,.*\"\\$envmap\": \"maps/room/c0_0_48\",\n    \"\\$envmaptint\": \"{128 128 128}\".*\"files\": \\[\n[^\n]*dev_measuregeneric01b_0_0_48.vmt\",\n[^\n]*DEV/dev_measuregeneric01b.vmt\"")
 add_test(NAME cli.material_implemented_by_library
   COMMAND $<TARGET_FILE:parallax9> material test/tint --game ${CMAKE_CURRENT_SOURCE_DIR}/data/game --shaders $<TARGET_FILE:p9_test_shaders> --json)
 set_tests_properties(cli.material_implemented_by_library PROPERTIES PASS_REGULAR_EXPRESSION "\"shader\": \"TestTint\",[^}]*\"implemented\": true")

@@ -1,0 +1,46 @@
+// The pixel shader of LightmappedGeneric and VertexLitGeneric: base texture x lighting, plus the
+// cubemap reflection corrected by MODE (common/parallax_correct.inc) times $envmaptint.
+layout(binding = 0) uniform sampler2D BaseTexture;
+#if ENVMAP
+layout(binding = 2) uniform samplerCube EnvmapSampler;
+#endif
+#if MODE >= 4
+layout(binding = 5) uniform sampler2D GeometrySampler;
+#endif
+layout(location = 0) in vec3 v_worldPos;
+layout(location = 1) in vec3 v_worldNormal;
+layout(location = 2) in vec2 v_texcoord;
+layout(location = 0) out vec4 out_color;
+
+#if ENVMAP
+vec4 p9CorrectedLookup(vec3 reflectWorld) {
+  vec3 origin = g_EnvmapOrigin.xyz;
+#if MODE == 1
+  return p9ParallaxSphere(v_worldPos, reflectWorld, origin, g_EnvmapParallaxExtra.x, P9_PARALLAX_FADE_DISTANCE);
+#elif MODE == 2
+  return p9ParallaxAabb(v_worldPos, reflectWorld, origin, g_EnvmapAabbMin.xyz, g_EnvmapAabbMax.xyz, P9_PARALLAX_FADE_DISTANCE);
+#elif MODE == 3
+  return p9ParallaxObb(v_worldPos, reflectWorld, origin, g_EnvmapParallaxObb[0], g_EnvmapParallaxObb[1], g_EnvmapParallaxObb[2],
+                       P9_PARALLAX_FADE_DISTANCE);
+#elif MODE == 4
+  return p9ParallaxConvex(v_worldPos, reflectWorld, origin, GeometrySampler, g_EnvmapParallaxExtra.zw, int(g_EnvmapParallaxExtra.y),
+                          P9_PARALLAX_FADE_DISTANCE);
+#elif MODE == 5
+  return p9ParallaxConcave(v_worldPos, reflectWorld, origin, GeometrySampler, g_EnvmapParallaxExtra.zw, int(g_EnvmapParallaxExtra.y));
+#else
+  return p9ParallaxNone(reflectWorld);
+#endif
+}
+#endif
+
+void main() {
+  vec3 n = normalize(v_worldNormal);
+  vec4 base = texture(BaseTexture, v_texcoord);
+  vec3 colour = base.rgb * p9DiffuseLight(v_worldPos, n);
+#if ENVMAP
+  vec3 reflectWorld = reflect(v_worldPos - g_EyePos.xyz, n);
+  vec4 lookup = p9CorrectedLookup(reflectWorld);
+  colour += texture(EnvmapSampler, lookup.xyz).rgb * g_EnvmapTint.rgb * lookup.w;
+#endif
+  out_color = vec4(colour, base.a);
+}

@@ -1,0 +1,17 @@
+// Pixel constants of LightmappedGeneric and VertexLitGeneric (registers c0..c28; fits ps_2_b's 32).
+// c21..c25 are Mapbase's parallax-corrected cubemap registers; docs/stdshaders.md has the table.
+layout(std140, binding = 1) uniform PSConstants {
+  vec4 g_EnvmapTint;             // c0: $envmaptint, w unused
+  vec4 g_EyePos;                 // c1: camera position
+  vec4 g_LightingControl;        // c2: x = 1 fullbright (no light entities), else 0
+  vec4 g_Unused3[2];             // c3..c4
+  vec4 g_AmbientCube[6];         // c5..c10: CBICMD_SETPIXELSHADERAMBIENTLIGHTCUBE
+  vec4 g_LightCount;             // c11: CBICMD_SETPIXELSHADERLOCALLIGHTING (count, 0, 0, 0) ...
+  vec4 g_Lights[8];              // c12..c19: ... (position, range), (colour, 0) per light
+  vec4 g_Unused20;               // c20
+  vec4 g_EnvmapOrigin;           // c21: (sample origin, 1 when correction is on)
+  vec4 g_EnvmapParallaxObb[4];   // c22..c25: world -> unit box rows, then (0 0 0 1)
+  vec4 g_EnvmapParallaxExtra;    // c26: (sphere radius, geometry row, geometry width, geometry rows)
+  vec4 g_EnvmapAabbMin;          // c27
+  vec4 g_EnvmapAabbMax;          // c28
+};

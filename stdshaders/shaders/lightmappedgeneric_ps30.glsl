@@ -1,0 +1,19 @@
+// LightmappedGeneric, ps_3_0: brushes. MODE = the parallax correction (0 none, 1 sphere, 2 aabb,
+// 3 obb, 4 convex, 5 concave), chosen at snapshot from the cubemap; the convex/concave loop bounds
+// are specialisation constants set to the scene's widest geometry row.
+// STATIC: "ENVMAP" "0..1"
+// STATIC: "MODE" "0..5"
+// SKIP: $ENVMAP == 0 && $MODE != 0
+#version 450
+// Loop bounds, specialised at run time to the scene's widest geometry row; the defaults are the
+// largest values allowed (validated at build time: 255 planes is one ps_3_0 loop, 768 triangles
+// stay under ps_3_0's 65,535 executed instructions).
+P9_SPEC_CONSTANT(1) const int kMaxPlanes = 255;
+P9_SPEC_CONSTANT(2) const int kMaxTriangles = 768;
+#define P9_MAX_PLANES kMaxPlanes
+#define P9_MAX_TRIANGLES kMaxTriangles
+#define P9_PARALLAX_GEOMETRY 1
+#include "common/ps_constants.inc"
+#include "common/lighting.inc"
+#include "common/parallax_correct.inc"
+#include "common/envmap_ps.inc"

@@ -1,0 +1,19 @@
+// VertexLitGeneric, ps_3_0: models. The cubemap and its parallax data are per instance
+// (CBICMD_BIND_ENV_CUBEMAP_TEXTURE and stdshaders' SET_ENV_CUBEMAP_PARALLAX), so MODE is a dynamic
+// combo the per-instance command selects.
+// STATIC: "ENVMAP" "0..1"
+// DYNAMIC: "MODE" "0..5"
+// SKIP: $ENVMAP == 0 && $MODE != 0
+#version 450
+// Loop bounds, specialised at run time to the scene's widest geometry row; the defaults are the
+// largest values allowed (validated at build time: 255 planes is one ps_3_0 loop, 768 triangles
+// stay under ps_3_0's 65,535 executed instructions).
+P9_SPEC_CONSTANT(1) const int kMaxPlanes = 255;
+P9_SPEC_CONSTANT(2) const int kMaxTriangles = 768;
+#define P9_MAX_PLANES kMaxPlanes
+#define P9_MAX_TRIANGLES kMaxTriangles
+#define P9_PARALLAX_GEOMETRY 1
+#include "common/ps_constants.inc"
+#include "common/lighting.inc"
+#include "common/parallax_correct.inc"
+#include "common/envmap_ps.inc"

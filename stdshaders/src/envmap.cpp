@@ -1,0 +1,86 @@
+#include "envmap.h"
+
+#include <algorithm>
+
+#include "materialsystem/itexture.h"
+#include "shaderapi/commandbuffer.h"
+
+namespace p9::stdshaders {
+namespace {
+
+const ShaderParamInfo kParams[kEnvmapParamCount] = {
+    {"$basetexture", "base texture", SHADER_PARAM_TYPE_TEXTURE, ""},
+    {"$envmap", "cubemap (env_cubemap: the engine's per-object cubemap)", SHADER_PARAM_TYPE_ENVMAP, ""},
+    {"$envmaptint", "reflection colour", SHADER_PARAM_TYPE_COLOR, "[1 1 1]"},
+    {"$envmapparallax", "Mapbase: parallax-correct the cubemap", SHADER_PARAM_TYPE_BOOL, "0"},
+    {"$envmapparallaxobb1", "Mapbase: world -> unit box row 1", SHADER_PARAM_TYPE_VEC4, "[1 0 0 0]"},
+    {"$envmapparallaxobb2", "Mapbase: world -> unit box row 2", SHADER_PARAM_TYPE_VEC4, "[0 1 0 0]"},
+    {"$envmapparallaxobb3", "Mapbase: world -> unit box row 3", SHADER_PARAM_TYPE_VEC4, "[0 0 1 0]"},
+    {"$envmaporigin", "Mapbase: the cubemap's sample origin", SHADER_PARAM_TYPE_VEC3, "[0 0 0]"},
+    {"$p9_geometrywidth", "parallax9: geometry texture width for model loop bounds", SHADER_PARAM_TYPE_INTEGER, "0"},
+};
+
+glm::vec4 Vec4(IMaterialVar* var) {
+  float v[4] = {0, 0, 0, 0};
+  var->GetVecValue(v, std::min(var->GetVecSize(), 4));
+  return {v[0], v[1], v[2], v[3]};
+}
+
+}  // namespace
+
+const ShaderParamInfo& EnvmapParamInfo(int index) { return kParams[index]; }
+
+EnvmapParallaxData BrushEnvmapParallax(IMaterialVar** params) {
+  ITexture* envmap = params[kEnvmap]->IsTexture() ? params[kEnvmap]->GetTextureValue() : nullptr;
+  if (const ICubemapTexture* cubemap = GetCubemapInterface(envmap))
+    return MakeEnvmapParallaxData(cubemap->GetParallaxParams(), cubemap->GetGeometryTexture());
+  CubemapParallaxParams mapbase;
+  if (params[kEnvmapParallax]->GetIntValue() != 0) {
+    mapbase.mode = ParallaxMode::kObb;
+    mapbase.obb = {Vec4(params[kEnvmapParallaxObb1]), Vec4(params[kEnvmapParallaxObb2]), Vec4(params[kEnvmapParallaxObb3])};
+    const glm::vec4 origin = Vec4(params[kEnvmapOrigin]);
+    mapbase.origin = {origin.x, origin.y, origin.z};
+  }
+  return MakeEnvmapParallaxData(mapbase, nullptr);
+}
+
+std::vector<SpecConstant> LoopBoundConstants(int geometry_width) {
+  // A row holds width - 1 texels after its header: that many planes, a third as many triangles.
+  const int texels = std::max(geometry_width - 1, 1);
+  const auto planes = static_cast<std::uint32_t>(std::clamp(texels, 1, 255));  // one ps_3_0 loop
+  const auto triangles = static_cast<std::uint32_t>(std::clamp(texels / 3, 1, 768));  // the validated bound
+  return {{1, planes}, {2, triangles}};
+}
+
+void EnableSamplers(IShaderShadow& shadow, bool envmap, bool geometry) {
+  SamplerState base;
+  shadow.EnableTexture(SHADER_SAMPLER0, true);
+  shadow.SetSamplerState(SHADER_SAMPLER0, base);
+  if (envmap) {
+    SamplerState cube;
+    cube.address_u = cube.address_v = cube.address_w = TextureAddress::kClamp;
+    shadow.EnableTexture(kEnvmapSampler, true);
+    shadow.SetSamplerState(kEnvmapSampler, cube);
+  }
+  if (geometry) {  // texel-exact reads: point filtering at texel centres (docs/texturepack.md)
+    SamplerState point;
+    point.min_filter = point.mag_filter = TextureFilter::kPoint;
+    point.mip_filter = TextureFilter::kNone;
+    point.address_u = point.address_v = TextureAddress::kClamp;
+    shadow.EnableTexture(kGeometrySampler, true);
+    shadow.SetSamplerState(kGeometrySampler, point);
+  }
+}
+
+void SetCommonPixelConstants(IMaterialVar** params, IShaderDynamicAPI& api, const ShaderDrawContext& context) {
+  float tint[4] = {1, 1, 1, 1};
+  params[kEnvmapTint]->GetVecValue(tint, 3);
+  const float eye[4] = {context.eye_position[0], context.eye_position[1], context.eye_position[2], 1};
+  const float fullbright[4] = {context.instance == nullptr ? 1.0f : 0.0f, 0, 0, 0};
+  api.SetPixelShaderConstant(0, tint, 1);
+  api.SetPixelShaderConstant(1, eye, 1);
+  api.SetPixelShaderConstant(2, fullbright, 1);
+  if (params[kBaseTexture]->IsTexture()) api.BindTexture(SHADER_SAMPLER0, params[kBaseTexture]->GetTextureValue()->GetTextureHandle());
+}
+
+}  // namespace p9::stdshaders

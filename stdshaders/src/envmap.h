@@ -1,0 +1,44 @@
+// What LightmappedGeneric and VertexLitGeneric share: their parameters, the cubemap's parallax
+// data for brushes, sampler states, the pixel constants and the loop bounds.
+#pragma once
+
+#include <vector>
+
+#include "materialsystem/ishader.h"
+#include "stdshaders/envmapparallax.h"
+
+namespace p9::stdshaders {
+
+enum EnvmapParam {
+  kBaseTexture,
+  kEnvmap,
+  kEnvmapTint,
+  kEnvmapParallax,
+  kEnvmapParallaxObb1,
+  kEnvmapParallaxObb2,
+  kEnvmapParallaxObb3,
+  kEnvmapOrigin,
+  kGeometryWidth,  // parallax9: the scene's geometry texture width, for model shaders' loop bounds
+  kEnvmapParamCount
+};
+const ShaderParamInfo& EnvmapParamInfo(int index);
+
+inline constexpr VertexFormat_t kStdVertexFormat = VERTEX_POSITION | VERTEX_NORMAL | VERTEX_TEXCOORD_SIZE(0, 2);
+inline constexpr Sampler_t kEnvmapSampler = SHADER_SAMPLER2;
+inline constexpr Sampler_t kGeometrySampler = SHADER_SAMPLER5;
+
+// A brush material's cubemap data: from the cubemap texture's ICubemapTexture when it has one
+// (the compile step's VPD), else Mapbase's VMT keys ($envmapparallax, $envmapparallaxobb1..3,
+// $envmaporigin: the OBB mode), else none.
+EnvmapParallaxData BrushEnvmapParallax(IMaterialVar** params);
+
+// Loop bounds (SPIR-V constant ids 1 and 2) for a geometry texture `width` texels wide.
+std::vector<SpecConstant> LoopBoundConstants(int geometry_width);
+
+// Samplers: base (trilinear, wrap), cube (trilinear, clamp), geometry (point, clamp, no mips).
+void EnableSamplers(IShaderShadow& shadow, bool envmap, bool geometry);
+
+// c0 tint, c1 eye, c2 lighting control; lighting from the instance (the world passes one too).
+void SetCommonPixelConstants(IMaterialVar** params, IShaderDynamicAPI& api, const ShaderDrawContext& context);
+
+}  // namespace p9::stdshaders

@@ -1,0 +1,100 @@
+// LightmappedGeneric: brushes. The cubemap and its parallax data come from the (patched) material:
+// chosen at shadow time (MODE static combo, ps_2_b when the mode fits it, ps_3_0 otherwise, loop
+// bounds specialised to the geometry texture) and written by a static command buffer rebuilt only
+// when a material var changes, as Source's shaders keep theirs in CBasePerMaterialContextData.
+#include "envmap.h"
+#include "lightmappedgeneric_ps20b.inc"
+#include "lightmappedgeneric_ps30.inc"
+#include "materialsystem/itexture.h"
+#include "materialsystem/textureflags.h"
+#include "shaderapi/commandbuffer.h"
+#include "stdshaders.h"
+
+namespace p9::stdshaders {
+namespace {
+
+class ContextData final : public CBasePerMaterialContextData {
+ public:
+  CCommandBufferBuilder static_commands;
+};
+
+bool UsesPs30(int mode) { return mode >= static_cast<int>(ParallaxMode::kConvex); }
+
+class LightmappedGenericShader final : public IShader {
+ public:
+  const char* GetName() const override { return "LightmappedGeneric"; }
+  int GetNumParams() const override { return kEnvmapParamCount; }
+  const ShaderParamInfo& GetParamInfo(int index) const override { return EnvmapParamInfo(index); }
+  void InitShaderParams(IMaterialVar** /*params*/, const char* /*material*/) override {}
+  void InitShaderInstance(IMaterialVar** params, IShaderInit* init, const char* /*material*/, const char* group) override {
+    init->LoadTexture(params[kBaseTexture], group);
+    init->LoadCubeMap(params[kEnvmap], static_cast<int>(TEXTUREFLAGS_PARALLAX_CUBEMAP));
+  }
+  void DrawElements(IMaterialVar** params, IShaderShadow* shadow, IShaderDynamicAPI* dynamic, const ShaderDrawContext& context) override {
+    if (shadow != nullptr)
+      Shadow(params, *shadow);
+    else
+      Dynamic(params, *dynamic, context);
+    context.draw();
+  }
+
+ private:
+  static void Shadow(IMaterialVar** params, IShaderShadow& shadow) {
+    const bool envmap = params[kEnvmap]->IsTexture();
+    const EnvmapParallaxData data = envmap ? BrushEnvmapParallax(params) : EnvmapParallaxData{};
+    const bool ps30 = UsesPs30(data.mode);
+    EnableSamplers(shadow, envmap, ps30);
+    shadow.VertexShaderVertexFormat(kStdVertexFormat);
+    shadow.SetVertexShader(ps30 ? "stdshaders_vs30" : "stdshaders_vs20", 0);
+    if (ps30) {
+      lightmappedgeneric_ps30_Static_Index index;
+      index.SetENVMAP(envmap ? 1 : 0);
+      index.SetMODE(data.mode);
+      shadow.SetPixelShader("lightmappedgeneric_ps30", index.GetIndex());
+      const ITexture* geometry = GetCubemapInterface(params[kEnvmap]->GetTextureValue())->GetGeometryTexture();
+      shadow.SetPixelShaderSpecialization(LoopBoundConstants(geometry != nullptr ? geometry->GetActualWidth() : 1));
+    } else {
+      lightmappedgeneric_ps20b_Static_Index index;
+      index.SetENVMAP(envmap ? 1 : 0);
+      index.SetMODE(data.mode);
+      shadow.SetPixelShader("lightmappedgeneric_ps20b", index.GetIndex());
+    }
+  }
+
+  static void Dynamic(IMaterialVar** params, IShaderDynamicAPI& api, const ShaderDrawContext& context) {
+    auto& slot = *context.context_data;
+    if (slot == nullptr) slot = std::make_unique<ContextData>();
+    auto& data = static_cast<ContextData&>(*slot);
+    if (data.m_bMaterialVarsChanged) {  // the static command buffer: the cubemap and its parallax registers
+      data.static_commands.Reset();
+      if (params[kEnvmap]->IsTexture()) {
+        const EnvmapParallaxData parallax = BrushEnvmapParallax(params);
+        data.static_commands.SetPixelShaderConstant(kEnvmapParallaxFirstRegister, parallax.registers.data(), kEnvmapParallaxRegisterCount);
+        data.static_commands.BindTexture(kEnvmapSampler, params[kEnvmap]->GetTextureValue()->GetTextureHandle());
+        if (parallax.geometry != INVALID_SHADERAPI_TEXTURE_HANDLE) data.static_commands.BindTexture(kGeometrySampler, parallax.geometry);
+      }
+      data.static_commands.End();
+      data.m_bMaterialVarsChanged = false;
+    }
+    api.ExecuteCommandBuffer(data.static_commands.Buffer());
+    SetCommonPixelConstants(params, api, context);
+    api.SetVertexShaderIndex(0);
+    api.SetPixelShaderIndex(0);
+    if (context.instance != nullptr) {  // the world's lights, through the same commands models use
+      CInstanceCommandBufferBuilder lighting;
+      lighting.SetPixelShaderAmbientLightCube(5);
+      lighting.SetPixelShaderLocalLighting(11);
+      lighting.End();
+      api.ExecuteInstanceCommandBuffer(lighting.Buffer(), *context.instance);
+    }
+  }
+};
+
+}  // namespace
+
+IShader& LightmappedGeneric() {
+  static LightmappedGenericShader shader;
+  return shader;
+}
+
+}  // namespace p9::stdshaders

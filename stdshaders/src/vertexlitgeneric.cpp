@@ -1,0 +1,67 @@
+// VertexLitGeneric: models. Each instance brings its own cubemap (CBICMD_BIND_ENV_CUBEMAP_TEXTURE)
+// and parallax data (SET_ENV_CUBEMAP_PARALLAX, registered by this library), so the correction mode
+// is a dynamic combo and the loop bounds come from the scene's geometry width ($p9_geometrywidth).
+#include "envmap.h"
+#include "materialsystem/itexture.h"
+#include "shaderapi/commandbuffer.h"
+#include "stdshaders.h"
+#include "vertexlitgeneric_ps30.inc"
+
+namespace p9::stdshaders {
+namespace {
+
+class VertexLitGenericShader final : public IShader {
+ public:
+  const char* GetName() const override { return "VertexLitGeneric"; }
+  int GetNumParams() const override { return kEnvmapParamCount; }
+  const ShaderParamInfo& GetParamInfo(int index) const override { return EnvmapParamInfo(index); }
+  void InitShaderParams(IMaterialVar** /*params*/, const char* /*material*/) override {}
+  void InitShaderInstance(IMaterialVar** params, IShaderInit* init, const char* /*material*/, const char* group) override {
+    init->LoadTexture(params[kBaseTexture], group);
+    init->LoadCubeMap(params[kEnvmap]);  // "env_cubemap" stays a name: the instance's cubemap is used
+  }
+  void DrawElements(IMaterialVar** params, IShaderShadow* shadow, IShaderDynamicAPI* dynamic, const ShaderDrawContext& context) override {
+    const bool envmap = params[kEnvmap]->IsDefined() && *params[kEnvmap]->GetStringValue() != '\0';
+    if (shadow != nullptr) {
+      EnableSamplers(*shadow, envmap, envmap);
+      shadow->VertexShaderVertexFormat(kStdVertexFormat);
+      shadow->SetVertexShader("stdshaders_vs30", 0);
+      vertexlitgeneric_ps30_Static_Index index;
+      index.SetENVMAP(envmap ? 1 : 0);
+      shadow->SetPixelShader("vertexlitgeneric_ps30", index.GetIndex());
+      shadow->SetPixelShaderSpecialization(LoopBoundConstants(params[kGeometryWidth]->GetIntValue()));
+    } else {
+      Dynamic(params, *dynamic, context, envmap);
+    }
+    context.draw();
+  }
+
+ private:
+  static void Dynamic(IMaterialVar** params, IShaderDynamicAPI& api, const ShaderDrawContext& context, bool envmap) {
+    SetCommonPixelConstants(params, api, context);
+    api.SetVertexShaderIndex(0);
+    api.SetPixelShaderIndex(0);
+    if (context.instance == nullptr) {  // drawn without an instance: a fixed cubemap at most, uncorrected
+      if (envmap && params[kEnvmap]->IsTexture()) api.BindTexture(kEnvmapSampler, params[kEnvmap]->GetTextureValue()->GetTextureHandle());
+      return;
+    }
+    CInstanceCommandBufferBuilder commands;
+    commands.SetPixelShaderAmbientLightCube(5);
+    commands.SetPixelShaderLocalLighting(11);
+    if (envmap) {
+      commands.BindEnvCubemapTexture(kEnvmapSampler);
+      commands.Emit(EnvCubemapParallaxOpcode(), {std::int32_t{kEnvmapParallaxFirstRegister}});
+    }
+    commands.End();
+    api.ExecuteInstanceCommandBuffer(commands.Buffer(), *context.instance);
+  }
+};
+
+}  // namespace
+
+IShader& VertexLitGeneric() {
+  static VertexLitGenericShader shader;
+  return shader;
+}
+
+}  // namespace p9::stdshaders
