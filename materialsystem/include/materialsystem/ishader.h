@@ -14,6 +14,7 @@
 // IMaterialSystem::LoadShaderLibrary loads it by path or name at run time.
 #pragma once
 
+#include <array>
 #include <filesystem>
 #include <functional>
 #include <memory>
@@ -114,6 +115,8 @@ struct ShaderDrawContext {
   const InstanceContext* instance = nullptr;
   // Source: CBasePerMaterialContextData** — owned by the material.
   std::unique_ptr<CBasePerMaterialContextData>* context_data = nullptr;
+  // Source: IShaderDynamicAPI::GetWorldSpaceCameraPosition (dynamic step only).
+  std::array<float, 3> eye_position{0, 0, 0};
 };
 
 class IShader {
