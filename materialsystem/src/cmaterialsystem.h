@@ -28,6 +28,7 @@ class CMaterialSystem final : public IMaterialSystem, public IShaderInit {
     const std::string key = Lowercase(NormalizeTextureName(name));
     return textures_.contains(key) || textures_.contains(key + kParallaxSuffix);
   }
+  bool ReloadTexture(ITexture* texture) override;
   ITexture* CreateProceduralTexture(std::string_view name, std::string_view group, int width, int height, ImageFormat format,
                                     int flags) override;
   ITexture* CreateNamedRenderTargetTextureEx(std::string_view name, int width, int height, RenderTargetSizeMode_t size_mode,

@@ -75,6 +75,19 @@ ITexture* CMaterialSystem::FindTexture(std::string_view name, std::string_view g
   return textures_.emplace(key, std::move(texture)).first->second.get();
 }
 
+bool CMaterialSystem::ReloadTexture(ITexture* texture) {
+  auto* ctexture = dynamic_cast<CTexture*>(texture);
+  if (ctexture == nullptr || texture->IsRenderTarget() || texture->IsProcedural() || texture == error_texture_.get()) return false;
+  LoadResult loaded = p9::LoadTexture(paths_, texture->GetName(), texture->GetFlags() & ~TEXTUREFLAGS_EIGHTBITALPHA);
+  if (loaded.status != LoadStatus::kOk) {
+    Warning("texture '" + std::string(texture->GetName()) + "' could not be reloaded: " +
+            (loaded.status == LoadStatus::kError ? loaded.error : std::string("not found in any search path")));
+    return false;
+  }
+  ctexture->Replace(CTexture::Kind::kFile, texture->GetFlags() & ~TEXTUREFLAGS_EIGHTBITALPHA, std::move(loaded.bits));
+  return true;
+}
+
 ITexture* CMaterialSystem::CreateProceduralTexture(std::string_view name, std::string_view /*group*/, int width, int height,
                                                    ImageFormat format, int flags) {
   const auto texture_flags = static_cast<std::uint32_t>(flags) | TEXTUREFLAGS_PROCEDURAL;

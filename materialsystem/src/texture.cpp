@@ -72,10 +72,23 @@ TextureBits BitsFromImages(std::vector<Image> images, bool no_mip, ImageFormat f
 
 CTexture::CTexture(IShaderAPI& api, std::string name, Kind kind, std::uint32_t flags, TextureBits bits)
     : api_(api), name_(std::move(name)), kind_(kind), flags_(flags | bits.flags), bits_(std::move(bits)) {
+  CreateHandlesAndUpload();
+}
+
+void CTexture::CreateHandlesAndUpload() {
   const TextureType type = bits_.faces == 6 ? TextureType::kCube : TextureType::k2D;
   for (int frame = 0; frame < bits_.frames; ++frame)
     handles_.push_back(api_.CreateTexture({name_, type, bits_.format, bits_.width, bits_.height, bits_.mips, false}));
   Upload();
+}
+
+void CTexture::Replace(Kind kind, std::uint32_t flags, TextureBits bits) {
+  for (const auto handle : handles_) api_.DeleteTexture(handle);
+  handles_.clear();
+  kind_ = kind;
+  flags_ = flags | bits.flags;
+  bits_ = std::move(bits);
+  CreateHandlesAndUpload();
 }
 
 CTexture::CTexture(IShaderAPI& api, std::string name, TextureType type, ImageFormat format, int width, int height,

@@ -65,7 +65,12 @@ class CTexture : public ITexture {
   ShaderAPITextureHandle_t GetTextureHandle(int frame = 0) const override;
   ShaderAPITextureHandle_t GetDepthTextureHandle() const override { return depth_; }
 
+  // New contents for a file texture under the same name (Source: ITexture::Download after the
+  // file changed): device textures are recreated, pointers to this texture stay valid.
+  void Replace(Kind kind, std::uint32_t flags, TextureBits bits);
+
  private:
+  void CreateHandlesAndUpload();
   void Upload();
 
   IShaderAPI& api_;

@@ -144,6 +144,15 @@ TEST_F(CubemapTest, MissingParallaxCubemapIsAnErrorCubeThatStillCarriesItsData) 
   EXPECT_EQ(cubemap->GetSampleOrigin(), glm::vec3(1, 2, 3));
   EXPECT_EQ(materials->FindTexture("MAPS/NONE", TEXTURE_GROUP_CUBE_MAP, true, TEXTUREFLAGS_PARALLAX_CUBEMAP), texture);
   EXPECT_EQ(warnings.size(), 1u);
+  // Once the faces exist (buildcubemaps wrote them), a reload keeps the object and its data.
+  test::VtfSpec spec;
+  spec.flags = TEXTUREFLAGS_ENVMAP;
+  WriteVtf("maps/none.vtf", spec, std::vector<std::byte>(6 * 64, std::byte{0x40}));
+  ASSERT_TRUE(materials->ReloadTexture(texture));
+  EXPECT_FALSE(texture->IsError());
+  EXPECT_TRUE(texture->IsCubeMap());
+  EXPECT_EQ(GetCubemapInterface(texture)->GetSampleOrigin(), glm::vec3(1, 2, 3));
+  EXPECT_FALSE(materials->ReloadTexture(materials->GetErrorTexture()));
   // Without the flag a missing texture is still the shared error texture.
   EXPECT_EQ(materials->FindTexture("maps/other", TEXTURE_GROUP_CUBE_MAP), materials->GetErrorTexture());
 }

@@ -95,6 +95,10 @@ class IMaterialSystem {
   virtual ITexture* FindTexture(std::string_view name, std::string_view group, bool complain = true,
                                 int additional_creation_flags = 0) = 0;
   virtual bool IsTextureLoaded(std::string_view name) const = 0;
+  // Loads a file or error texture's file again (after a tool rewrote it, e.g. buildcubemaps):
+  // same lookup as FindTexture, contents replaced in place so pointers and cubemap data stay.
+  // False (with a warning) when it cannot be loaded; the texture is left as it was.
+  virtual bool ReloadTexture(ITexture* texture) = 0;
 
   // Source: CreateProceduralTexture — black until a regenerator fills it on Download(). Asking
   // again for an existing procedural name returns the existing texture.
