@@ -3,7 +3,9 @@
 #include <atomic>
 #include <cmath>
 #include <exception>
+#include <cstdint>
 #include <filesystem>
+#include <fstream>
 #include <system_error>
 #include <vector>
 
@@ -81,7 +83,60 @@ GeometryReadResult Fail(std::string message) {
   return result;
 }
 
+// OpenEXR 3.1 trusts the header: an attribute's stated size is allocated before it is read, and
+// the line offset table is sized by the data window, so a corrupt few-hundred-byte file can make
+// it allocate gigabytes. This walks the (single-part) header first and refuses attribute sizes
+// past the end of the file and data windows larger than kMaxFileDimension. Empty when it is fine.
+std::string CheckHeaderBeforeOpenExr(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return {};  // OpenEXR reports the open error in its own words
+  std::error_code ec;
+  const auto file_size = static_cast<std::int64_t>(std::filesystem::file_size(path, ec));
+  if (ec) return {};
+  auto read_i32 = [&in](std::int32_t& value) {
+    unsigned char b[4];
+    if (!in.read(reinterpret_cast<char*>(b), 4)) return false;
+    value = static_cast<std::int32_t>(static_cast<std::uint32_t>(b[0]) | static_cast<std::uint32_t>(b[1]) << 8 |
+                                      static_cast<std::uint32_t>(b[2]) << 16 | static_cast<std::uint32_t>(b[3]) << 24);
+    return true;
+  };
+  auto read_name = [&in](std::string& name) {
+    name.clear();
+    for (char c; in.get(c);) {
+      if (c == '\0') return true;
+      if (name.size() >= 255) return false;  // OpenEXR's longest names are 255 bytes
+      name += c;
+    }
+    return false;
+  };
+  std::int32_t magic = 0, version = 0;
+  if (!read_i32(magic) || magic != 20000630 || !read_i32(version)) return {};  // not EXR: OpenEXR says so
+  if (version & 0x1800) return Cat(path, ": multi-part or deep EXR files are not geometry textures");
+  std::string name, type;
+  for (;;) {
+    if (!read_name(name)) return Cat(path, ": truncated or corrupt EXR header");
+    if (name.empty()) return {};
+    std::int32_t size = 0;
+    if (!read_name(type) || !read_i32(size)) return Cat(path, ": truncated or corrupt EXR header (attribute ", name, ")");
+    const std::int64_t at = static_cast<std::int64_t>(in.tellg());
+    if (size < 0 || size > file_size - at)
+      return Cat(path, ": EXR attribute ", name, " claims ", size, " bytes, past the end of the ", file_size, "-byte file");
+    if (name == "dataWindow" && type == "box2i" && size == 16) {
+      std::int32_t box[4];
+      for (std::int32_t& v : box)
+        if (!read_i32(v)) return Cat(path, ": truncated EXR header");
+      const std::int64_t w = std::int64_t{box[2]} - box[0] + 1, h = std::int64_t{box[3]} - box[1] + 1;
+      if (w < 1 || h < 1 || w > kMaxFileDimension || h > kMaxFileDimension)
+        return Cat(path, ": ", w, " x ", h, " texels; a geometry texture file is at most ", kMaxFileDimension,
+                   " in each dimension");
+    } else {
+      in.seekg(size, std::ios::cur);
+    }
+  }
+}
+
 GeometryReadResult ReadLayoutAndPixels(const std::string& path) {
+  if (std::string error = CheckHeaderBeforeOpenExr(path); !error.empty()) return Fail(error);
   Imf::InputFile file(path.c_str());
   const Imf::Header& header = file.header();
   std::string error;
