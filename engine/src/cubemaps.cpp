@@ -76,11 +76,21 @@ std::vector<int> Sides(const VmfEntity& e, const Reporter& r) {
   return out;
 }
 
+// Faces marked tools/toolsskip are internal (shared between the volume's brushes) and are culled,
+// as the dissertation marks them for its concave volumes.
+bool IsSkipFace(std::string_view material) {
+  std::string m(material);
+  std::replace(m.begin(), m.end(), '\\', '/');
+  return EqualsIgnoreCase(m, "tools/toolsskip");
+}
+
 std::vector<Winding> Triangles(const std::vector<const CompiledBrush*>& brushes) {
   std::vector<Winding> out;
   for (const CompiledBrush* brush : brushes)
-    for (const BrushSide& side : brush->sides)
+    for (const BrushSide& side : brush->sides) {
+      if (IsSkipFace(side.material)) continue;
       for (std::size_t i = 2; i < side.winding.size(); ++i) out.push_back({side.winding[0], side.winding[i - 1], side.winding[i]});
+    }
   return out;
 }
 

@@ -77,6 +77,13 @@ TEST(Cubemaps, OtherConvexVolumesAreConvexAndSeveralBrushesConcave) {
   EXPECT_EQ(samples[0].mode, ParallaxMode::kConcave);
   EXPECT_EQ(samples[0].triangles.size(), 24u);  // 2 boxes x 6 quads x 2 triangles
   EXPECT_FALSE(d.HasErrors()) << d.ToString();
+  // Shared faces marked tools/toolsskip are internal and culled.
+  VmfSolid a = Box(1, {0, 0, 0}, {64, 16, 16}), b = Box(2, {0, 16, 0}, {16, 64, 16});
+  a.sides[4].material = "TOOLS\\TOOLSSKIP";  // +y face of a
+  b.sides[5].material = "tools/toolsskip";    // -y face of b
+  brushes = {Compile(a, "parallax_obb", "ell"), Compile(b, "parallax_obb", "ell")};
+  samples = CollectCubemapSamples(MapWithCubemap({{"origin", "8 8 8"}, {"parallaxobb", "ell"}}), brushes, d);
+  EXPECT_EQ(samples[0].triangles.size(), 20u);
 }
 
 TEST(Cubemaps, NoVolumeIsNoneOrSphereWithARadius) {
