@@ -25,6 +25,8 @@ endforeach()
 find_package(OpenEXR CONFIG REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
+# libtinyobjloader-dev ships a CMake config (tinyobjloader::tinyobjloader, float real_t).
+find_package(tinyobjloader CONFIG REQUIRED)
 if(P9_BUILD_TESTS)
   find_package(GTest CONFIG REQUIRED)
 endif()
