@@ -90,6 +90,8 @@ void PatchMaterials(CompiledMap& out, const CompileOptions& options, const std::
 CompiledMap CompileMap(const VmfMap& map, const CompileOptions& options, Diagnostics& diagnostics) {
   CompiledMap out;
   out.name = std::filesystem::path(map.file).stem().string();
+  std::error_code ec;
+  out.source = std::filesystem::absolute(map.file, ec).string();
   out.brushes = BuildMapBrushes(map, diagnostics);
   out.samples = CollectCubemapSamples(map, out.brushes, diagnostics);
   for (const CubemapSample& s : out.samples) out.vpds.push_back(MakeVpd(s));
@@ -136,7 +138,7 @@ std::string WriteCompiledMap(const CompiledMap& map, const std::filesystem::path
     faces.push_back({{"solid", f.solid_id}, {"side", f.side_id}, {"sample", f.sample},
                      {"material", material == map.side_materials.end() ? "" : material->second}});
   }
-  const nlohmann::ordered_json manifest = {{"format", "parallax9-map"}, {"version", 1}, {"map", map.name},
+  const nlohmann::ordered_json manifest = {{"format", "parallax9-map"}, {"version", 1}, {"map", map.name}, {"source", map.source},
                                            {"samples", samples}, {"geometry", map.geometry.rows > 0 ? "cubemaps/geometry.exr" : ""},
                                            {"geometry_rows", map.geometry.rows}, {"faces", faces}};
   const auto manifest_path = ManifestPath(out_dir, map.name);

@@ -38,7 +38,8 @@ struct PatchedMaterial {
 };
 
 struct CompiledMap {
-  std::string name;  // the map's file stem
+  std::string name;    // the map's file stem
+  std::string source;  // the VMF's absolute path (the manifest's "source", for rendering a compile output)
   std::vector<CompiledBrush> brushes;
   std::vector<CubemapSample> samples;
   std::vector<VpdData> vpds;  // per sample, rounded as stored (what load reads back)

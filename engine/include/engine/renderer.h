@@ -1,0 +1,61 @@
+// The whole path from a map to pictures, for `parallax9 render` and `tradeoff`: compile the VMF
+// and build its cubemaps into a cache directory when they are stale, then open a device, the
+// material system with stdshaders, and the scene, and render views of it.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/camera.h"
+#include "engine/scene.h"
+#include "shaderapi/trace.h"
+#include "texturepack/layout.h"
+
+namespace p9 {
+
+struct RenderSetup {
+  std::filesystem::path input;                // MAP.vmf, or a compile output folder (maps/<map>.json)
+  std::vector<std::filesystem::path> games;   // content directories
+  std::filesystem::path cache;                // where a VMF is compiled and its cubemaps built
+  int cubemap_size = 0;                       // > 0 overrides every sample's face size
+  GeometryPrecision precision = GeometryPrecision::kRGBA32F;
+  bool queued = false;                        // draw through the queued (render-thread) shader API
+  std::function<void(const std::string&)> progress;
+};
+
+struct RenderedView {
+  Image image;                     // linear colour, top row first
+  std::vector<DrawRecord> trace;   // per device draw (when traced)
+  std::vector<SceneDraw> draws;    // what each device draw was for, same order
+};
+
+class Renderer {
+ public:
+  // Compiles and builds cubemaps as needed (progress reported), then loads the scene. Errors are
+  // reported to `diagnostics` and give nullptr.
+  static std::unique_ptr<Renderer> Open(const RenderSetup& setup, Diagnostics& diagnostics);
+  ~Renderer();
+
+  Scene& GetScene();
+  const std::filesystem::path& MapFile() const;
+  const std::filesystem::path& CompiledDir() const;
+  // Renders `camera` (its width and height are the image size) with every sample in its own mode,
+  // or forced to `mode` where the data allows (messages for samples that keep theirs go to
+  // `notes`).
+  RenderedView Render(const Camera& camera, std::optional<ParallaxMode> mode, bool trace, std::vector<std::string>* notes = nullptr);
+
+ private:
+  struct Impl;
+  explicit Renderer(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+// A stamp of everything a compile and cubemap build depend on: the map's bytes, the game
+// directories, the VMT files its materials resolve to, the options and the tool's version.
+std::string BuildStamp(const std::filesystem::path& vmf, const RenderSetup& setup);
+
+}  // namespace p9

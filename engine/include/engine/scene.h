@@ -1,0 +1,76 @@
+// A map ready to draw: the world's brushes as meshes with their (patched) materials, props with
+// their own cubemaps, the lights, and every cubemap sample's CCubemapTexture from map load
+// (Source: the engine's world model, static/dynamic props and light cache, condensed).
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/mapload.h"
+#include "engine/props.h"
+#include "engine/vmf.h"
+#include "materialsystem/imaterialsystem.h"
+
+namespace p9 {
+
+struct SceneOptions {
+  std::vector<std::filesystem::path> games;  // content (materials/, models/), searched after the compile output
+  std::filesystem::path compiled;            // the compile step's OUTDIR for this map
+};
+
+// Who a draw belongs to, for the per-draw trace.
+struct DrawOwner {
+  std::string classname;
+  std::string targetname;
+  int id = 0;
+};
+
+// One device draw the scene issued: what material and entity it was for.
+struct SceneDraw {
+  std::string material;
+  std::string shader;
+  DrawOwner entity;
+};
+
+// The material system searches the compile output first: it holds the patched materials and, once
+// buildcubemaps has run, the cubemaps (OUTDIR/materials/maps/<map>/c*.exr).
+class Scene {
+ public:
+  // Loads everything; errors (unreadable map, missing compile output) are reported and give
+  // nullptr. Missing materials, textures and models are warnings (one per name).
+  static std::unique_ptr<Scene> Load(const std::filesystem::path& vmf, const SceneOptions& options, IMaterialSystem& materials,
+                                     IShaderAPI& api, Diagnostics& diagnostics);
+  ~Scene();
+  Scene(const Scene&) = delete;
+  Scene& operator=(const Scene&) = delete;
+
+  const VmfMap& Map() const;
+  const LoadedMap& Compiled() const;
+  // Draws the world and the props from `view` into the bound render target; appends one entry per
+  // device draw to `draws` when given. `skip_props` leaves props out.
+  void Draw(const MaterialViewState& view, std::vector<SceneDraw>* draws = nullptr, bool skip_props = false);
+  // Forces every sample to `mode` where its data allows it (none always; sphere, aabb and obb from
+  // the volume's bounds or box; convex and concave only where the compile packed that geometry).
+  // Returns one message per sample that keeps its own mode.
+  std::vector<std::string> ForceMode(ParallaxMode mode);
+  // Every sample back to the data map load gave it (after ForceMode).
+  void RestoreModes();
+  // Re-reads the cubemap textures from disk after buildcubemaps wrote them (keeps their data).
+  void ReloadCubemaps(Diagnostics& diagnostics);
+  // After cubemap textures or their parallax data changed: materials re-snapshot, props' instance
+  // data is rebuilt.
+  void CubemapsChanged();
+  // Which cubemap (index into Compiled().cubemaps) each prop uses, in CollectProps order.
+  std::vector<int> PropCubemaps() const;
+
+ private:
+  struct Impl;
+  explicit Scene(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace p9

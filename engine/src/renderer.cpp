@@ -1,0 +1,178 @@
+#include "engine/renderer.h"
+
+#include <fstream>
+#include <sstream>
+
+#include "engine/buildcubemaps.h"
+#include "engine/mapcompile.h"
+#include "materialsystem/vmt.h"
+#include "shaderapi/queuedshaderapi.h"
+#include "tier1/atomicfile.h"
+
+namespace p9 {
+namespace {
+
+constexpr std::uint64_t kFnvOffset = 1469598103934665603ull;
+constexpr std::uint64_t kFnvPrime = 1099511628211ull;
+
+void Mix(std::uint64_t& h, std::string_view bytes) {
+  for (char c : bytes) h = (h ^ static_cast<unsigned char>(c)) * kFnvPrime;
+  h = (h ^ 0xff) * kFnvPrime;  // separator, so ("ab", "c") != ("a", "bc")
+}
+
+std::string ReadAll(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+// The VMF a compile output was made from (the manifest's "source").
+std::optional<std::filesystem::path> SourceOf(const std::filesystem::path& out_dir, Diagnostics& diagnostics) {
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(out_dir / "maps", ec)) {
+    if (entry.path().extension() != ".json") continue;
+    const std::string text = ReadAll(entry.path());
+    const std::size_t at = text.find("\"source\": \"");
+    if (at == std::string::npos) continue;
+    const std::size_t start = at + 11, end = text.find('"', start);
+    return std::filesystem::path(text.substr(start, end - start));
+  }
+  diagnostics.Error({(out_dir / "maps").string(), 0, 0}, "no compiled map manifest naming its source VMF (run `parallax9 compile` first)");
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::string BuildStamp(const std::filesystem::path& vmf, const RenderSetup& setup) {
+  std::uint64_t h = kFnvOffset;
+  Mix(h, P9_ENGINE_VERSION);
+  Mix(h, ReadAll(vmf));
+  for (const auto& game : setup.games) Mix(h, std::filesystem::absolute(game).string());
+  Mix(h, std::to_string(setup.cubemap_size) + "/" + std::to_string(static_cast<int>(setup.precision)));
+  Diagnostics ignored;
+  if (const auto map = LoadVmfFromBuffer(vmf.string(), ReadAll(vmf), ignored)) {
+    const VmtFileResolver resolve = GameDirectoryResolver(setup.games);
+    auto material_files = [&](const VmfEntity& e) {
+      for (const VmfSolid& solid : e.solids)
+        for (const VmfSide& side : solid.sides)
+          if (auto path = resolve(NormalizeMaterialName(side.material))) Mix(h, ReadAll(*path));
+    };
+    material_files(map->world);
+    for (const VmfEntity& e : map->entities) material_files(e);
+  }
+  char text[24];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h));
+  return text;
+}
+
+struct Renderer::Impl {
+  std::filesystem::path vmf, compiled;
+  std::unique_ptr<IShaderAPI> api;
+  std::unique_ptr<IMaterialSystem> materials;
+  std::unique_ptr<Scene> scene;
+};
+
+Renderer::Renderer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Renderer::~Renderer() {
+  if (!impl_) return;
+  impl_->scene.reset();  // before the material system and device it draws with
+  impl_->materials.reset();
+  impl_->api.reset();
+}
+
+Scene& Renderer::GetScene() { return *impl_->scene; }
+const std::filesystem::path& Renderer::MapFile() const { return impl_->vmf; }
+const std::filesystem::path& Renderer::CompiledDir() const { return impl_->compiled; }
+
+std::unique_ptr<Renderer> Renderer::Open(const RenderSetup& setup, Diagnostics& diagnostics) {
+  auto impl = std::make_unique<Impl>();
+  const auto note = [&](const std::string& s) {
+    if (setup.progress) setup.progress(s);
+  };
+  bool build_cubemaps = false;
+  std::string stamp;
+  if (std::filesystem::is_directory(setup.input)) {
+    impl->compiled = setup.input;
+    const auto source = SourceOf(setup.input, diagnostics);
+    if (!source) return nullptr;
+    impl->vmf = *source;
+  } else {
+    impl->vmf = setup.input;
+    impl->compiled = setup.cache;
+    stamp = BuildStamp(setup.input, setup);
+    if (ReadAll(setup.cache / "build.stamp") != stamp) {
+      note("compiling " + setup.input.string() + " into " + setup.cache.string());
+      const auto map = LoadVmf(setup.input, diagnostics);
+      if (!map) return nullptr;
+      CompileOptions options{setup.games, setup.precision};
+      const CompiledMap compiled = CompileMap(*map, options, diagnostics);
+      if (const std::string e = WriteCompiledMap(compiled, setup.cache); !e.empty()) {
+        diagnostics.Error({setup.cache.string(), 0, 0}, e);
+        return nullptr;
+      }
+      build_cubemaps = true;
+    } else {
+      note("using the compiled map and cubemaps in " + setup.cache.string() + " (up to date)");
+    }
+  }
+  impl->api = setup.queued ? CreateQueuedShaderAPI([] { return CreateShaderAPIOSMesa(); }) : CreateShaderAPIOSMesa();
+  impl->api->SetErrorHandler([&diagnostics](std::string_view m) { diagnostics.Error({"shaderapi", 0, 0}, std::string(m)); });
+  impl->materials = CreateMaterialSystem(*impl->api);
+  impl->materials->SetWarningHandler([&diagnostics](std::string_view m) { diagnostics.Warning({"materialsystem", 0, 0}, std::string(m)); });
+  if (std::string error; !impl->materials->LoadShaderLibrary("stdshaders", &error)) {
+    diagnostics.Error({"stdshaders", 0, 0}, error);
+    return nullptr;
+  }
+  impl->scene = Scene::Load(impl->vmf, {setup.games, impl->compiled}, *impl->materials, *impl->api, diagnostics);
+  if (!impl->scene) return nullptr;
+  if (build_cubemaps) {
+    note("building cubemaps (2 passes)");
+    BuildCubemapsOptions options;
+    options.size_override = setup.cubemap_size;
+    options.progress = [&](const std::string& s) { note("  " + s); };
+    if (const std::string e = BuildCubemaps(*impl->scene, *impl->api, impl->compiled, options); !e.empty()) {
+      diagnostics.Error({impl->compiled.string(), 0, 0}, e);
+      return nullptr;
+    }
+    if (const std::string e = WriteFileAtomically(setup.cache / "build.stamp", stamp); !e.empty())
+      diagnostics.Warning({setup.cache.string(), 0, 0}, e);
+  }
+  return std::unique_ptr<Renderer>(new Renderer(std::move(impl)));
+}
+
+RenderedView Renderer::Render(const Camera& camera, std::optional<ParallaxMode> mode, bool trace, std::vector<std::string>* notes) {
+  IShaderAPI& api = *impl_->api;
+  Scene& scene = *impl_->scene;
+  if (mode) {
+    const std::vector<std::string> kept = scene.ForceMode(*mode);
+    if (notes != nullptr) notes->insert(notes->end(), kept.begin(), kept.end());
+  } else {
+    scene.RestoreModes();
+  }
+  const ShaderAPITextureHandle_t color =
+      api.CreateTexture({"_rt_view", TextureType::k2D, ImageFormat::kRGBA16F, camera.width, camera.height, 1, true});
+  const ShaderAPITextureHandle_t depth =
+      api.CreateTexture({"_rt_view_depth", TextureType::k2D, ImageFormat::kDepth24, camera.width, camera.height, 1, true});
+  api.SetRenderTarget(color, 0, depth);
+  api.SetViewport(0, 0, camera.width, camera.height);
+  const float black[4] = {0, 0, 0, 1};
+  api.ClearBuffers(true, true, black, 1.0f);
+  MaterialViewState view;
+  const auto rows = ViewProjection(camera);
+  for (std::size_t r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) view.view_projection[r * 4 + static_cast<std::size_t>(c)] = rows[r][c];
+  view.eye_position = {static_cast<float>(camera.origin.x), static_cast<float>(camera.origin.y), static_cast<float>(camera.origin.z)};
+  RenderedView out;
+  api.EnableTrace(trace);
+  scene.Draw(view, &out.draws);
+  out.image = api.ReadRenderTarget(color);
+  if (trace) out.trace = api.TakeTrace();
+  api.EnableTrace(false);
+  api.SetRenderTarget(INVALID_SHADERAPI_TEXTURE_HANDLE, 0, INVALID_SHADERAPI_TEXTURE_HANDLE);
+  api.DeleteTexture(color);
+  api.DeleteTexture(depth);
+  return out;
+}
+
+}  // namespace p9

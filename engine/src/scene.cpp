@@ -1,0 +1,240 @@
+#include "engine/scene.h"
+
+#include <map>
+
+#include "engine/brush.h"
+#include "engine/cubemapselect.h"
+#include "engine/worldmesh.h"
+#include "scenelights.h"
+#include "shaderapi/commandbuffer.h"
+#include "stdshaders/envmapparallax.h"
+
+namespace p9 {
+namespace {
+
+constexpr VertexFormat_t kSceneFormat = VERTEX_POSITION | VERTEX_NORMAL | VERTEX_TEXCOORD_SIZE(0, 2);
+
+struct Batch {
+  MeshHandle mesh = 0;
+  IMaterial* material = nullptr;
+  std::string material_name;
+  DrawOwner owner;
+};
+
+struct PropDraw {
+  PropInstance prop;
+  std::vector<Batch> batches;
+  glm::dvec3 lighting_origin{0.0};
+  int cubemap = -1;
+  InstanceContext instance;
+};
+
+// Fills the geometry texture from the compile step's texels (Source: a procedural texture's
+// regenerator).
+class GeometryRegenerator final : public ITextureRegenerator {
+ public:
+  explicit GeometryRegenerator(GeometryTexture texture) : texture_(std::move(texture)) {}
+  void RegenerateTextureBits(ITexture*, Image& bits) override {
+    bits = Image(texture_.width, texture_.rows);
+    std::copy(texture_.texels.begin(), texture_.texels.end(), bits.pixels.begin());
+  }
+  void Release() override { delete this; }
+
+ private:
+  GeometryTexture texture_;
+};
+
+template <typename Vertex, typename Emit>
+MeshHandle UploadBatch(IShaderAPI& api, const std::vector<Vertex>& vertices, const std::vector<std::uint32_t>& indices, std::uint32_t first,
+                       std::uint32_t count, Emit&& emit) {
+  MeshDesc desc;
+  desc.format = kSceneFormat;
+  std::map<std::uint32_t, std::uint32_t> remap;  // compact the batch's vertices
+  for (std::uint32_t i = first; i < first + count; ++i) {
+    const std::uint32_t v = indices[i];
+    auto [it, added] = remap.emplace(v, static_cast<std::uint32_t>(remap.size()));
+    if (added) emit(vertices[v], desc.vertices);
+    desc.indices.push_back(it->second);
+  }
+  return api.CreateMesh(desc);
+}
+
+void EmitWorldVertex(const WorldVertex& v, std::vector<float>& out) {
+  out.insert(out.end(), {v.position.x, v.position.y, v.position.z, v.normal.x, v.normal.y, v.normal.z, v.uv.x, v.uv.y});
+}
+
+void EmitModelVertex(const ModelVertex& v, std::vector<float>& out) {
+  out.insert(out.end(), {v.pos.x, v.pos.y, v.pos.z, v.normal.x, v.normal.y, v.normal.z, v.uv.x, v.uv.y});
+}
+
+// Makes a material take a new snapshot and rebuild its command buffers (its cubemap changed).
+void TouchEnvmap(IMaterial* material) {
+  bool found = false;
+  IMaterialVar* envmap = material->FindVar("$envmap", &found, false);
+  if (found && envmap->IsTexture()) envmap->SetTextureValue(envmap->GetTextureValue());
+}
+
+}  // namespace
+
+struct Scene::Impl {
+  Impl(IMaterialSystem& m, IShaderAPI& a) : materials(m), api(a) {}
+  IMaterialSystem& materials;
+  IShaderAPI& api;
+  VmfMap map;
+  LoadedMap compiled;
+  SceneLights lights;
+  std::vector<Batch> world;
+  InstanceContext world_instance;
+  std::vector<PropDraw> props;
+  ITexture* geometry = nullptr;
+
+  void BuildWorld(Diagnostics& diagnostics);
+  void BuildProps(const std::vector<std::filesystem::path>& games, Diagnostics& diagnostics);
+  void UploadGeometry();
+  void UpdatePropInstances();
+  IMaterial* Material(const std::string& name, const char* group) {
+    IMaterial* material = materials.FindMaterial(name, group);
+    material->IncrementReferenceCount();
+    return material;
+  }
+};
+
+void Scene::Impl::BuildWorld(Diagnostics& diagnostics) {
+  std::vector<CompiledBrush> brushes = BuildMapBrushes(map, diagnostics);
+  for (CompiledBrush& b : brushes)
+    for (BrushSide& side : b.sides)
+      if (auto it = compiled.side_materials.find(side.id); it != compiled.side_materials.end()) side.material = it->second;
+  std::map<int, std::vector<CompiledBrush>> by_owner;  // one mesh set per entity, for per-draw ownership
+  std::map<int, DrawOwner> owners;
+  for (CompiledBrush& b : brushes) {
+    owners[b.owner.id] = {b.owner.classname, b.owner.targetname, b.owner.id};
+    by_owner[b.owner.id].push_back(std::move(b));
+  }
+  const MaterialSizeFn sizes = [this](std::string_view name) -> glm::ivec2 {
+    bool found = false;
+    IMaterialVar* base = materials.FindMaterial(name, TEXTURE_GROUP_WORLD)->FindVar("$basetexture", &found, false);
+    if (!found || !base->IsTexture()) return {0, 0};
+    return {base->GetTextureValue()->GetMappingWidth(), base->GetTextureValue()->GetMappingHeight()};
+  };
+  for (const auto& [owner, group] : by_owner) {
+    const WorldMesh mesh = BuildWorldMesh(group, sizes);
+    for (const MeshBatch& batch : mesh.batches)
+      world.push_back({UploadBatch(api, mesh.vertices, mesh.indices, batch.first_index, batch.index_count, EmitWorldVertex),
+                       Material(batch.material, TEXTURE_GROUP_WORLD), batch.material, owners[owner]});
+  }
+  world_instance.lights = StrongestLights(lights.lights, glm::dvec3(0.0), static_cast<std::size_t>(kMaxInstanceLights));
+  world_instance.ambient_cube = lights.ambient;
+}
+
+void Scene::Impl::BuildProps(const std::vector<std::filesystem::path>& games, Diagnostics& diagnostics) {
+  std::map<std::filesystem::path, std::optional<ModelMesh>> models;
+  for (PropInstance& prop : CollectProps(map, games, diagnostics)) {
+    auto [it, added] = models.try_emplace(prop.model_path);
+    if (added) it->second = LoadObjModel(prop.model_path, diagnostics);
+    if (!it->second) continue;
+    const ModelMesh& mesh = *it->second;
+    PropDraw draw;
+    draw.lighting_origin = LightingOrigin(prop, mesh);
+    for (const ModelBatch& batch : mesh.batches) {
+      IMaterial* material = Material(batch.material, TEXTURE_GROUP_MODEL);
+      material->FindVar("$p9_geometrywidth", nullptr, false)->SetIntValue(geometry != nullptr ? geometry->GetActualWidth() : 0);
+      draw.batches.push_back({UploadBatch(api, mesh.vertices, mesh.indices, batch.first_index, batch.index_count, EmitModelVertex), material,
+                              batch.material, {prop.classname, prop.targetname, prop.entity_id}});
+    }
+    std::vector<const ICubemapTexture*> candidates;
+    for (const LoadedCubemap& c : compiled.cubemaps) candidates.push_back(c.cubemap);
+    draw.cubemap = SelectCubemap(glm::vec3(draw.lighting_origin), prop.CubemapGeometry(), candidates);
+    draw.instance.model_to_world = prop.model_to_world;
+    draw.instance.lights = StrongestLights(lights.lights, draw.lighting_origin, static_cast<std::size_t>(kMaxInstanceLights));
+    draw.instance.ambient_cube = lights.ambient;
+    draw.prop = std::move(prop);
+    props.push_back(std::move(draw));
+  }
+}
+
+void Scene::Impl::UploadGeometry() {
+  if (!compiled.geometry || compiled.geometry->rows == 0) return;
+  const GeometryTexture& g = *compiled.geometry;
+  const ImageFormat format = g.precision == GeometryPrecision::kRGBA16F ? ImageFormat::kRGBA16F : ImageFormat::kRGBA32F;
+  geometry = materials.CreateProceduralTexture("maps/" + compiled.name + "/geometry", TEXTURE_GROUP_OTHER, g.width, g.rows, format,
+                                               static_cast<int>(TEXTUREFLAGS_NOMIP | TEXTUREFLAGS_POINTSAMPLE | TEXTUREFLAGS_CLAMPS |
+                                                                TEXTUREFLAGS_CLAMPT));
+  geometry->SetTextureRegenerator(new GeometryRegenerator(g));
+  geometry->Download();
+  for (const LoadedCubemap& c : compiled.cubemaps)
+    if (c.vpd.geometry_row >= 0) c.cubemap->SetGeometryTexture(geometry);
+}
+
+// The per-instance cubemap and parallax data; re-made when cubemaps are reloaded or re-moded.
+void Scene::Impl::UpdatePropInstances() {
+  for (PropDraw& p : props) {
+    if (p.cubemap < 0) {
+      p.instance.env_cubemap = INVALID_SHADERAPI_TEXTURE_HANDLE;
+      p.instance.extension.clear();
+      continue;
+    }
+    const LoadedCubemap& c = compiled.cubemaps[static_cast<std::size_t>(p.cubemap)];
+    p.instance.env_cubemap = c.texture->GetTextureHandle();
+    p.instance.extension = PackEnvmapParallaxData(MakeEnvmapParallaxData(c.cubemap->GetParallaxParams(), c.cubemap->GetGeometryTexture()));
+  }
+}
+
+Scene::Scene(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+Scene::~Scene() = default;
+
+std::unique_ptr<Scene> Scene::Load(const std::filesystem::path& vmf, const SceneOptions& options, IMaterialSystem& materials,
+                                   IShaderAPI& api, Diagnostics& diagnostics) {
+  auto impl = std::make_unique<Impl>(materials, api);
+  auto map = LoadVmf(vmf, diagnostics);
+  if (!map) return nullptr;
+  impl->map = std::move(*map);
+  materials.AddSearchPath(options.compiled.string());  // patched materials and built cubemaps
+  for (const auto& game : options.games) materials.AddSearchPath(game.string());
+  auto compiled = LoadCompiledMap(options.compiled, vmf.stem().string(), materials, diagnostics);
+  if (!compiled) return nullptr;
+  impl->compiled = std::move(*compiled);
+  impl->lights = CollectLights(impl->map, diagnostics);
+  impl->UploadGeometry();
+  impl->BuildWorld(diagnostics);
+  impl->BuildProps(options.games, diagnostics);
+  impl->UpdatePropInstances();
+  return std::unique_ptr<Scene>(new Scene(std::move(impl)));
+}
+
+const VmfMap& Scene::Map() const { return impl_->map; }
+const LoadedMap& Scene::Compiled() const { return impl_->compiled; }
+
+void Scene::Draw(const MaterialViewState& view, std::vector<SceneDraw>* draws, bool skip_props) {
+  IMaterialSystem& materials = impl_->materials;
+  materials.SetViewState(view);
+  auto draw = [&](const Batch& b, const InstanceContext& instance) {
+    materials.Bind(b.material);
+    const int passes = materials.DrawMesh(b.mesh, kSceneFormat, &instance);
+    if (draws != nullptr)
+      for (int i = 0; i < passes; ++i) draws->push_back({b.material_name, b.material->GetShaderName(), b.owner});
+  };
+  for (const Batch& b : impl_->world) draw(b, impl_->world_instance);
+  if (skip_props) return;
+  for (const PropDraw& p : impl_->props)
+    for (const Batch& b : p.batches) draw(b, p.instance);
+}
+
+std::vector<int> Scene::PropCubemaps() const {
+  std::vector<int> out;
+  for (const PropDraw& p : impl_->props) out.push_back(p.cubemap);
+  return out;
+}
+
+void Scene::ReloadCubemaps(Diagnostics& diagnostics) {
+  for (const LoadedCubemap& c : impl_->compiled.cubemaps)
+    if (!impl_->materials.ReloadTexture(c.texture))
+      diagnostics.Warning({c.vpd.name, 0, 0}, "cubemap texture could not be reloaded after building it");
+  CubemapsChanged();
+}
+
+void Scene::CubemapsChanged() {
+  for (const Batch& b : impl_->world) TouchEnvmap(b.material);
+  impl_->UpdatePropInstances();
+}
+
+}  // namespace p9

@@ -1,0 +1,76 @@
+// Scene::ForceMode: every sample corrected with one mode, for comparisons (`render --mode`,
+// `tradeoff`), where the sample's data allows it.
+#include <cmath>
+
+#include "engine/scene.h"
+
+#include <glm/geometric.hpp>
+#include <glm/vector_relational.hpp>
+
+namespace p9 {
+namespace {
+
+bool HasVolume(const VpdData& v) { return !v.volume_name.empty() && glm::all(glm::lessThan(v.aabb_min, v.aabb_max)); }
+
+// World -> [0,1]^3 rows of the volume's bounds (for obb on a volume that is not a box).
+ObbMatrix BoundsRows(const VpdData& v) {
+  ObbMatrix m{};
+  for (int axis = 0; axis < 3; ++axis) {
+    const double extent = v.aabb_max[axis] - v.aabb_min[axis];
+    glm::vec4 row(0.0f);
+    row[axis] = static_cast<float>(1.0 / extent);
+    row.w = static_cast<float>(-v.aabb_min[axis] / extent);
+    m[static_cast<std::size_t>(axis)] = row;
+  }
+  return m;
+}
+
+// Why `mode` cannot be applied to the sample, or empty when it can (and `params` is updated).
+std::string Apply(const VpdData& v, ParallaxMode mode, CubemapParallaxParams& params) {
+  switch (mode) {
+    case ParallaxMode::kNone: break;
+    case ParallaxMode::kSphere:
+      if (params.sphere_radius <= 0) {
+        if (!HasVolume(v)) return "no parallaxradius and no volume to take a radius from";
+        params.sphere_radius = static_cast<float>(0.5 * glm::distance(v.aabb_min, v.aabb_max));  // the volume's bounding sphere
+      }
+      break;
+    case ParallaxMode::kAabb:
+      if (!HasVolume(v)) return "no parallax volume";
+      break;
+    case ParallaxMode::kObb:
+      if (!HasVolume(v)) return "no parallax volume";
+      if (v.obb_rows[0] == glm::dvec4(0.0)) params.obb = BoundsRows(v);
+      break;
+    case ParallaxMode::kConvex:
+    case ParallaxMode::kConcave:
+      if (v.mode != mode || v.geometry_row < 0) return "the compile packed no " + std::string(ParallaxModeName(mode)) + " geometry for it";
+      break;
+  }
+  params.mode = mode;
+  return {};
+}
+
+}  // namespace
+
+std::vector<std::string> Scene::ForceMode(ParallaxMode mode) {
+  std::vector<std::string> kept;
+  for (const LoadedCubemap& c : Compiled().cubemaps) {
+    CubemapParallaxParams params = ParallaxParamsFromVpd(c.vpd);
+    const std::string why = Apply(c.vpd, mode, params);
+    if (!why.empty()) {
+      kept.push_back(c.vpd.name + ": keeps " + std::string(ParallaxModeName(c.vpd.mode)) + " (" + why + ")");
+      params = ParallaxParamsFromVpd(c.vpd);
+    }
+    c.cubemap->SetParallaxParams(params);
+  }
+  CubemapsChanged();
+  return kept;
+}
+
+void Scene::RestoreModes() {
+  for (const LoadedCubemap& c : Compiled().cubemaps) c.cubemap->SetParallaxParams(ParallaxParamsFromVpd(c.vpd));
+  CubemapsChanged();
+}
+
+}  // namespace p9

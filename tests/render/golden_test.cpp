@@ -1,0 +1,87 @@
+// Golden images of every bundled scene in its own mode and without correction, and of the default
+// scene in every mode its volume allows. Tolerance: 4/255 per channel on all but 0.5% of the pixels
+// (llvmpipe's rasterisation is deterministic for one Mesa build, but its vector width follows the
+// CPU). On failure the actual image and an 8x diff go to build/test-output/golden/render/;
+// P9_UPDATE_GOLDEN=1 (scripts/rebaseline) rewrites the goldens instead.
+#include <algorithm>
+
+#include "render_fixture.h"
+#include "testscene/imageio.h"
+
+namespace p9 {
+namespace {
+
+constexpr float kTolerance = 4.0f / 255.0f;
+constexpr double kFailingFraction = 0.005;
+
+// Goldens are 8-bit PNGs, so the rendered (half-float, possibly over 1) image is compared as it
+// would be stored: clamped to 0..1.
+Image Clamped(Image image) {
+  for (float& v : image.pixels) v = std::clamp(v, 0.0f, 1.0f);
+  return image;
+}
+
+void CheckGolden(const std::string& name, const Image& rendered) {
+  const Image image = Clamped(rendered);
+  const auto golden = test::SourceDir() / "tests" / "golden" / "render" / (name + ".png");
+  if (std::getenv("P9_UPDATE_GOLDEN") != nullptr) {
+    ASSERT_EQ(WriteImageFile(golden.string(), image), "");
+    return;
+  }
+  Image expected;
+  ASSERT_EQ(ReadImageFile(golden.string(), expected), "") << "missing golden " << golden << "; run scripts/rebaseline";
+  const ImageDifference diff = CompareImages(image, expected, kTolerance);
+  const double allowed = kFailingFraction * image.width * image.height;
+  if (diff.size_mismatch || diff.failing_pixels > allowed) {
+    const auto out = test::BinaryDir() / "test-output" / "golden" / "render";
+    WriteImageFile((out / (name + ".actual.png")).string(), image);
+    WriteImageFile((out / (name + ".diff.png")).string(), DifferenceImage(image, expected));
+    ADD_FAILURE() << name << ": " << diff.failing_pixels << " pixels differ by more than " << kTolerance << " (max " << diff.max_error
+                  << "); actual and diff written to " << out;
+  }
+}
+
+struct SceneCase {
+  const char* scene;
+  const char* camera;
+  std::vector<std::optional<ParallaxMode>> modes;  // nullopt: each sample's own
+};
+
+class SceneGoldenTest : public ::testing::TestWithParam<SceneCase> {};
+
+TEST_P(SceneGoldenTest, MatchesGoldenImages) {
+  const SceneCase& c = GetParam();
+  auto renderer = test::OpenScene(c.scene);
+  ASSERT_NE(renderer, nullptr);
+  for (const auto& mode : c.modes) {
+    const RenderedView view = renderer->Render(test::SceneCamera(*renderer, c.camera), mode, false);
+    CheckGolden(std::string(c.scene) + "_" + (mode ? std::string(ParallaxModeName(*mode)) : "auto"), view.image);
+  }
+}
+
+const auto kAuto = std::optional<ParallaxMode>{};
+const auto kNone = std::optional<ParallaxMode>{ParallaxMode::kNone};
+INSTANTIATE_TEST_SUITE_P(
+    Scenes, SceneGoldenTest,
+    ::testing::Values(SceneCase{"box_room", "view_main", {kAuto, kNone, ParallaxMode::kSphere, ParallaxMode::kObb}},
+                      SceneCase{"rotated_room", "view_main", {kAuto, kNone}}, SceneCase{"hex_room", "view_main", {kAuto, kNone}},
+                      SceneCase{"l_room", "view_main", {kAuto, kNone}}, SceneCase{"curved_corridor", "view_main", {kAuto, kNone}},
+                      SceneCase{"props_room", "view_main", {kAuto, kNone}}),
+    [](const auto& param_info) { return std::string(param_info.param.scene); });
+
+TEST(SceneRender, CorrectionChangesTheReflectionAndOnlyTheReflection) {
+  auto renderer = test::OpenScene("box_room");
+  ASSERT_NE(renderer, nullptr);
+  const Camera camera = test::SceneCamera(*renderer, "view_main");
+  const Image corrected = renderer->Render(camera, std::nullopt, false).image;
+  const Image none = renderer->Render(camera, ParallaxMode::kNone, false).image;
+  const ImageDifference diff = CompareImages(corrected, none, kTolerance);
+  EXPECT_GT(diff.failing_pixels, camera.width * camera.height / 20) << "the floor's reflection must move with correction";
+  // The top rows show walls, which reflect nothing: identical.
+  for (int y = 0; y < 8; ++y)
+    for (int x = 0; x < camera.width; ++x)
+      for (int ch = 0; ch < 3; ++ch) ASSERT_NEAR(corrected.At(x, y)[ch], none.At(x, y)[ch], kTolerance) << x << "," << y;
+}
+
+}  // namespace
+}  // namespace p9

@@ -1,0 +1,103 @@
+// Traces follow the data from the VMF to the constants: every reflective brush draw carries its
+// sample's origin and unit-box rows (Mapbase's c21..c24); every prop gets its own cubemap and
+// parallax data; queued playback gives the same image and trace.
+#include <set>
+
+#include "render_fixture.h"
+#include "testscene/imageio.h"
+
+namespace p9 {
+namespace {
+
+const TracedConstant* Constant(const DrawRecord& r, int reg) {
+  for (const TracedConstant& c : r.constants)
+    if (c.stage == "ps" && c.kind == "float" && c.reg == reg) return &c;
+  return nullptr;
+}
+
+const TracedTexture* Cube(const DrawRecord& r) {
+  for (const TracedTexture& t : r.textures)
+    if (t.type == "cube") return &t;
+  return nullptr;
+}
+
+void ExpectRegister(const DrawRecord& r, int reg, const glm::vec4& want, const std::string& what) {
+  const TracedConstant* c = Constant(r, reg);
+  ASSERT_NE(c, nullptr) << what << ": c" << reg << " not traced";
+  for (int i = 0; i < 4; ++i) EXPECT_FLOAT_EQ(c->value[static_cast<std::size_t>(i)], want[i]) << what << ": c" << reg << "[" << i << "]";
+}
+
+TEST(SceneTrace, EveryReflectiveBrushDrawCarriesItsSamplesOriginAndBox) {
+  auto renderer = test::OpenScene("rotated_room");
+  ASSERT_NE(renderer, nullptr);
+  const RenderedView view = renderer->Render(test::SceneCamera(*renderer, "view_main"), std::nullopt, true);
+  ASSERT_EQ(view.trace.size(), view.draws.size());
+  const LoadedCubemap& sample = renderer->GetScene().Compiled().cubemaps.at(0);
+  ASSERT_EQ(sample.vpd.mode, ParallaxMode::kObb);
+  int reflective = 0;
+  for (std::size_t i = 0; i < view.trace.size(); ++i) {
+    const DrawRecord& r = view.trace[i];
+    if (Cube(r) == nullptr) continue;
+    ++reflective;
+    const std::string what = "draw " + std::to_string(i) + " (" + view.draws[i].material + ")";
+    EXPECT_EQ(Cube(r)->name, "maps/rotated_room/" + sample.vpd.name) << what;
+    EXPECT_EQ(view.draws[i].shader, "LightmappedGeneric") << what;
+    EXPECT_EQ(Constant(r, 21)->name, "g_EnvmapOrigin") << what;
+    EXPECT_EQ(Constant(r, 22)->name, "g_EnvmapParallaxObb[0]") << what;
+    ExpectRegister(r, 21, glm::vec4(glm::vec3(sample.vpd.origin), 1), what);
+    for (int row = 0; row < 3; ++row) ExpectRegister(r, 22 + row, glm::vec4(sample.vpd.obb_rows[static_cast<std::size_t>(row)]), what);
+    ExpectRegister(r, 25, glm::vec4(0, 0, 0, 1), what);
+  }
+  EXPECT_GE(reflective, 1) << "the mirror floor";
+}
+
+TEST(SceneTrace, EachPropGetsItsOwnCubemapAndParallaxDataQueuedOrNot) {
+  for (bool queued : {false, true}) {
+    auto renderer = test::OpenScene("props_room", queued);
+    ASSERT_NE(renderer, nullptr);
+    const Scene& scene = renderer->GetScene();
+    const RenderedView view = renderer->Render(test::SceneCamera(*renderer, "view_main"), std::nullopt, true);
+    std::set<std::string> cubemaps_used;
+    int prop_draws = 0;
+    for (std::size_t i = 0; i < view.trace.size(); ++i) {
+      if (view.draws[i].entity.classname.rfind("prop_", 0) != 0) continue;
+      ++prop_draws;
+      const DrawRecord& r = view.trace[i];
+      ASSERT_NE(Cube(r), nullptr) << "prop draw " << i;
+      // The cubemap bound is the one whose origin the parallax registers carry.
+      const TracedConstant* origin = Constant(r, 21);
+      ASSERT_NE(origin, nullptr);
+      bool matched = false;
+      for (const LoadedCubemap& c : scene.Compiled().cubemaps)
+        if ("maps/props_room/" + c.vpd.name == Cube(r)->name) {
+          matched = true;
+          EXPECT_FLOAT_EQ(origin->value[0], static_cast<float>(c.vpd.origin.x)) << Cube(r)->name;
+          EXPECT_FLOAT_EQ(origin->value[1], static_cast<float>(c.vpd.origin.y)) << Cube(r)->name;
+          EXPECT_EQ(r.ps_dynamic, static_cast<int>(c.vpd.mode)) << "the per-instance command picks the mode's dynamic combo";
+        }
+      EXPECT_TRUE(matched) << Cube(r)->name;
+      cubemaps_used.insert(Cube(r)->name);
+    }
+    EXPECT_GE(prop_draws, 2) << (queued ? "queued" : "immediate");
+    EXPECT_EQ(cubemaps_used.size(), 2u) << "props in the two rooms use the two rooms' cubemaps";
+  }
+}
+
+TEST(SceneTrace, QueuedPlaybackGivesTheSameImageAndTrace) {
+  auto immediate = test::OpenScene("props_room");
+  auto queued = test::OpenScene("props_room", true);
+  ASSERT_TRUE(immediate && queued);
+  const RenderedView a = immediate->Render(test::SceneCamera(*immediate, "view_main"), std::nullopt, true);
+  const RenderedView b = queued->Render(test::SceneCamera(*queued, "view_main"), std::nullopt, true);
+  ASSERT_EQ(a.trace.size(), b.trace.size());
+  for (std::size_t i = 0; i < a.trace.size(); ++i) {
+    EXPECT_EQ(a.trace[i].constants, b.trace[i].constants) << "draw " << i;
+    EXPECT_EQ(a.trace[i].pixel_shader, b.trace[i].pixel_shader) << "draw " << i;
+    EXPECT_EQ(a.trace[i].ps_dynamic, b.trace[i].ps_dynamic) << "draw " << i;
+  }
+  const ImageDifference diff = CompareImages(a.image, b.image, 1.0f / 255.0f);
+  EXPECT_EQ(diff.failing_pixels, 0) << "max " << diff.max_error;
+}
+
+}  // namespace
+}  // namespace p9

@@ -1,0 +1,124 @@
+// `parallax9 render MAP.vmf|OUTDIR [--game DIR]... [--camera X,Y,Z --angles P,Y,R | --camera-entity
+// NAME] [--fov DEG] [--size WxH] [--mode auto|none|sphere|aabb|obb|convex|concave] [--cubemap-size N]
+// [--queued] -o OUT.png|OUT.exr [--trace TRACE.json]`: one view of a map, compiling it and building
+// its cubemaps into a cache first when they are stale.
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "command.h"
+#include "engine/renderer.h"
+#include "render_trace.h"
+#include "testscene/imageio.h"
+#include "tier1/atomicfile.h"
+
+namespace p9::tools {
+namespace {
+
+struct RenderArgs {
+  std::string input, out, trace, camera, angles = "0,0,0", camera_entity, size = "640x480", mode = "auto", cache;
+  std::vector<std::string> games;
+  double fov = 90;
+  int cubemap_size = 0;
+  bool queued = false;
+};
+
+bool ParseSize(const std::string& text, int& w, int& h) {
+  char x = 0;
+  std::istringstream in(text);
+  return static_cast<bool>(in >> w >> x >> h) && x == 'x' && in.peek() == EOF && w > 0 && h > 0 && w <= 8192 && h <= 8192;
+}
+
+// The view's camera: --camera-entity, else --camera/--angles, else the map's first camera entity.
+std::optional<Camera> ChooseCamera(const RenderArgs& a, const VmfMap& map, Diagnostics& d) {
+  std::optional<Camera> camera;
+  if (!a.camera_entity.empty()) {
+    camera = CameraFromEntity(map, a.camera_entity, d);
+  } else if (!a.camera.empty()) {
+    std::string error;
+    const auto origin = ParseCameraOrigin(a.camera, error);
+    const auto angles = origin ? ParseCameraAngles(a.angles, error) : std::nullopt;
+    if (!angles) {
+      d.Error({"--camera", 0, 0}, error);
+      return std::nullopt;
+    }
+    camera = Camera{*origin, *angles};
+    camera->fov_x_degrees = a.fov;
+  } else {
+    for (std::string_view cls : kCameraClassnames) {
+      Diagnostics quiet;
+      if ((camera = CameraFromEntity(map, cls, quiet))) break;
+    }
+    if (!camera) d.Error({map.file, 0, 0}, "no camera: give --camera X,Y,Z or --camera-entity NAME (the map has no camera entity)");
+  }
+  return camera;
+}
+
+int RunRender(const RenderArgs& a) {
+  int w = 0, h = 0;
+  if (!ParseSize(a.size, w, h)) {
+    std::fprintf(stderr, "parallax9 render: error: --size '%s' is not WxH (e.g. 1280x720)\n", a.size.c_str());
+    return kExitUsage;
+  }
+  std::optional<ParallaxMode> mode;
+  if (a.mode != "auto") mode = ParseParallaxMode(a.mode);
+  RenderSetup setup;
+  setup.input = a.input;
+  setup.games.assign(a.games.begin(), a.games.end());
+  setup.cache = a.cache.empty() ? std::filesystem::path(a.out).parent_path() / ".p9cache" / std::filesystem::path(a.input).stem() : std::filesystem::path(a.cache);
+  setup.cubemap_size = a.cubemap_size;
+  setup.queued = a.queued;
+  setup.progress = [](const std::string& s) { std::printf("parallax9 render: %s\n", s.c_str()); };
+  Diagnostics d;
+  std::unique_ptr<Renderer> renderer = Renderer::Open(setup, d);
+  std::optional<Camera> camera = renderer ? ChooseCamera(a, renderer->GetScene().Map(), d) : std::nullopt;
+  for (const Diagnostic& x : d.All()) std::fprintf(stderr, "%s\n", x.ToString().c_str());
+  if (!camera) return kExitFailed;
+  camera->width = w;
+  camera->height = h;
+  if (a.camera_entity.empty() && a.camera.empty()) camera->fov_x_degrees = a.fov;
+  if (const std::string problem = CameraProblem(*camera); !problem.empty()) {
+    std::fprintf(stderr, "parallax9 render: error: %s\n", problem.c_str());
+    return kExitUsage;
+  }
+  std::vector<std::string> notes;
+  const RenderedView view = renderer->Render(*camera, mode, !a.trace.empty(), &notes);
+  for (const std::string& n : notes) std::printf("parallax9 render: note: %s\n", n.c_str());
+  if (const std::string e = WriteImageFile(a.out, view.image); !e.empty()) {
+    std::fprintf(stderr, "parallax9 render: error: %s\n", e.c_str());
+    return kExitUsage;
+  }
+  std::printf("parallax9 render: wrote %s (%dx%d, %zu draws)\n", a.out.c_str(), w, h, view.draws.size());
+  if (!a.trace.empty()) {
+    if (const std::string e = WriteFileAtomically(a.trace, RenderTraceJson(view).dump(1) + "\n"); !e.empty()) {
+      std::fprintf(stderr, "parallax9 render: error: %s\n", e.c_str());
+      return kExitUsage;
+    }
+    std::printf("parallax9 render: wrote %s\n", a.trace.c_str());
+  }
+  return kExitOk;
+}
+
+const bool registered = RegisterCommand({[](CLI::App& app) {
+  auto* sub = app.add_subcommand("render", "Render a view of a map (compiling it and building its cubemaps first when stale)");
+  auto a = std::make_shared<RenderArgs>();
+  sub->add_option("input", a->input, "Hammer map (.vmf) or a `parallax9 compile` output folder")->required()->check(CLI::ExistingPath);
+  sub->add_option("--game", a->games, "Game directory with materials/ and models/ (repeatable)")->check(CLI::ExistingDirectory);
+  auto* camera = sub->add_option("--camera", a->camera, "Camera position X,Y,Z (Source units, Z up)");
+  sub->add_option("--angles", a->angles, "Camera angles P,Y,R in degrees (positive pitch looks down)")->needs(camera)->capture_default_str();
+  sub->add_option("--camera-entity", a->camera_entity, "Use the point_camera/info_player_start/info_observer_point/info_target with this targetname")
+      ->excludes(camera);
+  sub->add_option("--fov", a->fov, "Horizontal field of view in degrees")->check(CLI::Range(1.0, 179.0))->capture_default_str();
+  sub->add_option("--size", a->size, "Image size WxH")->capture_default_str();
+  sub->add_option("--mode", a->mode, "Force one correction mode (auto: each sample's own)")
+      ->check(CLI::IsMember({"auto", "none", "sphere", "aabb", "obb", "convex", "concave"}))->capture_default_str();
+  sub->add_option("--cubemap-size", a->cubemap_size, "Cubemap face size for every sample (0: each sample's cubemapsize)")->check(CLI::Range(0, 2048));
+  sub->add_option("--cache", a->cache, "Where a VMF is compiled and its cubemaps built (default: next to -o, .p9cache/<map>)");
+  sub->add_flag("--queued", a->queued, "Draw through the queued shader API (a render thread)");
+  sub->add_option("-o,--out", a->out, "Image to write (.png 8-bit or .exr half float)")->required();
+  sub->add_option("--trace", a->trace, "Write the per-draw trace (JSON) here");
+  return std::function<int()>([a] { return RunRender(*a); });
+}});
+
+}  // namespace
+}  // namespace p9::tools
