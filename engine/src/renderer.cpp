@@ -141,7 +141,10 @@ std::unique_ptr<Renderer> Renderer::Open(const RenderSetup& setup, Diagnostics& 
   return std::unique_ptr<Renderer>(new Renderer(std::move(impl)));
 }
 
-RenderedView Renderer::Render(const Camera& camera, std::optional<ParallaxMode> mode, bool trace, std::vector<std::string>* notes) {
+IShaderAPI& Renderer::Device() { return *impl_->api; }
+
+RenderedView Renderer::Render(const Camera& camera, std::optional<ParallaxMode> mode, bool trace, std::vector<std::string>* notes,
+                              RenderOutput output) {
   IShaderAPI& api = *impl_->api;
   Scene& scene = *impl_->scene;
   if (mode) {
@@ -151,14 +154,16 @@ RenderedView Renderer::Render(const Camera& camera, std::optional<ParallaxMode> 
     scene.RestoreModes();
   }
   const ShaderAPITextureHandle_t color =
-      api.CreateTexture({"_rt_view", TextureType::k2D, ImageFormat::kRGBA16F, camera.width, camera.height, 1, true});
+      api.CreateTexture({"_rt_view", TextureType::k2D, output == RenderOutput::kColor ? ImageFormat::kRGBA16F : ImageFormat::kRGBA32F,
+                         camera.width, camera.height, 1, true});
   const ShaderAPITextureHandle_t depth =
       api.CreateTexture({"_rt_view_depth", TextureType::k2D, ImageFormat::kDepth24, camera.width, camera.height, 1, true});
   api.SetRenderTarget(color, 0, depth);
   api.SetViewport(0, 0, camera.width, camera.height);
-  const float black[4] = {0, 0, 0, 1};
-  api.ClearBuffers(true, true, black, 1.0f);
+  const float clear[4] = {0, 0, 0, output == RenderOutput::kColor ? 1.0f : 0.0f};
+  api.ClearBuffers(true, true, clear, 1.0f);
   MaterialViewState view;
+  view.output_mode = static_cast<int>(output);
   const auto rows = ViewProjection(camera);
   for (std::size_t r = 0; r < 4; ++r)
     for (int c = 0; c < 4; ++c) view.view_projection[r * 4 + static_cast<std::size_t>(c)] = rows[r][c];

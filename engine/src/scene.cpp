@@ -15,6 +15,7 @@ namespace {
 constexpr VertexFormat_t kSceneFormat = VERTEX_POSITION | VERTEX_NORMAL | VERTEX_TEXCOORD_SIZE(0, 2);
 
 struct Batch {
+  std::vector<std::array<glm::vec3, 3>> triangles;  // world space, kept for ray tracing
   MeshHandle mesh = 0;
   IMaterial* material = nullptr;
   std::string material_name;
@@ -118,9 +119,14 @@ void Scene::Impl::BuildWorld(Diagnostics& diagnostics) {
   };
   for (const auto& [owner, group] : by_owner) {
     const WorldMesh mesh = BuildWorldMesh(group, sizes);
-    for (const MeshBatch& batch : mesh.batches)
-      world.push_back({UploadBatch(api, mesh.vertices, mesh.indices, batch.first_index, batch.index_count, EmitWorldVertex),
+    for (const MeshBatch& batch : mesh.batches) {
+      std::vector<std::array<glm::vec3, 3>> triangles;
+      for (std::uint32_t i = batch.first_index; i + 2 < batch.first_index + batch.index_count; i += 3)
+        triangles.push_back({mesh.vertices[mesh.indices[i]].position, mesh.vertices[mesh.indices[i + 1]].position,
+                             mesh.vertices[mesh.indices[i + 2]].position});
+      world.push_back({std::move(triangles), UploadBatch(api, mesh.vertices, mesh.indices, batch.first_index, batch.index_count, EmitWorldVertex),
                        Material(batch.material, TEXTURE_GROUP_WORLD), batch.material, owners[owner]});
+    }
   }
   world_instance.lights = StrongestLights(lights.lights, glm::dvec3(0.0), static_cast<std::size_t>(kMaxInstanceLights));
   world_instance.ambient_cube = lights.ambient;
@@ -138,8 +144,17 @@ void Scene::Impl::BuildProps(const std::vector<std::filesystem::path>& games, Di
     for (const ModelBatch& batch : mesh.batches) {
       IMaterial* material = Material(batch.material, TEXTURE_GROUP_MODEL);
       material->FindVar("$p9_geometrywidth", nullptr, false)->SetIntValue(geometry != nullptr ? geometry->GetActualWidth() : 0);
-      draw.batches.push_back({UploadBatch(api, mesh.vertices, mesh.indices, batch.first_index, batch.index_count, EmitModelVertex), material,
-                              batch.material, {prop.classname, prop.targetname, prop.entity_id}});
+      std::vector<std::array<glm::vec3, 3>> triangles;
+      const auto& m = prop.model_to_world;
+      auto world_point = [&](const glm::vec3& p) {
+        return glm::vec3(m[0] * p.x + m[1] * p.y + m[2] * p.z + m[3], m[4] * p.x + m[5] * p.y + m[6] * p.z + m[7],
+                         m[8] * p.x + m[9] * p.y + m[10] * p.z + m[11]);
+      };
+      for (std::uint32_t i = batch.first_index; i + 2 < batch.first_index + batch.index_count; i += 3)
+        triangles.push_back({world_point(mesh.vertices[mesh.indices[i]].pos), world_point(mesh.vertices[mesh.indices[i + 1]].pos),
+                             world_point(mesh.vertices[mesh.indices[i + 2]].pos)});
+      draw.batches.push_back({std::move(triangles), UploadBatch(api, mesh.vertices, mesh.indices, batch.first_index, batch.index_count, EmitModelVertex),
+                              material, batch.material, {prop.classname, prop.targetname, prop.entity_id}});
     }
     std::vector<const ICubemapTexture*> candidates;
     for (const LoadedCubemap& c : compiled.cubemaps) candidates.push_back(c.cubemap);
@@ -217,6 +232,14 @@ void Scene::Draw(const MaterialViewState& view, std::vector<SceneDraw>* draws, b
   if (skip_props) return;
   for (const PropDraw& p : impl_->props)
     for (const Batch& b : p.batches) draw(b, p.instance);
+}
+
+std::vector<std::array<glm::vec3, 3>> Scene::Triangles() const {
+  std::vector<std::array<glm::vec3, 3>> out;
+  for (const Batch& b : impl_->world) out.insert(out.end(), b.triangles.begin(), b.triangles.end());
+  for (const PropDraw& p : impl_->props)
+    for (const Batch& b : p.batches) out.insert(out.end(), b.triangles.begin(), b.triangles.end());
+  return out;
 }
 
 std::vector<int> Scene::PropCubemaps() const {

@@ -111,7 +111,7 @@ bool CMaterial::DrawPass(IShaderAPI& api, const PassSnapshot& pass, MeshHandle m
 }
 
 int CMaterial::Draw(IShaderAPI& api, MeshHandle mesh, VertexFormat_t mesh_format, const InstanceContext* instance,
-                    const std::array<float, 3>& eye_position, const ProgramResolver& resolve, const MaterialWarning& warn) {
+                    const std::array<float, 3>& eye_position, int output_mode, const ProgramResolver& resolve, const MaterialWarning& warn) {
   if (shader_ == nullptr) return 0;
   if (needs_snapshot_) drawable_ = Snapshot(resolve, warn);
   if (!drawable_) return 0;
@@ -124,7 +124,7 @@ int CMaterial::Draw(IShaderAPI& api, MeshHandle mesh, VertexFormat_t mesh_format
                                 warn("material '" + name_ + "': shader " + shader_name_ + " drew more passes than it snapshotted");
                               ++pass;
                             },
-                            instance, &context_data_, eye_position};
+                            instance, &context_data_, eye_position, output_mode};
   shader_->DrawElements(params_.data(), nullptr, &api, context);
   return drawn;
 }

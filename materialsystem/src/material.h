@@ -43,7 +43,7 @@ class CMaterial final : public IMaterial {
   // Snapshots if needed, then runs the dynamic step, which draws `mesh` once per pass. Returns
   // false (after warning) when the material cannot be drawn.
   int Draw(IShaderAPI& api, MeshHandle mesh, VertexFormat_t mesh_format, const InstanceContext* instance,
-           const std::array<float, 3>& eye_position, const ProgramResolver& resolve, const MaterialWarning& warn);
+           const std::array<float, 3>& eye_position, int output_mode, const ProgramResolver& resolve, const MaterialWarning& warn);
   int SnapshotCount() const { return snapshots_; }
 
  private:

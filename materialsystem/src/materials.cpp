@@ -142,7 +142,7 @@ int CMaterialSystem::DrawMesh(MeshHandle mesh, VertexFormat_t format, const Inst
   const auto warn = [this, &key](const std::string& message) {
     if (warned_.insert(key + ":" + message).second) Warning(message);
   };
-  return material->Draw(api_, mesh, format, instance, view_.eye_position, resolve, warn);
+  return material->Draw(api_, mesh, format, instance, view_.eye_position, view_.output_mode, resolve, warn);
 }
 
 int CMaterialSystem::SnapshotCount(IMaterial* material) const {

@@ -80,6 +80,8 @@ void SetCommonPixelConstants(IMaterialVar** params, IShaderDynamicAPI& api, cons
   api.SetPixelShaderConstant(0, tint, 1);
   api.SetPixelShaderConstant(1, eye, 1);
   api.SetPixelShaderConstant(2, fullbright, 1);
+  const float output[4] = {static_cast<float>(context.output_mode), 0, 0, 0};
+  api.SetPixelShaderConstant(3, output, 1);
   if (params[kBaseTexture]->IsTexture()) api.BindTexture(SHADER_SAMPLER0, params[kBaseTexture]->GetTextureValue()->GetTextureHandle());
 }
 

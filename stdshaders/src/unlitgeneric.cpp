@@ -32,6 +32,8 @@ class UnlitGenericShader final : public IShader {
       float color[4] = {1, 1, 1, 1};
       params[kColor]->GetVecValue(color, 3);
       dynamic->SetPixelShaderConstant(0, color, 1);
+      const float output[4] = {static_cast<float>(context.output_mode), 0, 0, 0};
+      dynamic->SetPixelShaderConstant(1, output, 1);
       if (params[kBaseTexture]->IsTexture()) dynamic->BindTexture(SHADER_SAMPLER0, params[kBaseTexture]->GetTextureValue()->GetTextureHandle());
       dynamic->SetVertexShaderIndex(0);
       dynamic->SetPixelShaderIndex(0);

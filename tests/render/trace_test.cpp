@@ -101,3 +101,32 @@ TEST(SceneTrace, QueuedPlaybackGivesTheSameImageAndTrace) {
 
 }  // namespace
 }  // namespace p9
+
+namespace p9 {
+namespace {
+
+TEST(SceneOutputs, AnalysisBuffersMarkTheReflectiveFloorWithItsPositionNormalAndSample) {
+  auto renderer = test::OpenScene("box_room");
+  ASSERT_NE(renderer, nullptr);
+  const Camera camera = test::SceneCamera(*renderer, "view_main");
+  const Image position = renderer->Render(camera, std::nullopt, false, nullptr, RenderOutput::kWorldPosition).image;
+  const Image normal = renderer->Render(camera, std::nullopt, false, nullptr, RenderOutput::kWorldNormal).image;
+  const Image origin = renderer->Render(camera, std::nullopt, false, nullptr, RenderOutput::kSampleOrigin).image;
+  const Image reflection = renderer->Render(camera, std::nullopt, false, nullptr, RenderOutput::kReflection).image;
+  const glm::dvec3 sample = renderer->GetScene().Compiled().cubemaps.at(0).vpd.origin;
+  int reflective = 0;
+  for (int y = 0; y < camera.height; ++y)
+    for (int x = 0; x < camera.width; ++x) {
+      if (position.At(x, y)[3] < 0.5f) continue;
+      ++reflective;
+      ASSERT_NEAR(position.At(x, y)[2], 0.0f, 0.05f) << "the mirror floor is at z = 0";
+      ASSERT_NEAR(normal.At(x, y)[2], 1.0f, 1e-3f);
+      ASSERT_FLOAT_EQ(origin.At(x, y)[0], static_cast<float>(sample.x));
+      ASSERT_GT(reflection.At(x, y)[3], 0.5f);
+    }
+  EXPECT_GT(reflective, camera.width * camera.height / 4) << "the floor fills the lower part of view_main";
+  EXPECT_LT(position.At(camera.width / 2, 2)[3], 0.5f) << "the top rows show walls, which do not reflect";
+}
+
+}  // namespace
+}  // namespace p9

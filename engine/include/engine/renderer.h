@@ -27,6 +27,10 @@ struct RenderSetup {
   std::function<void(const std::string&)> progress;
 };
 
+// What a render writes (MaterialViewState::output_mode): the picture, or one of the analysis
+// buffers the accuracy tools read back (alpha = 1 where a surface reflects a cubemap).
+enum class RenderOutput : int { kColor = 0, kReflection = 1, kWorldPosition = 2, kWorldNormal = 3, kSampleOrigin = 4 };
+
 struct RenderedView {
   Image image;                     // linear colour, top row first
   std::vector<DrawRecord> trace;   // per device draw (when traced)
@@ -46,7 +50,10 @@ class Renderer {
   // Renders `camera` (its width and height are the image size) with every sample in its own mode,
   // or forced to `mode` where the data allows (messages for samples that keep theirs go to
   // `notes`).
-  RenderedView Render(const Camera& camera, std::optional<ParallaxMode> mode, bool trace, std::vector<std::string>* notes = nullptr);
+  // Analysis outputs render into an RGBA32F target (colour into RGBA16F).
+  RenderedView Render(const Camera& camera, std::optional<ParallaxMode> mode, bool trace, std::vector<std::string>* notes = nullptr,
+                      RenderOutput output = RenderOutput::kColor);
+  IShaderAPI& Device();
 
  private:
   struct Impl;

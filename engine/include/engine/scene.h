@@ -64,6 +64,8 @@ class Scene {
   // After cubemap textures or their parallax data changed: materials re-snapshot, props' instance
   // data is rebuilt.
   void CubemapsChanged();
+  // Every drawn triangle in world space (world brushes and props), for ray tracing.
+  std::vector<std::array<glm::vec3, 3>> Triangles() const;
   // Which cubemap (index into Compiled().cubemaps) each prop uses, in CollectProps order.
   std::vector<int> PropCubemaps() const;
 

@@ -117,6 +117,7 @@ struct ShaderDrawContext {
   std::unique_ptr<CBasePerMaterialContextData>* context_data = nullptr;
   // Source: IShaderDynamicAPI::GetWorldSpaceCameraPosition (dynamic step only).
   std::array<float, 3> eye_position{0, 0, 0};
+  int output_mode = 0;  // MaterialViewState::output_mode
 };
 
 class IShader {

@@ -4,7 +4,8 @@ layout(std140, binding = 1) uniform PSConstants {
   vec4 g_EnvmapTint;             // c0: $envmaptint, w unused
   vec4 g_EyePos;                 // c1: camera position
   vec4 g_LightingControl;        // c2: x = 1 fullbright (no light entities), else 0
-  vec4 g_Unused3[2];             // c3..c4
+  vec4 g_OutputMode;             // c3: x = MaterialViewState::output_mode (0 colour, 1 reflection, 2 position, 3 normal, 4 sample origin)
+  vec4 g_Unused4;                // c4
   vec4 g_AmbientCube[6];         // c5..c10: CBICMD_SETPIXELSHADERAMBIENTLIGHTCUBE
   vec4 g_LightCount;             // c11: CBICMD_SETPIXELSHADERLOCALLIGHTING (count, 0, 0, 0) ...
   vec4 g_Lights[8];              // c12..c19: ... (position, range), (colour, 0) per light
