@@ -75,7 +75,7 @@ struct MaterialViewState {
   std::array<float, 16> view_projection{1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};  // rows, world -> clip
   std::array<float, 3> eye_position{0, 0, 0};
   // What shaders write (parallax9's analysis outputs, for the accuracy tools): 0 the lit colour,
-  // 1 the reflection term alone, 2 world position, 3 world normal, 4 the cubemap sample origin;
+  // 1 the reflection term alone (cubemap lookup x edge fade, before $envmaptint), 2 world position, 3 world normal, 4 the cubemap sample origin;
   // alpha 1 where the surface reflects a cubemap, else 0. Shaders get it in ShaderDrawContext.
   int output_mode = 0;
 };

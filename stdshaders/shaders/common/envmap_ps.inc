@@ -37,17 +37,17 @@ void main() {
   vec3 n = normalize(v_worldNormal);
   vec4 base = texture(BaseTexture, v_texcoord);
   vec3 colour = base.rgb * p9DiffuseLight(v_worldPos, n);
-  vec3 reflection = vec3(0.0);
+  vec3 reflection = vec3(0.0);  // the cubemap lookup x edge fade, before $envmaptint
   float reflective = 0.0;
 #if ENVMAP
   vec3 reflectWorld = reflect(v_worldPos - g_EyePos.xyz, n);
   vec4 lookup = p9CorrectedLookup(reflectWorld);
-  reflection = texture(EnvmapSampler, lookup.xyz).rgb * g_EnvmapTint.rgb * lookup.w;
+  reflection = texture(EnvmapSampler, lookup.xyz).rgb * lookup.w;
   reflective = 1.0;
 #endif
   // The analysis outputs (uniform selects: ps_2_b has no dynamic branches).
   float mode = g_OutputMode.x;
-  vec4 result = vec4(colour + reflection, base.a);
+  vec4 result = vec4(colour + reflection * g_EnvmapTint.rgb, base.a);
   result = mode > 0.5 ? vec4(reflection, reflective) : result;
   result = mode > 1.5 ? vec4(v_worldPos, reflective) : result;
   result = mode > 2.5 ? vec4(n, reflective) : result;
