@@ -119,7 +119,11 @@ std::unique_ptr<Renderer> Renderer::Open(const RenderSetup& setup, Diagnostics& 
   impl->api = setup.queued ? CreateQueuedShaderAPI([] { return CreateShaderAPIOSMesa(); }) : CreateShaderAPIOSMesa();
   impl->api->SetErrorHandler([&diagnostics](std::string_view m) { diagnostics.Error({"shaderapi", 0, 0}, std::string(m)); });
   impl->materials = CreateMaterialSystem(*impl->api);
-  impl->materials->SetWarningHandler([&diagnostics](std::string_view m) { diagnostics.Warning({"materialsystem", 0, 0}, std::string(m)); });
+  // Before buildcubemaps has run, every sample's cubemap is missing by design: not worth a warning.
+  impl->materials->SetWarningHandler([&diagnostics, build_cubemaps](std::string_view m) {
+    if (build_cubemaps && m.find("(" + std::string(TEXTURE_GROUP_CUBE_MAP) + ") not found") != std::string_view::npos) return;
+    diagnostics.Warning({"materialsystem", 0, 0}, std::string(m));
+  });
   if (std::string error; !impl->materials->LoadShaderLibrary("stdshaders", &error)) {
     diagnostics.Error({"stdshaders", 0, 0}, error);
     return nullptr;
