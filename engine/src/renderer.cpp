@@ -97,6 +97,11 @@ std::unique_ptr<Renderer> Renderer::Open(const RenderSetup& setup, Diagnostics& 
     const auto source = SourceOf(setup.input, diagnostics);
     if (!source) return nullptr;
     impl->vmf = *source;
+    // A compile output without cubemaps yet (`parallax9 compile` only): build them there.
+    std::error_code ec;
+    for (const auto& entry : std::filesystem::directory_iterator(setup.input / "cubemaps", ec))
+      if (entry.path().extension() == ".vpd" && !std::filesystem::exists(std::filesystem::path(entry.path()).replace_extension(".exr")))
+        build_cubemaps = true;
   } else {
     impl->vmf = setup.input;
     impl->compiled = setup.cache;
@@ -139,8 +144,9 @@ std::unique_ptr<Renderer> Renderer::Open(const RenderSetup& setup, Diagnostics& 
       diagnostics.Error({impl->compiled.string(), 0, 0}, e);
       return nullptr;
     }
-    if (const std::string e = WriteFileAtomically(setup.cache / "build.stamp", stamp); !e.empty())
-      diagnostics.Warning({setup.cache.string(), 0, 0}, e);
+    if (!stamp.empty())
+      if (const std::string e = WriteFileAtomically(setup.cache / "build.stamp", stamp); !e.empty())
+        diagnostics.Warning({setup.cache.string(), 0, 0}, e);
   }
   return std::unique_ptr<Renderer>(new Renderer(std::move(impl)));
 }

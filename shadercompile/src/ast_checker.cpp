@@ -115,7 +115,7 @@ class Checker : public glslang::TIntermTraverser {
     std::string callee;
   };
 
-  void Report(Rule rule, const glslang::TSourceLoc& loc, std::string message, Severity severity = Severity::kError) {
+  void Report(Rule rule, const glslang::TSourceLoc& loc, std::string message, ShaderSeverity severity = ShaderSeverity::kError) {
     if (out_ == nullptr) return;
     out_->push_back({LocFile(loc, file_), loc.line, loc.column > 0 ? loc.column : 1, severity, rule, std::move(message)});
   }
@@ -206,7 +206,7 @@ class Checker : public glslang::TIntermTraverser {
       Report(Rule::kLoopForcedUnroll, loop.node->getLoc(),
              "loop runs " + std::to_string(loop.trip.count) + " times, more than " +
                  std::to_string(limits_.max_loop_iterations) + "; fxc forces it to unroll",
-             Severity::kWarning);
+             ShaderSeverity::kWarning);
     }
     const int stay_depth = frame.max_child_stay_depth + (loop.unrolled ? 0 : 1);
     if (!loop.unrolled && stay_depth > limits_.max_loop_nesting && frame.max_child_stay_depth <= limits_.max_loop_nesting) {

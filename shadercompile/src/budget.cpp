@@ -122,7 +122,7 @@ ResourceUsage CheckBudgets(TIntermNode* root, const ProfileLimits& limits, const
   auto report = [&](const Counter& counter, int limit, Rule rule, const char* what) {
     if (counter.used <= limit) return;
     const Location loc = FindDeclaration(source, counter.first_over);
-    diagnostics->push_back({file, loc.line, loc.column, Severity::kError, rule,
+    diagnostics->push_back({file, loc.line, loc.column, ShaderSeverity::kError, rule,
                             std::string("'") + counter.first_over + "' brings the shader to " + std::to_string(counter.used) +
                                 " " + what + "; " + std::string(limits.name) + " has " + std::to_string(limit)});
   };

@@ -49,7 +49,7 @@ bool Applies(const Tags& tags, std::optional<Profile> profile) {
 }
 
 void Report(std::vector<ShaderDiagnostic>* out, const std::string& file, int line, Rule rule, std::string message,
-            Severity severity = Severity::kError) {
+            ShaderSeverity severity = ShaderSeverity::kError) {
   if (out) out->push_back({file, line, 1, severity, rule, std::move(message)});
 }
 
@@ -158,7 +158,7 @@ ComboHeader ParseComboHeader(const std::string& source, const std::string& file,
       if (Applies(tags, profile)) skip_texts.emplace_back(expr, number);
     } else if (std::regex_search(line, m, kNoColon)) {
       Report(diagnostics, file, number, Rule::kComboSyntax,
-             "'" + m[1].str() + "' needs a colon (\"// " + m[1].str() + ": ...\"); the line is ignored", Severity::kWarning);
+             "'" + m[1].str() + "' needs a colon (\"// " + m[1].str() + ": ...\"); the line is ignored", ShaderSeverity::kWarning);
     }
   }
   // SKIP may name combos declared after it, so parse skips once all names are known.

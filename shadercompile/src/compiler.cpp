@@ -40,7 +40,7 @@ ComboOutcome CompileCombo(const std::string& source, const std::string& path, Pr
 void Merge(const ComboHeader& header, const Combo& combo, std::vector<ShaderDiagnostic>& from, std::set<std::string>& seen,
            std::vector<ShaderDiagnostic>& into) {
   for (ShaderDiagnostic& d : from) {
-    if (d.severity == Severity::kNote) continue;
+    if (d.severity == ShaderSeverity::kNote) continue;
     if (!seen.insert(FormatDiagnostic(d)).second) continue;
     if (!header.statics.empty() || !header.dynamics.empty()) d.message += " [combo " + DescribeCombo(header, combo) + "]";
     into.push_back(std::move(d));
@@ -67,7 +67,7 @@ ShaderCompileResult CompileShaderCombos(const std::string& source, const std::st
   result.shader_name = std::filesystem::path(path).stem().string();
   const auto profile = ResolveProfile(source, path, options.profile);
   if (!profile) {
-    result.diagnostics.push_back({path, 1, 1, Severity::kError, Rule::kComboSyntax,
+    result.diagnostics.push_back({path, 1, 1, ShaderSeverity::kError, Rule::kComboSyntax,
                                   "no profile: add '// PROFILE: ps_3_0', a _ps30-style name suffix, or pass --profile"});
     return result;
   }
@@ -101,7 +101,7 @@ ShaderCompileResult CompileShaderCombos(const std::string& source, const std::st
   }
   result.included_files.assign(included.begin(), included.end());
   result.ok = std::none_of(result.diagnostics.begin(), result.diagnostics.end(),
-                           [](const ShaderDiagnostic& d) { return d.severity == Severity::kError; });
+                           [](const ShaderDiagnostic& d) { return d.severity == ShaderSeverity::kError; });
   return result;
 }
 

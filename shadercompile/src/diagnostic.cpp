@@ -47,11 +47,11 @@ std::vector<Rule> AllRules() {
   return rules;
 }
 
-std::string_view SeverityName(Severity severity) {
+std::string_view SeverityName(ShaderSeverity severity) {
   switch (severity) {
-    case Severity::kError: return "error";
-    case Severity::kWarning: return "warning";
-    case Severity::kNote: return "note";
+    case ShaderSeverity::kError: return "error";
+    case ShaderSeverity::kWarning: return "warning";
+    case ShaderSeverity::kNote: return "note";
   }
   return "error";
 }

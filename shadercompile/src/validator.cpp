@@ -129,7 +129,7 @@ void CompileAndEstimate(const std::string& source, const ValidateOptions& option
   const auto messages = ParseInfoLog(log);
   result.slots.unavailable_reason = messages.empty() ? "glslang produced no SPIR-V" : messages.front().text;
   ShaderDiagnostic note = main_loc;
-  note.severity = Severity::kNote;
+  note.severity = ShaderSeverity::kNote;
   note.rule = Rule::kNoSpirvEstimate;
   note.message = "no instruction-slot estimate: glslang cannot produce SPIR-V for this source (" +
                  result.slots.unavailable_reason + ")";
@@ -140,7 +140,7 @@ void CompileAndEstimate(const std::string& source, const ValidateOptions& option
 
 bool ValidationResult::ok() const {
   return std::none_of(diagnostics.begin(), diagnostics.end(),
-                      [](const ShaderDiagnostic& d) { return d.severity == Severity::kError; });
+                      [](const ShaderDiagnostic& d) { return d.severity == ShaderSeverity::kError; });
 }
 
 ValidationResult ValidateShader(const std::string& source, const ValidateOptions& options) {
@@ -178,10 +178,10 @@ ValidationResult ValidateShader(const std::string& source, const ValidateOptions
     const std::string file = m.file.empty() ? options.file_name : m.file;
     const std::string& file_text = file == options.file_name ? source : IncludedText(file, included_text);
     result.diagnostics.push_back(
-        {file, line, ColumnFor(rule, file, line, file_text, options.file_name, facts), Severity::kError, rule, text});
+        {file, line, ColumnFor(rule, file, line, file_text, options.file_name, facts), ShaderSeverity::kError, rule, text});
   }
   if (!blocking && options.estimate_slots) {
-    const ShaderDiagnostic main_loc{options.file_name, facts.main_line, std::max(1, facts.main_column), Severity::kError,
+    const ShaderDiagnostic main_loc{options.file_name, facts.main_line, std::max(1, facts.main_column), ShaderSeverity::kError,
                               Rule::kGlslang, ""};
     CompileAndEstimate(source, options, limits, main_loc, result);
   }

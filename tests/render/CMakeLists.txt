@@ -21,3 +21,6 @@ set_tests_properties(cli.render_unknown_camera PROPERTIES PASS_REGULAR_EXPRESSIO
 add_test(NAME cli.demo_every_mode
   COMMAND $<TARGET_FILE:parallax9> demo --width 64 --height 48 --out ${CMAKE_CURRENT_BINARY_DIR}/cli_demo)
 set_tests_properties(cli.demo_every_mode PROPERTIES PASS_REGULAR_EXPRESSION "box_room_obb\\.png.*box_room_modes\\.png" FAIL_REGULAR_EXPRESSION "warning|error")
+add_test(NAME cli.render_compile_output
+  COMMAND sh -c "rm -rf '${CMAKE_CURRENT_BINARY_DIR}/cli_out' && $<TARGET_FILE:parallax9> compile ${P9_SCENES}/hex_room.vmf --game ${P9_SCENES}/game -o '${CMAKE_CURRENT_BINARY_DIR}/cli_out' >/dev/null && $<TARGET_FILE:parallax9> render '${CMAKE_CURRENT_BINARY_DIR}/cli_out' --game ${P9_SCENES}/game --size 64x48 --cubemap-size 16 --mode convex -o '${CMAKE_CURRENT_BINARY_DIR}/cli_out/hex.exr' && test -s '${CMAKE_CURRENT_BINARY_DIR}/cli_out/cubemaps/c80_-64_64.exr'")
+set_tests_properties(cli.render_compile_output PROPERTIES PASS_REGULAR_EXPRESSION "building cubemaps.*wrote .*hex\\.exr" FAIL_REGULAR_EXPRESSION "error|warning")

@@ -226,11 +226,11 @@ TEST_P(ValidatorCase, ReportsExactlyTheExpectedRulesAndLines) {
   std::string all;
   for (const ShaderDiagnostic& d : result.diagnostics) {
     all += FormatDiagnostic(d) + "\n";
-    if (d.severity != Severity::kNote) actual.insert({std::string(GetRuleInfo(d.rule).code), d.line});
+    if (d.severity != ShaderSeverity::kNote) actual.insert({std::string(GetRuleInfo(d.rule).code), d.line});
   }
   EXPECT_EQ(actual, c.expected) << all;
   const bool has_error = std::any_of(result.diagnostics.begin(), result.diagnostics.end(),
-                                     [](const ShaderDiagnostic& d) { return d.severity == Severity::kError; });
+                                     [](const ShaderDiagnostic& d) { return d.severity == ShaderSeverity::kError; });
   EXPECT_EQ(result.ok(), !has_error);
   if (c.expected.empty()) {
     EXPECT_TRUE(result.ok()) << all;

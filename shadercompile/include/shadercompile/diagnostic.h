@@ -39,7 +39,7 @@ enum class Rule : std::uint8_t {
   kComboRange,          // P9051 bad "min..max" range or duplicate name
 };
 
-enum class Severity : std::uint8_t { kError, kWarning, kNote };
+enum class ShaderSeverity : std::uint8_t { kError, kWarning, kNote };
 
 struct RuleInfo {
   std::string_view code;  // "P9010"
@@ -56,13 +56,13 @@ struct ShaderDiagnostic {
   std::string file;
   int line = 0;
   int column = 0;
-  Severity severity = Severity::kError;
+  ShaderSeverity severity = ShaderSeverity::kError;
   Rule rule = Rule::kGlslang;
   std::string message;
 };
 
 // `FILE:LINE:COL: error P9NNN: message (fxc X####)`.
 std::string FormatDiagnostic(const ShaderDiagnostic& diagnostic);
-std::string_view SeverityName(Severity severity);
+std::string_view SeverityName(ShaderSeverity severity);
 
 }  // namespace p9
