@@ -103,8 +103,8 @@ ParallaxResult CorrectConvex(glm::dvec3 position, glm::dvec3 reflection, glm::dv
   for (const RelativePlane& plane : planes) {
     const glm::dvec3 n(plane);
     const double along = glm::dot(n, r);
-    const double s = std::max(plane.w - glm::dot(n, qc), 0.0) / std::max(along, kParallaxEpsilon);
-    if (along > kParallaxEpsilon) t = std::min(t, s);
+    const double s = std::max(plane.w - glm::dot(n, qc), 0.0) / std::max(along, kParallaxParallel);
+    if (along > kParallaxParallel) t = std::min(t, s);
   }
   return {qc + r * t, ParallaxFade(glm::length(q - qc), fade_distance)};
 }

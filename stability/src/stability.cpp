@@ -431,7 +431,7 @@ Bound ShippedBound(const std::string& name) {
       {"obb_parallel_rays", {2e-02, 5e-07}},
       {"obb_faces_edges_corners", {1e-03, 2e-06}},
       {"obb_outside", {5e-05, 5e-06}},
-      {"convex_parallel_rays", {3.15, 3.15}},
+      {"convex_parallel_rays", {0.2, 5e-07}},  // max: grazing rays off a rotated face edge
       {"convex_faces_edges_corners", {5e-04, 2e-06}},
       {"convex_outside", {5e-04, 5e-06}},
       {"concave_parallel_rays", {3.15, 2e-07}},

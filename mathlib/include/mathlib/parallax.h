@@ -22,6 +22,7 @@ namespace p9 {
 
 // Constants shared with parallax_correct.inc (P9_PARALLAX_*).
 inline constexpr double kParallaxEpsilon = 1.0e-8;       // smallest |denominator| (parallel ray)
+inline constexpr double kParallaxParallel = 1.0e-6;      // convex: |dot(n, r)| below this is parallel (P9_PARALLAX_PARALLEL)
 inline constexpr double kParallaxFar = 1.0e8;            // distance along the ray when nothing is hit
 inline constexpr double kParallaxFadeDistance = 8.0;     // default fade distance outside a volume
 

@@ -37,6 +37,11 @@
 // Smallest |denominator|: a ray component at or below it counts as parallel to the face, and a
 // parallel face never bounds the ray.
 #define P9_PARALLAX_EPSILON 1.0e-8
+// A plane counts as parallel to the (unit) ray below this |dot(normal, ray)|. Float rounding leaves
+// about 1e-8 on rotated planes, so a tighter threshold let float and double disagree about whether
+// a plane the ray runs along stops it (`parallax9 stability`, convex_parallel_rays); a plane this
+// close to parallel would be met at least 1e6 units away, where no volume reaches.
+#define P9_PARALLAX_PARALLEL 1.0e-6
 // The distance along the ray when nothing is hit (an open volume): a far point, i.e. no parallax.
 // Both stay inside fp24 range (ps_2_0's minimum precision, about 1e-19..1e19).
 #define P9_PARALLAX_FAR 1.0e8
@@ -154,8 +159,8 @@ vec4 p9ParallaxConvex(vec3 worldPos, vec3 reflectWorld, vec3 origin, sampler2D g
     if (i >= count) break;
     vec4 plane = p9GeometryPlane(geometry, geometrySize, row, i);
     float along = dot(plane.xyz, r);
-    float s = max(plane.w - dot(plane.xyz, qc), 0.0) / max(along, P9_PARALLAX_EPSILON);
-    t = along > P9_PARALLAX_EPSILON ? min(t, s) : t;
+    float s = max(plane.w - dot(plane.xyz, qc), 0.0) / max(along, P9_PARALLAX_PARALLEL);
+    t = along > P9_PARALLAX_PARALLEL ? min(t, s) : t;
   }
   return vec4(qc + r * t, p9ParallaxFade(length(q - qc), fadeDistance));
 }
