@@ -27,6 +27,8 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 # libtinyobjloader-dev ships a CMake config (tinyobjloader::tinyobjloader, float real_t).
 find_package(tinyobjloader CONFIG REQUIRED)
+# libembree-dev (Embree 3) ships embree-config.cmake (imported target `embree`), for reference/.
+find_package(embree 3 REQUIRED)
 if(P9_BUILD_TESTS)
   find_package(GTest CONFIG REQUIRED)
 endif()

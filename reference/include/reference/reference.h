@@ -1,0 +1,115 @@
+// The ray-traced reflection reference (issue 7): for every reflective pixel of a raster view, the
+// reflected eye ray traced against the scene's real triangles (Embree), and the pixel's own cubemap
+// looked up in the exact direction from its sample origin to the hit. The cubemap capture shaded
+// that hit exactly as the lookup returns it, so the only difference left between a corrected
+// raster reflection and this reference is the parallax approximation (plus cube resolution and
+// filtering). docs/accuracy.md "Speed and accuracy" uses it.
+#pragma once
+
+#include <array>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/vec3.hpp>
+
+#include "engine/camera.h"
+#include "engine/renderer.h"
+#include "shaderapi/image.h"
+
+namespace p9 {
+
+// A cube environment as buildcubemaps writes it: a vertical strip of six square faces in
+// D3DCUBEMAP_FACES order (+X -X +Y -Y +Z -Z), texels laid out by the D3D9/GL face table
+// (docs/architecture.md "Conventions").
+class CubeImage {
+ public:
+  // `strip` must be N wide and 6N high (N >= 1); otherwise nullopt and `error` says why.
+  static std::optional<CubeImage> FromStrip(Image strip, std::string* error = nullptr);
+  // Reads a strip image file (OpenImageIO).
+  static std::optional<CubeImage> Read(const std::filesystem::path& path, std::string* error = nullptr);
+
+  int Size() const { return size_; }
+  // Texel (x, y) of `face`, RGB.
+  glm::vec3 Texel(int face, int x, int y) const;
+  // Bilinear lookup in direction `dir` (need not be unit length, must not be zero): the face and
+  // face coordinates by the face table, texel centres at (i + 0.5) / N, clamped at the face edge.
+  glm::vec3 Sample(const glm::dvec3& dir) const;
+  // Nearest-texel lookup (which face and texel `dir` falls in).
+  static void FaceTexel(const glm::dvec3& dir, int size, int& face, int& x, int& y);
+
+ private:
+  CubeImage(Image strip, int size) : strip_(std::move(strip)), size_(size) {}
+  Image strip_;
+  int size_ = 0;
+};
+
+// Embree 3 over a triangle soup (both faces hit: Embree's default without backface culling).
+class RayTracer {
+ public:
+  explicit RayTracer(const std::vector<std::array<glm::vec3, 3>>& triangles);
+  ~RayTracer();
+  RayTracer(const RayTracer&) = delete;
+  RayTracer& operator=(const RayTracer&) = delete;
+
+  // Distance along `dir` (unit length) from `origin` to the first triangle with t in (t_near,
+  // t_far), or nullopt when the ray escapes.
+  std::optional<double> Intersect(const glm::dvec3& origin, const glm::dvec3& dir, double t_near = 0.0,
+                                  double t_far = 1e30) const;
+  std::size_t TriangleCount() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+struct ReferenceView {
+  Image reflection;       // the reference reflection (RGB, alpha 1) on reflective pixels, 0 elsewhere
+  Image mask;             // 1 on reflective pixels (all channels), 0 elsewhere
+  int reflective_pixels = 0;
+  int escaped_rays = 0;   // reflective pixels whose ray hit nothing (looked up by the reflection direction)
+  int unmatched_origin = 0;  // reflective pixels whose sample origin matches no cubemap (left 0)
+  std::string error;      // non-empty: the reference could not be made (a cubemap file unreadable)
+};
+
+// Renders `camera`'s world position, normal and sample-origin buffers (every sample in its own
+// mode) and traces each reflective pixel's reflected ray: reflect(P - eye, N) from P, hit H, then
+// the pixel's cubemap (CompiledDir()/cubemaps/<name>.exr) sampled bilinearly along H - origin
+// (along the reflection itself when the ray escapes).
+ReferenceView ReferenceReflection(Renderer& renderer, const Camera& camera);
+// The same with a tracer built once for the scene (Triangles()) and cubemaps read once.
+class ReferenceTracer {
+ public:
+  // Empty `error` on success. The cubemaps are read from `cube_dir` (default:
+  // renderer.CompiledDir()/cubemaps): the same samples (files are named by origin) built at another
+  // size, so a reference can be shaded from larger cubemaps than the raster view uses.
+  explicit ReferenceTracer(Renderer& renderer, const std::filesystem::path& cube_dir = {});
+  ~ReferenceTracer();
+  const std::string& Error() const { return error_; }
+  ReferenceView Trace(const Camera& camera);
+
+ private:
+  Renderer& renderer_;
+  std::unique_ptr<RayTracer> tracer_;
+  std::vector<std::optional<CubeImage>> cubes_;
+  std::string error_;
+};
+
+// Error of a raster reflection (RenderOutput::kReflection) against the reference, over the mask's
+// pixels: RGB with non-reflective pixels zeroed in both, compared with OpenImageIO's
+// ImageBufAlgo::compare; RMSE is rescaled from all pixels to the reflective ones. PSNR has peak 1.
+struct ReflectionError {
+  double rmse = 0;
+  double psnr_db = 0;   // 20 log10(1 / rmse); capped at 200 for an exact match
+  double max_error = 0;
+  int pixels = 0;       // reflective pixels compared
+};
+ReflectionError CompareReflection(const Image& raster, const Image& reference, const Image& mask);
+
+// |raster - reference| over the mask as a heat map (black 0 -> red -> yellow -> white at
+// `full_scale`), non-reflective pixels dark grey.
+Image ErrorHeatMap(const Image& raster, const Image& reference, const Image& mask, float full_scale = 0.25f);
+
+}  // namespace p9

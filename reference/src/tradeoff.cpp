@@ -1,0 +1,316 @@
+// The speed/accuracy trade: timing, reference comparison and validator cost per mode and size.
+#include "reference/tradeoff.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <sstream>
+
+#include "engine/renderer.h"
+#include "shadercompile/validator.h"
+
+namespace p9 {
+namespace {
+
+std::string ReadText(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string Fixed(double v, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+FrameTimes Median(std::vector<double> ms) {
+  FrameTimes t;
+  if (ms.empty()) return t;
+  std::sort(ms.begin(), ms.end());
+  t.min = ms.front();
+  t.max = ms.back();
+  const std::size_t n = ms.size();
+  t.median = n % 2 == 1 ? ms[n / 2] : 0.5 * (ms[n / 2 - 1] + ms[n / 2]);
+  return t;
+}
+
+std::string SceneName(const std::filesystem::path& input) {
+  return std::filesystem::is_directory(input) ? input.filename().string() : input.stem().string();
+}
+
+}  // namespace
+
+ShaderCost ModeShaderCost(ParallaxMode mode) {
+  static std::mutex mutex;
+  static std::map<ParallaxMode, ShaderCost> cache;
+  std::lock_guard<std::mutex> lock(mutex);
+  if (auto it = cache.find(mode); it != cache.end()) return it->second;
+  ShaderCost cost;
+  const bool ps30 = mode == ParallaxMode::kConvex || mode == ParallaxMode::kConcave;
+  cost.source = ps30 ? "lightmappedgeneric_ps30.glsl" : "lightmappedgeneric_ps20b.glsl";
+  const std::filesystem::path dir = P9_TRADEOFF_STDSHADERS_DIR;
+  const std::string source = ReadText(dir / cost.source);
+  if (source.empty()) {
+    cost.error = "cannot read " + (dir / cost.source).string();
+    return cache[mode] = cost;
+  }
+  const std::vector<Profile> profiles = ps30 ? std::vector<Profile>{Profile::kPs30}
+                                             : std::vector<Profile>{Profile::kPs20, Profile::kPs2b, Profile::kPs30};
+  for (Profile profile : profiles) {
+    ValidateOptions options;
+    options.profile = profile;
+    options.file_name = (dir / cost.source).string();
+    options.defines = {{"ENVMAP", "1"}, {"MODE", std::to_string(static_cast<int>(mode))}};
+    options.include_dirs = {dir.string(), P9_TRADEOFF_TEXTUREPACK_GLSL_DIR};
+    const ValidationResult result = ValidateShader(source, options);
+    if (!result.ok()) {
+      for (const ShaderDiagnostic& d : result.diagnostics)
+        if (d.severity == ShaderSeverity::kError && cost.error.empty()) cost.error = std::string(ProfileName(profile)) + ": " + d.message;
+      continue;
+    }
+    cost.profile = ProfileName(profile);
+    cost.slots = result.slots.total();
+    cost.arithmetic = result.slots.arithmetic;
+    cost.texture = result.slots.texture;
+    cost.error.clear();
+    break;
+  }
+  return cache[mode] = cost;
+}
+
+std::vector<std::filesystem::path> BundledScenes() {
+  std::vector<std::filesystem::path> scenes;
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(P9_TRADEOFF_SCENES_DIR, ec))
+    if (entry.path().extension() == ".vmf") scenes.push_back(entry.path());
+  std::sort(scenes.begin(), scenes.end());
+  return scenes;
+}
+
+std::filesystem::path BundledGame() { return std::filesystem::path(P9_TRADEOFF_SCENES_DIR) / "game"; }
+
+TradeoffReport RunTradeoff(const TradeoffOptions& options, Diagnostics& diagnostics) {
+  TradeoffReport report;
+  auto progress = [&](const std::string& s) {
+    if (options.progress) options.progress(s);
+  };
+  const int largest = options.cubemap_sizes.empty() ? 0 : *std::max_element(options.cubemap_sizes.begin(), options.cubemap_sizes.end());
+  report.reference_size = options.reference_size > 0 ? options.reference_size : largest;
+  for (const std::filesystem::path& input : options.inputs) {
+    const std::string scene = SceneName(input);
+    auto open = [&](int size) {
+      RenderSetup setup;
+      setup.input = input;
+      setup.games = options.games;
+      setup.cache = options.cache / (scene + "_" + std::to_string(size));
+      setup.cubemap_size = size;
+      setup.progress = [&, size](const std::string& s) { progress(scene + " " + std::to_string(size) + ": " + s); };
+      return Renderer::Open(setup, diagnostics);
+    };
+    // The reference cubemaps: built (when stale) before any size is measured.
+    std::filesystem::path reference_cubes;
+    if (std::unique_ptr<Renderer> r = open(report.reference_size)) reference_cubes = r->CompiledDir() / "cubemaps";
+    else continue;
+    for (int size : options.cubemap_sizes) {
+      std::unique_ptr<Renderer> renderer = open(size);
+      if (!renderer) continue;
+      // Which modes apply: ForceMode says which samples keep their own; a mode every sample refuses
+      // is not measured.
+      std::vector<ParallaxMode> modes;
+      std::map<ParallaxMode, std::vector<std::string>> notes;
+      const std::size_t samples = renderer->GetScene().Compiled().cubemaps.size();
+      for (ParallaxMode mode : options.modes) {
+        std::vector<std::string> kept = renderer->GetScene().ForceMode(mode);
+        renderer->GetScene().RestoreModes();
+        if (samples > 0 && kept.size() >= samples) {
+          if (size == options.cubemap_sizes.front())
+            report.skipped.push_back(scene + ": " + std::string(ParallaxModeName(mode)) + " not applicable (" + kept.front() + ")");
+          continue;
+        }
+        modes.push_back(mode);
+        notes[mode] = std::move(kept);
+      }
+      ReferenceTracer tracer(*renderer, reference_cubes);
+      if (!tracer.Error().empty()) {
+        diagnostics.Error({input.string(), 0, 0}, tracer.Error());
+        continue;
+      }
+      for (const std::string& view_name : options.views) {
+        std::optional<Camera> camera = CameraFromEntity(renderer->GetScene().Map(), view_name, diagnostics);
+        if (!camera) continue;
+        camera->width = options.width;
+        camera->height = options.height;
+        progress(scene + " " + view_name + " cubemap " + std::to_string(size) + ": tracing the reference");
+        ReferenceView reference = tracer.Trace(*camera);
+        TradeoffView images{scene, view_name, size, reference.reflection, reference.mask, {}};
+        for (ParallaxMode mode : modes) {
+          TradeoffResult r;
+          r.scene = scene;
+          r.view = view_name;
+          r.mode = mode;
+          r.cubemap_size = size;
+          r.notes = notes[mode];
+          r.cost = ModeShaderCost(mode);
+          const Image raster = renderer->Render(*camera, mode, false, nullptr, RenderOutput::kReflection).image;
+          r.error = CompareReflection(raster, reference.reflection, reference.mask);
+          if (options.time_frames) {
+            std::vector<double> ms;
+            for (int i = 0; i < options.warmup_frames + options.frames; ++i) {
+              const auto start = std::chrono::steady_clock::now();
+              (void)renderer->Render(*camera, mode, false);
+              const auto end = std::chrono::steady_clock::now();
+              if (i >= options.warmup_frames) ms.push_back(std::chrono::duration<double, std::milli>(end - start).count());
+            }
+            r.frame_ms = Median(ms);
+          }
+          progress(scene + " " + view_name + " cubemap " + std::to_string(size) + " " + std::string(ParallaxModeName(mode)) + ": psnr " +
+                   Fixed(r.error.psnr_db, 2) + " dB, rmse " + Fixed(r.error.rmse, 4) + ", median " + Fixed(r.frame_ms.median, 2) + " ms");
+          report.results.push_back(std::move(r));
+          if (size == largest) images.reflections.emplace_back(mode, raster);
+        }
+        if (size == largest) report.views.push_back(std::move(images));
+      }
+      renderer->GetScene().RestoreModes();
+    }
+  }
+  return report;
+}
+
+const TradeoffResult* FindResult(const TradeoffReport& report, const std::string& scene, const std::string& view, ParallaxMode mode,
+                                 int cubemap_size) {
+  for (const TradeoffResult& r : report.results)
+    if (r.scene == scene && r.view == view && r.mode == mode && r.cubemap_size == cubemap_size) return &r;
+  return nullptr;
+}
+
+nlohmann::json TradeoffJson(const TradeoffReport& report) {
+  nlohmann::json results = nlohmann::json::array();
+  for (const TradeoffResult& r : report.results) {
+    results.push_back({{"scene", r.scene},
+                       {"view", r.view},
+                       {"mode", std::string(ParallaxModeName(r.mode))},
+                       {"cubemap_size", r.cubemap_size},
+                       {"frame_ms", {{"min", r.frame_ms.min}, {"median", r.frame_ms.median}, {"max", r.frame_ms.max}}},
+                       {"rmse", r.error.rmse},
+                       {"psnr_db", r.error.psnr_db},
+                       {"max_error", r.error.max_error},
+                       {"reflective_pixels", r.error.pixels},
+                       {"slots", r.cost.slots},
+                       {"profile", r.cost.profile},
+                       {"notes", r.notes}});
+  }
+  return {{"results", results}, {"reference_cubemap_size", report.reference_size}, {"skipped", report.skipped}};
+}
+
+std::string TradeoffMarkdown(const TradeoffReport& report, const std::string& command_line, const std::string& sheet_name,
+                             const std::string& plot_name) {
+  std::ostringstream md;
+  md << "# parallax9 tradeoff\n\n`" << command_line << "`\n\n"
+     << "Error is over reflective pixels against the ray-traced reference (linear RGB, PSNR with peak 1); frame time is one "
+        "`Renderer::Render` on llvmpipe (draw and readback), median of the timed frames with min and max; slots are the DX9 "
+        "validator's estimate for LightmappedGeneric's pixel shader with that mode. The reference is shaded from "
+     << report.reference_size << "-texel cubemaps at every size.\n\n";
+  std::string key;
+  for (const TradeoffResult& r : report.results) {
+    const std::string k = r.scene + "/" + r.view;
+    if (k != key) {
+      key = k;
+      md << "\n## " << r.scene << " — " << r.view << "\n\n"
+         << "| cubemap | mode | median ms | min–max ms | RMSE | PSNR dB | max error | slots | profile |\n"
+         << "|---|---|---|---|---|---|---|---|---|\n";
+    }
+    md << "| " << r.cubemap_size << " | " << ParallaxModeName(r.mode) << " | " << Fixed(r.frame_ms.median, 2) << " | "
+       << Fixed(r.frame_ms.min, 2) << "–" << Fixed(r.frame_ms.max, 2) << " | " << Fixed(r.error.rmse, 4) << " | " << Fixed(r.error.psnr_db, 2)
+       << " | " << Fixed(r.error.max_error, 3) << " | " << r.cost.slots << " | " << (r.cost.profile.empty() ? "—" : r.cost.profile) << " |\n";
+  }
+  if (!report.skipped.empty()) {
+    md << "\n## Not applicable\n\n";
+    for (const std::string& s : report.skipped) md << "* " << s << "\n";
+  }
+  md << "\n![contact sheet](" << sheet_name << ")\n\n![error against cost](" << plot_name << ")\n";
+  return md.str();
+}
+
+std::string TradeoffSvg(const TradeoffReport& report) {
+  const double W = 720, H = 480, left = 70, right = 150, top = 30, bottom = 60;
+  bool timed = false;
+  double xmax = 0, ymax = 0;
+  for (const TradeoffResult& r : report.results) timed = timed || r.frame_ms.median > 0;
+  auto xof = [&](const TradeoffResult& r) { return timed ? r.frame_ms.median : static_cast<double>(r.cost.slots); };
+  for (const TradeoffResult& r : report.results) xmax = std::max(xmax, xof(r)), ymax = std::max(ymax, r.error.rmse);
+  xmax = xmax > 0 ? xmax * 1.1 : 1;
+  ymax = ymax > 0 ? ymax * 1.1 : 1;
+  const char* colours[6] = {"#d62728", "#ff7f0e", "#2ca02c", "#1f77b4", "#9467bd", "#8c564b"};
+  std::ostringstream svg;
+  svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << W << "\" height=\"" << H << "\" font-family=\"sans-serif\" font-size=\"12\">\n"
+      << "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
+      << "<line x1=\"" << left << "\" y1=\"" << H - bottom << "\" x2=\"" << W - right << "\" y2=\"" << H - bottom << "\" stroke=\"black\"/>\n"
+      << "<line x1=\"" << left << "\" y1=\"" << top << "\" x2=\"" << left << "\" y2=\"" << H - bottom << "\" stroke=\"black\"/>\n"
+      << "<text x=\"" << (left + W - right) / 2 << "\" y=\"" << H - 20 << "\" text-anchor=\"middle\">"
+      << (timed ? "median frame time (ms, llvmpipe)" : "pixel shader slots (validator estimate)") << "</text>\n"
+      << "<text x=\"15\" y=\"" << (top + H - bottom) / 2 << "\" transform=\"rotate(-90 15 " << (top + H - bottom) / 2
+      << ")\" text-anchor=\"middle\">RMSE against the reference</text>\n";
+  for (int i = 0; i <= 4; ++i) {
+    const double fx = xmax * i / 4, fy = ymax * i / 4;
+    const double px = left + (W - left - right) * i / 4, py = H - bottom - (H - top - bottom) * i / 4;
+    svg << "<text x=\"" << px << "\" y=\"" << H - bottom + 16 << "\" text-anchor=\"middle\">" << Fixed(fx, timed ? 1 : 0) << "</text>\n"
+        << "<text x=\"" << left - 6 << "\" y=\"" << py + 4 << "\" text-anchor=\"end\">" << Fixed(fy, 3) << "</text>\n";
+  }
+  for (const TradeoffResult& r : report.results) {
+    const double px = left + (W - left - right) * xof(r) / xmax, py = H - bottom - (H - top - bottom) * r.error.rmse / ymax;
+    const double radius = 2.0 + std::log2(std::max(r.cubemap_size, 8)) - 3.0;
+    svg << "<circle cx=\"" << Fixed(px, 1) << "\" cy=\"" << Fixed(py, 1) << "\" r=\"" << Fixed(radius, 1) << "\" fill=\""
+        << colours[static_cast<int>(r.mode) % 6] << "\" fill-opacity=\"0.7\"><title>" << r.scene << " " << r.view << " "
+        << ParallaxModeName(r.mode) << " " << r.cubemap_size << "</title></circle>\n";
+  }
+  for (int m = 0; m < 6; ++m) {
+    const double y = top + 10 + 18 * m;
+    svg << "<circle cx=\"" << W - right + 20 << "\" cy=\"" << y << "\" r=\"5\" fill=\"" << colours[m] << "\"/>"
+        << "<text x=\"" << W - right + 30 << "\" y=\"" << y + 4 << "\">" << ParallaxModeName(static_cast<ParallaxMode>(m)) << "</text>\n";
+  }
+  svg << "<text x=\"" << W - right + 12 << "\" y=\"" << top + 130 << "\">larger dot:</text>\n"
+      << "<text x=\"" << W - right + 12 << "\" y=\"" << top + 146 << "\">larger cubemap</text>\n</svg>\n";
+  return svg.str();
+}
+
+Image ContactSheet(const TradeoffReport& report) {
+  int tile_w = 0, tile_h = 0;
+  std::size_t columns = 1;
+  for (const TradeoffView& v : report.views) {
+    tile_w = std::max(tile_w, v.reference.width);
+    tile_h = std::max(tile_h, v.reference.height);
+    columns = std::max(columns, 1 + v.reflections.size());
+  }
+  const int gap = 4;
+  const int cols = static_cast<int>(columns);
+  const int rows = 2 * static_cast<int>(report.views.size());
+  Image sheet(std::max(1, cols * (tile_w + gap)), std::max(1, rows * (tile_h + gap)));
+  for (std::size_t i = 0; i < sheet.pixels.size(); i += 4) sheet.pixels[i] = sheet.pixels[i + 1] = sheet.pixels[i + 2] = 1.0f, sheet.pixels[i + 3] = 1.0f;
+  auto blit = [&](const Image& tile, int col, int row) {
+    for (int y = 0; y < tile.height; ++y)
+      for (int x = 0; x < tile.width; ++x) {
+        float* o = sheet.At(col * (tile_w + gap) + x, row * (tile_h + gap) + y);
+        const float* p = tile.At(x, y);
+        o[0] = p[0], o[1] = p[1], o[2] = p[2], o[3] = 1.0f;
+      }
+  };
+  for (std::size_t v = 0; v < report.views.size(); ++v) {
+    const TradeoffView& view = report.views[v];
+    const int row = 2 * static_cast<int>(v);
+    blit(view.reference, 0, row);
+    blit(view.mask, 0, row + 1);
+    for (std::size_t m = 0; m < view.reflections.size(); ++m) {
+      blit(view.reflections[m].second, static_cast<int>(m) + 1, row);
+      blit(ErrorHeatMap(view.reflections[m].second, view.reference, view.mask), static_cast<int>(m) + 1, row + 1);
+    }
+  }
+  return sheet;
+}
+
+}  // namespace p9

@@ -1,0 +1,123 @@
+// `parallax9 tradeoff [MAP.vmf|OUTDIR]... [--game DIR]... [--camera-entity NAME]... [--cubemap-sizes
+// 16,32,64,128] [--size WxH] [--frames N] --out DIR`: every applicable correction mode at every
+// cubemap size on each view — frame time on llvmpipe, error against the ray-traced reference, the
+// validator's slot estimate — written as DIR/report.json, report.md, contact_sheet.png and
+// error_vs_cost.svg (all replaced together). Without a map it runs on the bundled scenes.
+#include <cstdio>
+#include <sstream>
+
+#include "command.h"
+#include "reference/tradeoff.h"
+#include "testscene/imageio.h"
+#include "tier1/atomicfile.h"
+
+namespace p9::tools {
+namespace {
+
+struct TradeoffArgs {
+  std::vector<std::string> inputs, games, views;
+  std::string sizes = "16,32,64,128", out, cache, image_size = "320x240";
+  int frames = 20, warmup = 3;
+};
+
+bool ParseSizes(const std::string& text, std::vector<int>& sizes) {
+  std::istringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    try {
+      std::size_t used = 0;
+      const int n = std::stoi(item, &used);
+      if (used != item.size() || n < 1 || n > 2048) return false;
+      sizes.push_back(n);
+    } catch (const std::exception&) {
+      return false;
+    }
+  }
+  return !sizes.empty();
+}
+
+int RunTradeoffCommand(const TradeoffArgs& a, const std::string& command_line) {
+  TradeoffOptions options;
+  options.cubemap_sizes.clear();
+  if (!ParseSizes(a.sizes, options.cubemap_sizes)) {
+    std::fprintf(stderr, "parallax9 tradeoff: error: --cubemap-sizes '%s' is not a list of sizes 1..2048 separated by commas\n", a.sizes.c_str());
+    return kExitUsage;
+  }
+  char x = 0;
+  std::istringstream size_in(a.image_size);
+  if (!(size_in >> options.width >> x >> options.height) || x != 'x' || size_in.peek() != EOF || options.width < 1 || options.height < 1 ||
+      options.width > 4096 || options.height > 4096) {
+    std::fprintf(stderr, "parallax9 tradeoff: error: --size '%s' is not WxH\n", a.image_size.c_str());
+    return kExitUsage;
+  }
+  if (a.inputs.empty()) {
+    options.inputs = BundledScenes();
+    options.games = {BundledGame()};
+  } else {
+    options.inputs.assign(a.inputs.begin(), a.inputs.end());
+  }
+  options.games.insert(options.games.end(), a.games.begin(), a.games.end());
+  if (!a.views.empty()) options.views = a.views;
+  options.frames = a.frames;
+  options.warmup_frames = a.warmup;
+  const std::filesystem::path out = a.out;
+  options.cache = a.cache.empty() ? out / ".p9cache" : std::filesystem::path(a.cache);
+  options.progress = [](const std::string& s) {
+    std::printf("parallax9 tradeoff: %s\n", s.c_str());
+    std::fflush(stdout);
+  };
+  Diagnostics d;
+  const TradeoffReport report = RunTradeoff(options, d);
+  for (const Diagnostic& e : d.All()) std::fprintf(stderr, "%s\n", e.ToString().c_str());
+  if (report.results.empty()) {
+    std::fprintf(stderr, "parallax9 tradeoff: error: nothing was measured\n");
+    return kExitFailed;
+  }
+  StagedFiles files;
+  std::string error = files.Stage(out / "report.json", TradeoffJson(report).dump(1) + "\n");
+  if (error.empty()) error = files.Stage(out / "report.md", TradeoffMarkdown(report, command_line, "contact_sheet.png", "error_vs_cost.svg"));
+  if (error.empty()) error = files.Stage(out / "error_vs_cost.svg", TradeoffSvg(report));
+  if (error.empty()) {
+    // WriteImageFile is atomic on its own; writing to the staged path makes it part of the commit.
+    const std::filesystem::path staged = files.StagePath(out / "contact_sheet.png");
+    std::filesystem::path staged_png = staged;
+    staged_png += ".png";
+    error = WriteImageFile(staged_png.string(), ContactSheet(report));
+    std::error_code ec;
+    if (error.empty()) std::filesystem::rename(staged_png, staged, ec);
+    if (error.empty() && ec) error = "cannot write " + staged.string() + ": " + ec.message();
+  }
+  if (error.empty()) error = files.Commit();
+  if (!error.empty()) {
+    std::fprintf(stderr, "parallax9 tradeoff: error: %s\n", error.c_str());
+    return kExitUsage;
+  }
+  std::printf("parallax9 tradeoff: wrote %s/report.json, report.md, contact_sheet.png, error_vs_cost.svg (%zu results)\n", out.string().c_str(),
+              report.results.size());
+  return d.HasErrors() ? kExitFailed : kExitOk;
+}
+
+const bool registered = RegisterCommand({[](CLI::App& app) {
+  auto* sub = app.add_subcommand("tradeoff", "Measure every correction mode's speed and accuracy against a ray-traced reference");
+  auto a = std::make_shared<TradeoffArgs>();
+  sub->add_option("input", a->inputs, "Hammer maps (.vmf) or compile output folders (default: the bundled scenes)")->check(CLI::ExistingPath);
+  sub->add_option("--game", a->games, "Game directory with materials/ and models/ (repeatable)")->check(CLI::ExistingDirectory);
+  sub->add_option("--camera-entity", a->views, "Views: camera entity targetnames (repeatable; default view_main)");
+  sub->add_option("--cubemap-sizes", a->sizes, "Cubemap face sizes, comma-separated")->capture_default_str();
+  sub->add_option("--size", a->image_size, "Image size WxH")->capture_default_str();
+  sub->add_option("--frames", a->frames, "Timed frames per mode (median, min, max)")->check(CLI::Range(10, 1000))->capture_default_str();
+  sub->add_option("--warmup", a->warmup, "Untimed frames before timing")->check(CLI::Range(0, 100))->capture_default_str();
+  sub->add_option("--cache", a->cache, "Where maps are compiled and cubemaps built (default: DIR/.p9cache)");
+  sub->add_option("--out", a->out, "Output folder")->required();
+  return std::function<int()>([a] {
+    std::string command_line = "parallax9 tradeoff";
+    for (const std::string& i : a->inputs) command_line += " " + i;
+    for (const std::string& g : a->games) command_line += " --game " + g;
+    for (const std::string& v : a->views) command_line += " --camera-entity " + v;
+    command_line += " --cubemap-sizes " + a->sizes + " --size " + a->image_size + " --frames " + std::to_string(a->frames) + " --out " + a->out;
+    return RunTradeoffCommand(*a, command_line);
+  });
+}});
+
+}  // namespace
+}  // namespace p9::tools
