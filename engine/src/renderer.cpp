@@ -1,5 +1,9 @@
 #include "engine/renderer.h"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <fstream>
 #include <sstream>
 
@@ -41,6 +45,26 @@ std::optional<std::filesystem::path> SourceOf(const std::filesystem::path& out_d
   diagnostics.Error({(out_dir / "maps").string(), 0, 0}, "no compiled map manifest naming its source VMF (run `parallax9 compile` first)");
   return std::nullopt;
 }
+
+// An exclusive lock on the cache directory for the life of the object (flock(2)), so two
+// processes rendering the same map never build into, or read from, a half-written cache.
+class CacheLock {
+ public:
+  explicit CacheLock(const std::filesystem::path& dir) {
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    fd_ = ::open((dir / ".lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ >= 0) ::flock(fd_, LOCK_EX);
+  }
+  ~CacheLock() {
+    if (fd_ >= 0) ::close(fd_);  // releases the lock
+  }
+  CacheLock(const CacheLock&) = delete;
+  CacheLock& operator=(const CacheLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
 
 }  // namespace
 
@@ -92,6 +116,7 @@ std::unique_ptr<Renderer> Renderer::Open(const RenderSetup& setup, Diagnostics& 
   };
   bool build_cubemaps = false;
   std::string stamp;
+  const CacheLock lock(std::filesystem::is_directory(setup.input) ? setup.input : setup.cache);
   if (std::filesystem::is_directory(setup.input)) {
     impl->compiled = setup.input;
     const auto source = SourceOf(setup.input, diagnostics);

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <string>
 
 #include "engine/renderer.h"
 
@@ -29,7 +30,11 @@ inline std::unique_ptr<Renderer> OpenScene(const std::string& scene, bool queued
   RenderSetup setup;
   setup.input = SourceDir() / "scenes" / (scene + ".vmf");
   setup.games = {SourceDir() / "scenes" / "game"};
-  setup.cache = BinaryDir() / "render_tests" / (scene + (queued ? "_queued" : ""));
+  // A fresh cache per test: each test builds its own cubemaps, so no test depends on what another
+  // (possibly running at the same time) left, and immediate and queued renderers start alike.
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  setup.cache = BinaryDir() / "render_tests" / (std::string(info->test_suite_name()) + "." + info->name()) / (scene + (queued ? "_queued" : ""));
+  std::filesystem::remove_all(setup.cache);
   setup.cubemap_size = kTestCubemapSize;
   setup.queued = queued;
   Diagnostics d;
