@@ -165,7 +165,8 @@ struct Generator {
   const Volume& v;
   std::mt19937_64 rng;
   std::uniform_real_distribution<double> unit{0.0, 1.0}, sym{-1.0, 1.0};
-  std::uniform_int_distribution<int> axis{0, 2};
+  std::uniform_int_distribution<int> axis_distribution{0, 2};
+  int Axis() { return axis_distribution(rng); }
 
   dvec3 RandomDir() {
     dvec3 d;
@@ -180,7 +181,7 @@ struct Generator {
   dvec3 ParallelRay(const dvec3& local_point) {
     dvec3 r = RandomDir();
     const int kind = static_cast<int>(unit(rng) * 6.0);
-    const int a = axis(rng);
+    const int a = Axis();
     const int b = (a + 1 + static_cast<int>(unit(rng) * 2.0)) % 3;
     if (v.shape == Shape::kSphere) {
       // Tangent to the sphere through the point's radius (perpendicular to q).
@@ -211,7 +212,7 @@ struct Generator {
     if (v.shape == Shape::kSphere) return RandomDir() * v.half.x;
     dvec3 p = Inside();
     const int snaps = 1 + static_cast<int>(unit(rng) * 3.0);  // face, edge, corner
-    const int first = axis(rng);
+    const int first = Axis();
     for (int k = 0; k < snaps; ++k) {
       const int c = (first + k) % 3;
       p[c] = Sign() * v.half[c];
@@ -227,7 +228,7 @@ struct Generator {
     const double scale = std::pow(10.0, 4.0 * unit(rng));  // 1 .. 10^4 units out
     if (v.shape == Shape::kSphere) return RandomDir() * (v.half.x + scale * unit(rng) + 1e-3);
     dvec3 p = Inside();
-    const int c = axis(rng);
+    const int c = Axis();
     p[c] = Sign() * (v.half[c] + scale * (0.001 + unit(rng)));
     if (unit(rng) < 0.3) p[(c + 1) % 3] = Sign() * (v.half[(c + 1) % 3] + scale * unit(rng));
     return p;
@@ -288,7 +289,9 @@ std::uint64_t Seed(const std::string& name) {
 }
 
 void Fill(Case& c, const Volume& v, Grid grid, int count) {
-  Generator g{v, std::mt19937_64(Seed(c.name)), {}, {}, {}};
+  // Only the first two members: `{}` for the distributions would replace their ranges with the
+  // defaults ([0, 1) and [0, INT_MAX]), which an assert build caught as an axis index of millions.
+  Generator g{v, std::mt19937_64(Seed(c.name))};
   c.inputs.reserve(static_cast<std::size_t>(count));
   for (std::size_t i = 0; i < static_cast<std::size_t>(count); ++i) c.inputs.push_back(g.Next(grid, i));
 }
@@ -422,67 +425,67 @@ struct Bound {
 // only on the p99 (ill-conditioned inputs, docs/accuracy.md).
 Bound ShippedBound(const std::string& name) {
   static const std::vector<std::pair<std::string, Bound>> bounds = {
-      {"sphere_parallel_rays", {1e-03, 5e-06}},
-      {"sphere_faces_edges_corners", {1e-04, 5e-07}},
-      {"sphere_outside", {5e-05, 1e-06}},
-      {"aabb_parallel_rays", {5e-06, 2e-07}},
+      {"sphere_parallel_rays", {1e-03, 2e-05}},
+      {"sphere_faces_edges_corners", {5e-04, 5e-06}},
+      {"sphere_outside", {1e-03, 1e-05}},
+      {"aabb_parallel_rays", {5e-06, 5e-07}},
       {"aabb_faces_edges_corners", {1e-05, 5e-07}},
       {"aabb_outside", {1e-05, 5e-07}},
-      {"obb_parallel_rays", {2e-02, 5e-07}},
-      {"obb_faces_edges_corners", {1e-03, 2e-06}},
-      {"obb_outside", {5e-05, 5e-06}},
+      {"obb_parallel_rays", {5e-02, 1e-06}},
+      {"obb_faces_edges_corners", {5e-03, 2e-06}},
+      {"obb_outside", {5e-05, 1e-05}},
       {"convex_parallel_rays", {0.2, 5e-07}},  // max: grazing rays off a rotated face edge
       {"convex_faces_edges_corners", {5e-04, 2e-06}},
-      {"convex_outside", {5e-04, 5e-06}},
-      {"concave_parallel_rays", {3.15, 2e-07}},
+      {"convex_outside", {5e-04, 1e-05}},
+      {"concave_parallel_rays", {3e+00, 5e-07}},
       {"concave_faces_edges_corners", {2e-05, 5e-07}},
-      {"concave_outside", {2e-06, 2e-07}},
-      {"sphere_at_16384", {2e-05, 5e-07}},
-      {"sphere_at_32768", {5e-05, 5e-07}},
-      {"sphere_at_100000", {1e-04, 5e-07}},
-      {"aabb_at_16384", {1e-06, 1e-07}},
-      {"aabb_at_32768", {5e-07, 1e-07}},
-      {"aabb_at_100000", {5e-07, 1e-07}},
+      {"concave_outside", {1e-05, 5e-07}},
+      {"sphere_at_16384", {5e-04, 5e-06}},
+      {"sphere_at_32768", {5e-04, 5e-06}},
+      {"sphere_at_100000", {5e-04, 5e-06}},
+      {"aabb_at_16384", {1e-06, 2e-07}},
+      {"aabb_at_32768", {1e-06, 2e-07}},
+      {"aabb_at_100000", {5e-07, 2e-07}},
       {"obb_at_16384", {2e-02, 1e-04}},
       {"obb_at_32768", {1e-01, 2e-04}},
-      {"obb_at_100000", {5e-03, 5e-04}},
-      {"convex_at_16384", {2e-04, 5e-06}},
-      {"convex_at_32768", {1e-04, 2e-06}},
-      {"convex_at_100000", {1e-04, 2e-06}},
-      {"concave_at_16384", {1e-06, 2e-07}},
-      {"concave_at_32768", {5e-07, 2e-07}},
-      {"concave_at_100000", {5e-07, 2e-07}},
-      {"none_extreme", {1e-09, 1e-09}},
+      {"obb_at_100000", {2e-02, 5e-04}},
+      {"convex_at_16384", {5e-04, 5e-06}},
+      {"convex_at_32768", {5e-04, 5e-06}},
+      {"convex_at_100000", {2e-04, 5e-06}},
+      {"concave_at_16384", {2e-06, 5e-07}},
+      {"concave_at_32768", {5e-06, 5e-07}},
+      {"concave_at_100000", {1e-06, 5e-07}},
+      {"none_extreme", {1e-07, 1e-07}},
       {"sphere_extreme", {2e-03, 1e-03}},
-      {"aabb_extreme", {5e-07, 2e-07}},
+      {"aabb_extreme", {1e-06, 2e-07}},
       {"obb_extreme", {5e-03, 2e-03}},
       {"convex_extreme", {1e-01, 2e-03}},
-      {"concave_extreme", {3.15, 2e-05}},
-      {"sphere_under_1_unit", {1e-04, 5e-07}},
-      {"sphere_over_10000", {2e-04, 5e-07}},
-      {"aabb_under_1_unit", {1e-06, 1e-07}},
-      {"aabb_over_10000", {1e-05, 5e-07}},
-      {"obb_under_1_unit", {5e-03, 1e-03}},
+      {"concave_extreme", {3e+00, 5e-05}},
+      {"sphere_under_1_unit", {5e-04, 5e-06}},
+      {"sphere_over_10000", {5e-04, 5e-06}},
+      {"aabb_under_1_unit", {1e-06, 2e-07}},
+      {"aabb_over_10000", {2e-05, 5e-07}},
+      {"obb_under_1_unit", {2e-02, 2e-03}},
       {"obb_over_10000", {2e-04, 1e-06}},
-      {"convex_under_1_unit", {5e-02, 1e-03}},
+      {"convex_under_1_unit", {2e+00, 2e-03}},
       {"convex_over_10000", {2e-04, 1e-06}},
-      {"concave_under_1_unit", {1e-06, 2e-07}},
-      {"concave_over_10000", {2e-06, 2e-07}},
+      {"concave_under_1_unit", {5e-06, 5e-07}},
+      {"concave_over_10000", {5e-05, 5e-07}},
       {"aabb_flat", {2e-07, 1e-07}},
-      {"aabb_needle", {1e-08, 1e-10}},
-      {"obb_flat", {2e-04, 5e-06}},
-      {"convex_flat", {2e-04, 5e-06}},
+      {"aabb_needle", {5e-08, 1e-10}},
+      {"obb_flat", {2e-03, 5e-06}},
+      {"convex_flat", {2e-03, 5e-06}},
       {"convex_rgba32f_relative_at_origin", {1e-03, 2e-06}},
       {"convex_rgba16f_relative_at_origin", {1e+00, 1e-02}},
-      {"convex_rgba32f_relative_at_16384", {1e-04, 2e-06}},
-      {"convex_rgba16f_relative_at_16384", {5e-01, 1e-02}},
+      {"convex_rgba32f_relative_at_16384", {5e-04, 2e-06}},
+      {"convex_rgba16f_relative_at_16384", {2e+00, 1e-02}},
       {"convex_rgba32f_relative_at_32768", {2e-02, 2e-06}},
       {"convex_rgba16f_relative_at_32768", {2e+00, 2e-02}},
-      {"convex_rgba32f_relative_size_100", {1e-03, 1e-05}},
-      {"convex_rgba16f_relative_size_100", {1e+00, 1e-01}},
-      {"convex_rgba32f_relative_size_10000", {1e-04, 1e-06}},
-      {"convex_rgba16f_relative_size_10000", {5e-01, 5e-03}},
-      {"convex_2048_rows_texel_centres", {5e-04, 2e-06}},
+      {"convex_rgba32f_relative_size_100", {5e-03, 2e-05}},
+      {"convex_rgba16f_relative_size_100", {2e+00, 1e-01}},
+      {"convex_rgba32f_relative_size_10000", {5e-04, 2e-06}},
+      {"convex_rgba16f_relative_size_10000", {1e+00, 5e-03}},
+      {"convex_2048_rows_texel_centres", {5e-03, 2e-06}},
   };
   for (const auto& [n, b] : bounds)
     if (n == name) return b;
@@ -630,7 +633,7 @@ std::vector<CaseMaker> Makers() {
                         std::mt19937_64 pick(Seed(name));
                         for (int i = 0; i < count; ++i) {
                           const int r = static_cast<int>(pick() % 2048);
-                          Generator g{volumes[static_cast<std::size_t>(r)], std::mt19937_64(pick()), {}, {}, {}};
+                          Generator g{volumes[static_cast<std::size_t>(r)], std::mt19937_64(pick())};
                           Input in = g.Next(Grid::kMixed, static_cast<std::size_t>(i));
                           in.row = r;
                           c.inputs.push_back(in);
