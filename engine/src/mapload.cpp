@@ -14,7 +14,8 @@ ObbMatrix Rows(const std::array<glm::dvec4, 3>& rows) {
   return {glm::vec4(rows[0]), glm::vec4(rows[1]), glm::vec4(rows[2])};
 }
 
-// World -> [0,1]^3 rows of an axis-aligned box.
+}  // namespace
+
 ObbMatrix BoundsRows(const glm::dvec3& lo, const glm::dvec3& hi) {
   ObbMatrix m{};
   for (int axis = 0; axis < 3; ++axis) {
@@ -28,6 +29,8 @@ ObbMatrix BoundsRows(const glm::dvec3& lo, const glm::dvec3& hi) {
   }
   return m;
 }
+
+namespace {
 
 bool HasBoxRows(const VpdData& vpd) { return vpd.obb_rows[0] != glm::dvec4(0.0); }
 

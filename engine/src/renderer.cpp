@@ -71,11 +71,12 @@ class CacheLock {
 std::string BuildStamp(const std::filesystem::path& vmf, const RenderSetup& setup) {
   std::uint64_t h = kFnvOffset;
   Mix(h, P9_ENGINE_VERSION);
-  Mix(h, ReadAll(vmf));
+  const std::string map_text = ReadAll(vmf);
+  Mix(h, map_text);
   for (const auto& game : setup.games) Mix(h, std::filesystem::absolute(game).string());
   Mix(h, std::to_string(setup.cubemap_size) + "/" + std::to_string(static_cast<int>(setup.precision)));
   Diagnostics ignored;
-  if (const auto map = LoadVmfFromBuffer(vmf.string(), ReadAll(vmf), ignored)) {
+  if (const auto map = LoadVmfFromBuffer(vmf.string(), map_text, ignored)) {
     const VmtFileResolver resolve = GameDirectoryResolver(setup.games);
     auto material_files = [&](const VmfEntity& e) {
       for (const VmfSolid& solid : e.solids)

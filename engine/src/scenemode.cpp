@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "engine/scene.h"
+#include "engine/mapload.h"
 
 #include <glm/geometric.hpp>
 #include <glm/vector_relational.hpp>
@@ -11,19 +12,6 @@ namespace p9 {
 namespace {
 
 bool HasVolume(const VpdData& v) { return !v.volume_name.empty() && glm::all(glm::lessThan(v.aabb_min, v.aabb_max)); }
-
-// World -> [0,1]^3 rows of the volume's bounds (for obb on a volume that is not a box).
-ObbMatrix BoundsRows(const VpdData& v) {
-  ObbMatrix m{};
-  for (int axis = 0; axis < 3; ++axis) {
-    const double extent = v.aabb_max[axis] - v.aabb_min[axis];
-    glm::vec4 row(0.0f);
-    row[axis] = static_cast<float>(1.0 / extent);
-    row.w = static_cast<float>(-v.aabb_min[axis] / extent);
-    m[static_cast<std::size_t>(axis)] = row;
-  }
-  return m;
-}
 
 // Why `mode` cannot be applied to the sample, or empty when it can (and `params` is updated).
 std::string Apply(const VpdData& v, ParallaxMode mode, CubemapParallaxParams& params) {
@@ -40,7 +28,7 @@ std::string Apply(const VpdData& v, ParallaxMode mode, CubemapParallaxParams& pa
       break;
     case ParallaxMode::kObb:
       if (!HasVolume(v)) return "no parallax volume";
-      if (v.obb_rows[0] == glm::dvec4(0.0)) params.obb = BoundsRows(v);
+      if (v.obb_rows[0] == glm::dvec4(0.0)) params.obb = BoundsRows(v.aabb_min, v.aabb_max);
       break;
     case ParallaxMode::kConvex:
     case ParallaxMode::kConcave:

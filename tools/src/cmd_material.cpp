@@ -1,21 +1,18 @@
 // `parallax9 material NAME --game DIR [--game DIR]... [--shaders LIB]... [--json]`: a material as
 // its shader will see it, after patches, fallbacks and conditionals.
 #include <algorithm>
-#include <cctype>
 #include <cstdio>
 
 #include <nlohmann/json.hpp>
 
 #include "command.h"
+#include "engine/vmf.h"  // EqualsIgnoreCase
 #include "materialsystem/imaterialsystem.h"
 #include "materialsystem/vmt.h"
 
 namespace p9::tools {
 namespace {
 
-bool EqualsIgnoreCase(std::string_view a, std::string_view b) {
-  return std::ranges::equal(a, b, [](char x, char y) { return std::tolower(static_cast<unsigned char>(x)) == std::tolower(static_cast<unsigned char>(y)); });
-}
 
 struct MaterialOptions {
   std::string name;

@@ -35,6 +35,8 @@ struct LoadedMap {
 // radius, bounds, geometry row, apply-to, priority and the priority volume (sphere around the
 // origin, or the parallax volume as an OBB — its box rows, or its bounds for other shapes).
 CubemapParallaxParams ParallaxParamsFromVpd(const VpdData& vpd);
+// World -> unit box [0,1]^3 rows of the axis-aligned box lo..hi (a degenerate axis gives a 0 row).
+ObbMatrix BoundsRows(const glm::dvec3& lo, const glm::dvec3& hi);
 
 // Reads OUTDIR/maps/<map>.json and the files it names. Missing or malformed files are reported
 // naming them; returns nullopt when the manifest or a VPD cannot be read.
