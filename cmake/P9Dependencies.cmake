@@ -29,6 +29,9 @@ find_package(nlohmann_json CONFIG REQUIRED)
 find_package(tinyobjloader CONFIG REQUIRED)
 # libembree-dev (Embree 3) ships embree-config.cmake (imported target `embree`), for reference/.
 find_package(embree 3 REQUIRED)
+# libqhull-dev ships QhullConfig.cmake (Qhull::qhull_r, the reentrant C library), for the convex
+# hull a concave parallax volume is also corrected by in convex mode.
+find_package(Qhull CONFIG REQUIRED)
 if(P9_BUILD_TESTS)
   find_package(GTest CONFIG REQUIRED)
 endif()

@@ -9,6 +9,8 @@
 #include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
 
+#include "engine/convexhull.h"
+
 namespace p9 {
 namespace {
 
@@ -94,6 +96,15 @@ std::vector<Winding> Triangles(const std::vector<const CompiledBrush*>& brushes)
   return out;
 }
 
+// The convex proxy of a several-brush volume: the hull of every brush vertex. Empty when qhull
+// finds no 3-d hull (the brushes are flat), which the brush builder already rejects.
+std::vector<Plane> HullPlanes(const std::vector<const CompiledBrush*>& brushes) {
+  std::vector<glm::dvec3> points;
+  for (const CompiledBrush* brush : brushes)
+    for (const BrushSide& side : brush->sides) points.insert(points.end(), side.winding.begin(), side.winding.end());
+  return ConvexHullPlanes(points).planes;
+}
+
 // The exact mode for a volume: one axis-aligned box -> aabb, one box -> obb, one other convex
 // brush -> convex, several brushes -> concave.
 ParallaxMode ExactMode(const std::vector<const CompiledBrush*>& brushes) {
@@ -112,7 +123,7 @@ bool Fits(ParallaxMode mode, const std::vector<const CompiledBrush*>& brushes) {
     case ParallaxMode::kSphere: return true;
     case ParallaxMode::kAabb:
     case ParallaxMode::kObb: return brushes.size() == 1 && UnitBoxMatrix(*brushes[0]).has_value();
-    case ParallaxMode::kConvex: return brushes.size() == 1;
+    case ParallaxMode::kConvex: return !brushes.empty();  // several brushes: their convex hull
     case ParallaxMode::kConcave: return !brushes.empty();
   }
   return false;
@@ -131,6 +142,8 @@ void FillVolumeData(CubemapSample& s, const std::vector<const CompiledBrush*>& b
   if (brushes.size() == 1) {
     if (auto rows = UnitBoxMatrix(*brushes[0])) s.obb_rows = *rows;
     for (const BrushSide& side : brushes[0]->sides) s.planes.push_back(side.plane);
+  } else {
+    s.planes = HullPlanes(brushes);
   }
   s.triangles = Triangles(brushes);
 }

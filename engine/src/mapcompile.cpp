@@ -5,6 +5,7 @@
 #include <set>
 
 #include "materialsystem/vmt.h"
+#include "stdshaders/envmapparallax.h"
 #include "texturepack/exr.h"
 #include "texturepack/pack.h"
 #include "tier1/atomicfile.h"
@@ -18,25 +19,66 @@ std::string Lower(std::string_view text) {
   return out;
 }
 
-// Geometry rows for convex and concave samples; a sample whose row cannot be packed falls back.
+GeometryRowInput PlaneRow(const CubemapSample& s) {
+  GeometryRowInput row;
+  row.origin = s.origin;
+  row.kind = GeometryKind::kConvexPlanes;
+  for (const Plane& p : s.planes) row.planes.emplace_back(p.normal, p.dist);
+  return row;
+}
+
+GeometryRowInput TriangleRow(const CubemapSample& s) {
+  GeometryRowInput row;
+  row.origin = s.origin;
+  row.kind = GeometryKind::kConcaveTriangles;
+  for (const Winding& t : s.triangles)
+    if (t.size() == 3) row.triangles.push_back({t[0], t[1], t[2]});
+  return row;
+}
+
+// A row longer than the shaders' validated loop bound would be walked only in part (a silently
+// wrong exit), so it is refused naming the sample, its volume and the counts.
+std::string OverShaderBound(const CubemapSample& s, const GeometryRowInput& row) {
+  const bool planes = row.kind == GeometryKind::kConvexPlanes;
+  const std::size_t count = planes ? row.planes.size() : row.triangles.size();
+  const std::size_t bound = static_cast<std::size_t>(planes ? kMaxParallaxPlanes : kMaxParallaxTriangles);
+  if (count <= bound) return {};
+  return "env_cubemap " + std::to_string(s.entity_id) + ": volume " + QuoteForMessage(s.volume_name) + " has " + std::to_string(count) +
+         (planes ? " planes" : " triangles") + ", over the shaders' bound of " + std::to_string(bound);
+}
+
+// The mode a sample falls back to when its geometry cannot be packed: its box, else none.
+void FallBack(CubemapSample& s) { s.mode = s.obb_rows[0] != glm::dvec4(0.0) ? ParallaxMode::kObb : ParallaxMode::kNone; }
+
+// Geometry rows for convex and concave samples, then the convex hulls of the concave ones (after
+// every sample's own row, so a hull left out moves no other row). A sample whose row cannot be
+// packed falls back with an error; a hull that cannot only loses convex mode, with a warning.
 GeometryTexture PackSampleGeometry(CompiledMap& out, const CompileOptions& options, const std::string& file, Diagnostics& diagnostics) {
   std::vector<GeometryRowInput> rows;
   std::vector<std::size_t> owners;
   for (std::size_t i = 0; i < out.samples.size(); ++i) {
-    const CubemapSample& s = out.samples[i];
+    CubemapSample& s = out.samples[i];
     if (s.mode != ParallaxMode::kConvex && s.mode != ParallaxMode::kConcave) continue;
-    GeometryRowInput row;
-    row.origin = s.origin;
-    if (s.mode == ParallaxMode::kConvex) {
-      row.kind = GeometryKind::kConvexPlanes;
-      for (const Plane& p : s.planes) row.planes.emplace_back(p.normal, p.dist);
-    } else {
-      row.kind = GeometryKind::kConcaveTriangles;
-      for (const Winding& t : s.triangles)
-        if (t.size() == 3) row.triangles.push_back({t[0], t[1], t[2]});
+    GeometryRowInput row = s.mode == ParallaxMode::kConvex ? PlaneRow(s) : TriangleRow(s);
+    if (const std::string over = OverShaderBound(s, row); !over.empty()) {
+      FallBack(s);
+      diagnostics.Error({file, 0, 0}, over + "; using " + std::string(ParallaxModeName(s.mode)));
+      continue;
     }
     rows.push_back(std::move(row));
     owners.push_back(i);
+  }
+  std::vector<std::size_t> hull_owners;
+  for (std::size_t i : owners) {
+    const CubemapSample& s = out.samples[i];
+    if (s.mode != ParallaxMode::kConcave || s.planes.empty()) continue;
+    GeometryRowInput row = PlaneRow(s);
+    if (const std::string over = OverShaderBound(s, row); !over.empty()) {
+      diagnostics.Warning({file, 0, 0}, over + " in its convex hull; convex mode will not apply to it");
+      continue;
+    }
+    rows.push_back(std::move(row));
+    hull_owners.push_back(i);
   }
   if (rows.empty()) return {};
   GeometryPackOptions pack_options;
@@ -44,13 +86,11 @@ GeometryTexture PackSampleGeometry(CompiledMap& out, const CompileOptions& optio
   GeometryPackResult packed = PackGeometry(rows, pack_options);
   if (!packed.ok()) {
     for (const std::string& error : packed.errors) diagnostics.Error({file, 0, 0}, "geometry texture: " + error);
-    for (std::size_t owner : owners) {  // keep the map usable: the box when there is one, else none
-      CubemapSample& s = out.samples[owner];
-      s.mode = s.obb_rows[0] != glm::dvec4(0.0) ? ParallaxMode::kObb : ParallaxMode::kNone;
-    }
+    for (std::size_t owner : owners) FallBack(out.samples[owner]);  // keep the map usable
     return {};
   }
   for (std::size_t r = 0; r < owners.size(); ++r) out.vpds[owners[r]].geometry_row = static_cast<int>(r);
+  for (std::size_t h = 0; h < hull_owners.size(); ++h) out.vpds[hull_owners[h]].hull_row = static_cast<int>(owners.size() + h);
   return std::move(*packed.texture);
 }
 
@@ -138,7 +178,7 @@ std::string WriteCompiledMap(const CompiledMap& map, const std::filesystem::path
     faces.push_back({{"solid", f.solid_id}, {"side", f.side_id}, {"sample", f.sample},
                      {"material", material == map.side_materials.end() ? "" : material->second}});
   }
-  const nlohmann::ordered_json manifest = {{"format", "parallax9-map"}, {"version", 1}, {"map", map.name}, {"source", map.source},
+  const nlohmann::ordered_json manifest = {{"format", "parallax9-map"}, {"version", kCompiledMapVersion}, {"map", map.name}, {"source", map.source},
                                            {"samples", samples}, {"geometry", map.geometry.rows > 0 ? "cubemaps/geometry.exr" : ""},
                                            {"geometry_rows", map.geometry.rows}, {"faces", faces}};
   const auto manifest_path = ManifestPath(out_dir, map.name);

@@ -41,8 +41,15 @@ std::optional<nlohmann::json> ReadJson(const std::filesystem::path& path, Diagno
     return std::nullopt;
   }
   nlohmann::json json = nlohmann::json::parse(in, nullptr, false);
-  if (json.is_discarded() || !json.is_object() || json.value("format", "") != "parallax9-map") {
+  const auto format = json.is_object() ? json.find("format") : json.end();
+  if (json.is_discarded() || !json.is_object() || format == json.end() || *format != "parallax9-map") {
     diagnostics.Error({path.string(), 0, 0}, "not a parallax9 compiled-map manifest");
+    return std::nullopt;
+  }
+  const auto version = json.find("version");  // absent: version 1
+  if (version != json.end() && (!version->is_number_integer() || *version < 1 || *version > kCompiledMapVersion)) {
+    diagnostics.Error({path.string(), 0, 0}, "manifest \"version\" " + QuoteForMessage(version->dump()) + " is not one this build reads (1.." +
+                                                 std::to_string(kCompiledMapVersion) + ")");
     return std::nullopt;
   }
   return json;

@@ -71,6 +71,7 @@ class CacheLock {
 std::string BuildStamp(const std::filesystem::path& vmf, const RenderSetup& setup) {
   std::uint64_t h = kFnvOffset;
   Mix(h, P9_ENGINE_VERSION);
+  Mix(h, std::to_string(kCompiledMapVersion));
   const std::string map_text = ReadAll(vmf);
   Mix(h, map_text);
   for (const auto& game : setup.games) Mix(h, std::filesystem::absolute(game).string());

@@ -31,6 +31,11 @@ std::string Apply(const VpdData& v, ParallaxMode mode, CubemapParallaxParams& pa
       if (v.obb_rows[0] == glm::dvec4(0.0)) params.obb = BoundsRows(v.aabb_min, v.aabb_max);
       break;
     case ParallaxMode::kConvex:
+      if (v.mode == ParallaxMode::kConcave && v.hull_row >= 0) {
+        params.geometry_row = v.hull_row;  // the concave volume's convex hull
+        break;
+      }
+      [[fallthrough]];
     case ParallaxMode::kConcave:
       if (v.mode != mode || v.geometry_row < 0) return "the compile packed no " + std::string(ParallaxModeName(mode)) + " geometry for it";
       break;

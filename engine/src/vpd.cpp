@@ -83,6 +83,7 @@ std::string VpdText(const VpdData& d) {
   e->SetFloats("aabb_max", DmAttributeType::Vector3, Floats(d.aabb_max));
   e->SetFloat("sphere_radius", static_cast<float>(d.sphere_radius));
   e->SetInt("geometry_row", d.geometry_row);
+  e->SetInt("hull_row", d.hull_row);
   e->SetInt("apply_to", d.apply_to);
   e->SetInt("priority", d.priority);
   e->SetString("influence", InfluenceName(d.influence));
@@ -139,6 +140,7 @@ std::optional<VpdData> ReadVpd(const std::filesystem::path& path, Diagnostics& d
   d.aabb_max = r.Vec3("aabb_max");
   d.sphere_radius = r.Float("sphere_radius");
   d.geometry_row = r.Int("geometry_row");
+  d.hull_row = r.e.Find("hull_row") ? r.Int("hull_row") : -1;  // optional: files before it was added
   d.apply_to = r.Int("apply_to");
   d.priority = r.Int("priority");
   const std::string influence = r.String("influence");

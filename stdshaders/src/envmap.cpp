@@ -47,8 +47,8 @@ EnvmapParallaxData BrushEnvmapParallax(IMaterialVar** params) {
 std::vector<SpecConstant> LoopBoundConstants(int geometry_width) {
   // A row holds width - 1 texels after its header: that many planes, a third as many triangles.
   const int texels = std::max(geometry_width - 1, 1);
-  const auto planes = static_cast<std::uint32_t>(std::clamp(texels, 1, 255));  // one ps_3_0 loop
-  const auto triangles = static_cast<std::uint32_t>(std::clamp(texels / 3, 1, 768));  // the validated bound
+  const auto planes = static_cast<std::uint32_t>(std::clamp(texels, 1, kMaxParallaxPlanes));
+  const auto triangles = static_cast<std::uint32_t>(std::clamp(texels / 3, 1, kMaxParallaxTriangles));
   return {{1, planes}, {2, triangles}};
 }
 

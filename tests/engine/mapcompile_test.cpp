@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <glm/geometric.hpp>
+
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -176,7 +179,9 @@ TEST(MapCompile, CompileThenLoadGivesEverySampleItsDataInACubemapTexture) {
   EXPECT_EQ(compiled.vpds[2].geometry_row, 0);
   EXPECT_EQ(compiled.vpds[3].geometry_row, 1);
   EXPECT_EQ(compiled.vpds[0].geometry_row, -1);
-  EXPECT_EQ(compiled.geometry.rows, 2);
+  EXPECT_EQ(compiled.vpds[3].hull_row, 2) << "the concave volume's convex hull follows the samples' own rows";
+  for (std::size_t i : {0u, 1u, 2u, 4u}) EXPECT_EQ(compiled.vpds[i].hull_row, -1) << i;
+  EXPECT_EQ(compiled.geometry.rows, 3);
 
   const auto out = dir / "out";
   std::vector<std::string> written;
@@ -255,6 +260,95 @@ TEST(MapCompile, LoadReportsMissingAndMalformedFiles) {
   Diagnostics d3;
   EXPECT_FALSE(LoadCompiledMap(dir, "worse", *materials, d3));
   EXPECT_NE(d3.ToString().find("malformed manifest"), std::string::npos) << d3.ToString();
+  // A manifest from a newer compile, and a mistyped format, are refused by name.
+  WriteText(dir / "maps" / "newer.json", "{\"format\": \"parallax9-map\", \"version\": 99, \"samples\": []}");
+  Diagnostics d4;
+  EXPECT_FALSE(LoadCompiledMap(dir, "newer", *materials, d4));
+  EXPECT_NE(d4.ToString().find("\"version\" '99'"), std::string::npos) << d4.ToString();
+  WriteText(dir / "maps" / "typed.json", "{\"format\": 5}");
+  Diagnostics d5;
+  EXPECT_FALSE(LoadCompiledMap(dir, "typed", *materials, d5));
+  EXPECT_NE(d5.ToString().find("not a parallax9 compiled-map manifest"), std::string::npos) << d5.ToString();
+}
+
+
+// The concave "ell" (two boxes forming an L in plan) also gets its convex hull: the L's plan hull
+// is a pentagon (the notch's corner is cut off), plus top and bottom.
+TEST(MapCompile, ConcaveVolumeCarriesItsConvexHull) {
+  Diagnostics d;
+  const CompiledMap compiled = CompileMap(EveryModeMap(), {}, d);
+  ASSERT_FALSE(d.HasErrors()) << d.ToString();
+  const CubemapSample& ell = compiled.samples[3];
+  ASSERT_EQ(ell.mode, ParallaxMode::kConcave);
+  ASSERT_EQ(ell.planes.size(), 7u);
+  for (const Winding& t : ell.triangles)
+    for (const glm::dvec3& v : t)
+      for (const Plane& p : ell.planes) EXPECT_LE(glm::dot(p.normal, v) - p.dist, 1e-9) << "a volume vertex outside the hull";
+  const glm::dvec3 notch(2016, 16, 8);  // inside the hull, outside both boxes
+  for (const Plane& p : ell.planes) EXPECT_LT(glm::dot(p.normal, notch) - p.dist, 0.0);
+}
+
+// A volume over the shaders' loop bounds would be walked only in part (a silently wrong exit);
+// the compile refuses it by name and falls back to the box the bounds give.
+TEST(MapCompile, ConcaveVolumeOverTheTriangleBoundIsRefused) {
+  VmfMap map = test::EmptyMap("big.vmf");
+  std::vector<VmfSolid> boxes;
+  for (int i = 0; i < 70; ++i)  // 70 boxes x 12 triangles = 840 > 768
+    boxes.push_back(Box(100 + i, {i * 16.0, 0, 0}, {i * 16.0 + 16, 16, 16}, test::Identity, "x", 1000 + i * 6));
+  test::AddVolume(map, 10, "many", boxes);
+  test::AddCubemap(map, 50, {{"origin", "8 8 8"}, {"parallaxobb", "many"}});
+  Diagnostics d;
+  const CompiledMap compiled = CompileMap(map, {}, d);
+  ASSERT_TRUE(d.HasErrors());
+  EXPECT_NE(d.ToString().find("840"), std::string::npos) << d.ToString();
+  EXPECT_NE(d.ToString().find("768"), std::string::npos) << d.ToString();
+  EXPECT_EQ(compiled.samples[0].mode, ParallaxMode::kNone);
+  EXPECT_EQ(compiled.geometry.rows, 0);
+}
+
+// An n-sided prism (radius 512, height 64) as one solid; sides wound as Hammer writes them.
+VmfSolid Prism(int id, int n, int first_side) {
+  VmfSolid s{id, {}};
+  auto add = [&](glm::dvec3 a, glm::dvec3 b, glm::dvec3 c) {
+    VmfSide v;
+    v.id = first_side + static_cast<int>(s.sides.size());
+    v.points = {a, b, c};
+    v.material = "x";
+    s.sides.push_back(v);
+  };
+  add({-512, 512, 64}, {512, 512, 64}, {512, -512, 64});     // top
+  add({-512, -512, 0}, {512, -512, 0}, {512, 512, 0});       // bottom
+  for (int k = 0; k < n; ++k) {
+    const double a0 = 2 * M_PI * k / n, a1 = 2 * M_PI * (k + 1) / n;
+    const glm::dvec3 p0(512 * std::cos(a0), 512 * std::sin(a0), 0), p1(512 * std::cos(a1), 512 * std::sin(a1), 0);
+    add(p1 + glm::dvec3(0, 0, 64), p1, p0);
+  }
+  return s;
+}
+
+// 64+ sides compile to a closed convex solid; over the plane bound one is refused by name.
+TEST(MapCompile, ManySidedConvexVolumesAreCorrectedUpToThePlaneBound) {
+  for (const int n : {64, 128, 253, 254}) {
+    VmfMap map = test::EmptyMap("prism.vmf");
+    test::AddVolume(map, 10, "prism", {Prism(11, n, 1)});
+    test::AddCubemap(map, 50, {{"origin", "0 0 32"}, {"parallaxobb", "prism"}});
+    Diagnostics d;
+    const CompiledMap compiled = CompileMap(map, {}, d);
+    const std::size_t planes = static_cast<std::size_t>(n) + 2;
+    ASSERT_EQ(compiled.brushes.size(), 1u) << n << ": " << d.ToString();
+    EXPECT_EQ(compiled.brushes[0].sides.size(), planes) << n;
+    if (planes <= 255) {
+      EXPECT_FALSE(d.HasErrors()) << n << ": " << d.ToString();
+      EXPECT_EQ(compiled.vpds[0].mode, ParallaxMode::kConvex) << n;
+      EXPECT_EQ(compiled.geometry.rows, 1) << n;
+    } else {
+      ASSERT_TRUE(d.HasErrors()) << n;
+      EXPECT_NE(d.ToString().find("256 planes, over the shaders' bound of 255"), std::string::npos) << d.ToString();
+      EXPECT_NE(d.ToString().find("env_cubemap 50"), std::string::npos) << d.ToString();
+      EXPECT_EQ(compiled.vpds[0].mode, ParallaxMode::kNone);
+      EXPECT_EQ(compiled.geometry.rows, 0);
+    }
+  }
 }
 
 }  // namespace

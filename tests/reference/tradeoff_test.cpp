@@ -45,13 +45,10 @@ TEST(Tradeoff, ConvexBeatsObbInTheHexRoom) {
 
 TEST(Tradeoff, ConcaveBeatsEveryApplicableModeInTheLRoom) {
   const TradeoffReport r = RunScenes({"l_room"}, {64});
-  // The compile packs only triangles for a concave volume: convex is not applicable.
-  EXPECT_EQ(FindResult(r, "l_room", "view_main", ParallaxMode::kConvex, 64), nullptr);
-  bool skipped_convex = false;
-  for (const std::string& s : r.skipped) skipped_convex = skipped_convex || s.find("convex") != std::string::npos;
-  EXPECT_TRUE(skipped_convex);
+  // The compile packs the L's convex hull beside its triangles, so convex applies too.
+  ASSERT_NE(FindResult(r, "l_room", "view_main", ParallaxMode::kConvex, 64), nullptr);
   const double concave = Psnr(r, "l_room", ParallaxMode::kConcave);
-  for (ParallaxMode mode : {ParallaxMode::kNone, ParallaxMode::kSphere, ParallaxMode::kAabb, ParallaxMode::kObb})
+  for (ParallaxMode mode : {ParallaxMode::kNone, ParallaxMode::kSphere, ParallaxMode::kAabb, ParallaxMode::kObb, ParallaxMode::kConvex})
     EXPECT_GT(concave, Psnr(r, "l_room", mode)) << ParallaxModeName(mode);
 }
 

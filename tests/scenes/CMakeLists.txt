@@ -40,7 +40,7 @@ p9_scene(hex_room "8 entities, 9 solids (9 compiled), 60 sides, 1 cubemap sample
   "9 brushes, 1 cubemap samples, 1 geometry rows, 1 patched materials"
   "c80_-64_64: convex")
 p9_scene(l_room "9 entities, 15 solids (15 compiled), 90 sides, 1 cubemap samples"
-  "15 brushes, 1 cubemap samples, 1 geometry rows, 1 patched materials"
+  "15 brushes, 1 cubemap samples, 2 geometry rows, 1 patched materials"
   "c-208_-176_64: concave")
 p9_scene(curved_corridor "13 entities, 17 solids (17 compiled), 102 sides, 3 cubemap samples"
   "17 brushes, 3 cubemap samples, 0 geometry rows, 3 patched materials"

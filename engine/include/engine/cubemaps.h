@@ -42,7 +42,8 @@ struct CubemapSample {
   glm::dvec3 aabb_min{0.0}, aabb_max{0.0};
   // World -> unit box [0,1]^3: unit = (dot(rows[i].xyz, p) + rows[i].w). Mapbase's c22..c24.
   std::array<glm::dvec4, 3> obb_rows{};
-  std::vector<Plane> planes;        // convex: the volume brush's planes (outward normals)
+  // Convex proxy (outward normals): the brush's planes for one brush, else the volume's hull.
+  std::vector<Plane> planes;
   std::vector<Winding> triangles;   // concave: every face of every volume brush, triangulated
   int apply_to = kApplyToBrushes | kApplyToStaticProps | kApplyToDynamicProps;
   int priority = 0;

@@ -33,6 +33,9 @@ struct VpdData {
   double influence_radius = 0;
   bool require_inside = false;
   std::string volume_name;
+  // Concave samples: the row of the volume's convex hull planes, so the sample can also be
+  // corrected in convex mode (for comparisons); -1 when none was packed.
+  int hull_row = -1;
 
   bool operator==(const VpdData&) const = default;
 };
