@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "command.h"
+#include "error_style.h"
 #include "engine/mapcompile.h"
 
 namespace p9::tools {
@@ -37,7 +38,7 @@ int RunCompile(const CompileArgs& args) {
     std::printf("  [%zu/%zu] %s\n", ++done, total, file.c_str());
   });
   if (!error.empty()) {
-    std::fprintf(stderr, "parallax9 compile: error: %s (nothing under %s was changed)\n", error.c_str(), args.out.c_str());
+    CommandError("compile", "cannot write the output to --out " + QuoteValue(args.out) + ": " + error + " (nothing under it was changed)");
     return kExitUsage;
   }
   for (std::size_t i = 0; i < compiled.vpds.size(); ++i)

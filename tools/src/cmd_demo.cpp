@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "command.h"
+#include "error_style.h"
 #include "engine/renderer.h"
 #include "testscene/imageio.h"
 #include "testscene/testscene.h"
@@ -44,7 +45,7 @@ int RunTestScene(const std::filesystem::path& out_dir) {
     if (rendered.hdr) continue;
     const std::string png = (out_dir / "testscene" / (rendered.name + ".png")).string();
     if (const std::string e = WriteImageFile(png, rendered.image); !e.empty()) {
-      std::fprintf(stderr, "parallax9 demo: error: %s\n", e.c_str());
+      CommandError("demo", e);
       return kExitUsage;
     }
     std::printf("  %s\n", png.c_str());
@@ -54,7 +55,15 @@ int RunTestScene(const std::filesystem::path& out_dir) {
 
 int RunDemo(const DemoArgs& a) {
   const std::filesystem::path out_dir = a.out;
+  if (const std::string problem = CreateOutputFolder("--out", out_dir); !problem.empty()) {
+    CommandError("demo", problem);
+    return kExitUsage;
+  }
   if (a.testscene) return RunTestScene(out_dir);
+  if (const std::string problem = InputProblem(a.scene, false); !problem.empty()) {
+    std::fprintf(stderr, "%s: error: cannot read the map (%s)\n", a.scene.c_str(), problem.c_str());
+    return kExitFailed;
+  }
   RenderSetup setup;
   setup.input = a.scene;
   setup.games.assign(a.games.begin(), a.games.end());
@@ -64,9 +73,10 @@ int RunDemo(const DemoArgs& a) {
   auto renderer = Renderer::Open(setup, d);
   for (const Diagnostic& x : d.All()) std::fprintf(stderr, "%s\n", x.ToString().c_str());
   if (!renderer) return kExitFailed;
-  std::optional<Camera> camera = CameraFromEntity(renderer->GetScene().Map(), a.camera_entity, d);
+  Diagnostics camera_d;
+  std::optional<Camera> camera = CameraFromEntity(renderer->GetScene().Map(), a.camera_entity, camera_d);
   if (!camera) {
-    for (const Diagnostic& x : d.All()) std::fprintf(stderr, "%s\n", x.ToString().c_str());
+    for (const Diagnostic& x : camera_d.All()) std::fprintf(stderr, "%s\n", x.ToString().c_str());
     return kExitFailed;
   }
   camera->width = a.width;
@@ -86,7 +96,7 @@ int RunDemo(const DemoArgs& a) {
     }
     const std::string path = (out_dir / (stem + "_" + name + ".png")).string();
     if (const std::string e = WriteImageFile(path, view.image); !e.empty()) {
-      std::fprintf(stderr, "parallax9 demo: error: %s\n", e.c_str());
+      CommandError("demo", e);
       return kExitUsage;
     }
     written.push_back(path);
@@ -94,7 +104,7 @@ int RunDemo(const DemoArgs& a) {
   }
   const std::string sheet = (out_dir / (stem + "_modes.png")).string();
   if (const std::string e = WriteImageFile(sheet, ContactSheet(images, 3)); !e.empty()) {
-    std::fprintf(stderr, "parallax9 demo: error: %s\n", e.c_str());
+    CommandError("demo", e);
     return kExitUsage;
   }
   std::printf("parallax9 demo: %s from %s, one image per mode (auto = each sample's own):\n", stem.c_str(), a.camera_entity.c_str());
@@ -106,8 +116,8 @@ int RunDemo(const DemoArgs& a) {
 const bool registered = RegisterCommand({[](CLI::App& app) {
   auto* sub = app.add_subcommand("demo", "Render the default scene in every correction mode it allows (the main job)");
   auto a = std::make_shared<DemoArgs>();
-  sub->add_option("--scene", a->scene, "Map to render")->capture_default_str()->check(CLI::ExistingFile);
-  sub->add_option("--game", a->games, "Game directories (default: the scenes' own)")->capture_default_str();
+  sub->add_option("--scene", a->scene, "Map to render")->capture_default_str();
+  sub->add_option("--game", a->games, "Game directories (default: the scenes' own)")->capture_default_str()->check(CLI::ExistingDirectory);
   sub->add_option("--camera-entity", a->camera_entity, "Camera entity's targetname")->capture_default_str();
   sub->add_option("--width", a->width, "Image width")->check(CLI::Range(8, 4096))->capture_default_str();
   sub->add_option("--height", a->height, "Image height")->check(CLI::Range(8, 4096))->capture_default_str();

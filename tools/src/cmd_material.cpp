@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "command.h"
+#include "error_style.h"
 #include "engine/vmf.h"  // EqualsIgnoreCase
 #include "materialsystem/imaterialsystem.h"
 #include "materialsystem/vmt.h"
@@ -29,7 +30,7 @@ bool ImplementedShaders(const MaterialOptions& o, std::vector<std::string>& name
     std::string error;
     if (!ListLibraryShaders(library, found, error)) {
       if (o.libraries_given) {
-        std::fprintf(stderr, "error: %s\n", error.c_str());
+        CommandError("material", "--shaders " + QuoteValue(library) + ": " + error);
         return false;
       }
       continue;

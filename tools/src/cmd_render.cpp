@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "command.h"
+#include "error_style.h"
 #include "engine/renderer.h"
 #include "render_trace.h"
 #include "testscene/imageio.h"
@@ -29,21 +30,26 @@ bool ParseSize(const std::string& text, int& w, int& h) {
   return static_cast<bool>(in >> w >> x >> h) && x == 'x' && in.peek() == EOF && w > 0 && h > 0 && w <= 8192 && h <= 8192;
 }
 
-// The view's camera: --camera-entity, else --camera/--angles, else the map's first camera entity.
-std::optional<Camera> ChooseCamera(const RenderArgs& a, const VmfMap& map, Diagnostics& d) {
+// --camera and --angles, checked before the map is compiled: nullopt without --camera; `error`
+// says what is wrong with them.
+std::optional<Camera> CameraFromOptions(const RenderArgs& a, std::string& error) {
+  if (a.camera.empty()) return std::nullopt;
+  const auto origin = ParseCameraOrigin(a.camera, error);
+  const auto angles = origin ? ParseCameraAngles(a.angles, error) : std::nullopt;
+  if (!angles) return std::nullopt;
+  Camera camera{*origin, *angles};
+  camera.fov_x_degrees = a.fov;
+  return camera;
+}
+
+// The view's camera: --camera-entity, else --camera/--angles (`given`), else the map's first
+// camera entity.
+std::optional<Camera> ChooseCamera(const RenderArgs& a, const std::optional<Camera>& given, const VmfMap& map, Diagnostics& d) {
   std::optional<Camera> camera;
   if (!a.camera_entity.empty()) {
     camera = CameraFromEntity(map, a.camera_entity, d);
-  } else if (!a.camera.empty()) {
-    std::string error;
-    const auto origin = ParseCameraOrigin(a.camera, error);
-    const auto angles = origin ? ParseCameraAngles(a.angles, error) : std::nullopt;
-    if (!angles) {
-      d.Error({"--camera", 0, 0}, error);
-      return std::nullopt;
-    }
-    camera = Camera{*origin, *angles};
-    camera->fov_x_degrees = a.fov;
+  } else if (given) {
+    camera = given;
   } else {
     for (std::string_view cls : kCameraClassnames) {
       Diagnostics quiet;
@@ -57,8 +63,18 @@ std::optional<Camera> ChooseCamera(const RenderArgs& a, const VmfMap& map, Diagn
 int RunRender(const RenderArgs& a) {
   int w = 0, h = 0;
   if (!ParseSize(a.size, w, h)) {
-    std::fprintf(stderr, "parallax9 render: error: --size '%s' is not WxH (e.g. 1280x720)\n", a.size.c_str());
+    CommandError("render", "--size " + QuoteValue(a.size) + " is not WxH (e.g. 1280x720)");
     return kExitUsage;
+  }
+  std::string camera_error;
+  const std::optional<Camera> given_camera = CameraFromOptions(a, camera_error);
+  if (!camera_error.empty()) {
+    CommandError("render", camera_error);
+    return kExitUsage;
+  }
+  if (const std::string problem = InputProblem(a.input, true); !problem.empty()) {
+    std::fprintf(stderr, "%s: error: cannot read the map (%s)\n", a.input.c_str(), problem.c_str());
+    return kExitFailed;
   }
   std::optional<ParallaxMode> mode;
   if (a.mode != "auto") mode = ParseParallaxMode(a.mode);
@@ -66,32 +82,39 @@ int RunRender(const RenderArgs& a) {
   setup.input = a.input;
   setup.games.assign(a.games.begin(), a.games.end());
   setup.cache = a.cache.empty() ? std::filesystem::path(a.out).parent_path() / ".p9cache" / std::filesystem::path(a.input).stem() : std::filesystem::path(a.cache);
+  std::string problem = CreateOutputFolder("--out", std::filesystem::path(a.out).parent_path());
+  if (problem.empty() && !a.cache.empty()) problem = CreateOutputFolder("--cache", a.cache);
+  if (problem.empty() && !a.trace.empty()) problem = CreateOutputFolder("--trace", std::filesystem::path(a.trace).parent_path());
+  if (!problem.empty()) {
+    CommandError("render", problem);
+    return kExitUsage;
+  }
   setup.cubemap_size = a.cubemap_size;
   setup.queued = a.queued;
   setup.progress = [](const std::string& s) { std::printf("parallax9 render: %s\n", s.c_str()); };
   Diagnostics d;
   std::unique_ptr<Renderer> renderer = Renderer::Open(setup, d);
-  std::optional<Camera> camera = renderer ? ChooseCamera(a, renderer->GetScene().Map(), d) : std::nullopt;
+  std::optional<Camera> camera = renderer ? ChooseCamera(a, given_camera, renderer->GetScene().Map(), d) : std::nullopt;
   for (const Diagnostic& x : d.All()) std::fprintf(stderr, "%s\n", x.ToString().c_str());
   if (!camera) return kExitFailed;
   camera->width = w;
   camera->height = h;
   if (a.camera_entity.empty() && a.camera.empty()) camera->fov_x_degrees = a.fov;
-  if (const std::string problem = CameraProblem(*camera); !problem.empty()) {
-    std::fprintf(stderr, "parallax9 render: error: %s\n", problem.c_str());
+  if (const std::string camera_problem = CameraProblem(*camera); !camera_problem.empty()) {
+    CommandError("render", camera_problem);
     return kExitUsage;
   }
   std::vector<std::string> notes;
   const RenderedView view = renderer->Render(*camera, mode, !a.trace.empty(), &notes);
   for (const std::string& n : notes) std::printf("parallax9 render: note: %s\n", n.c_str());
   if (const std::string e = WriteImageFile(a.out, view.image); !e.empty()) {
-    std::fprintf(stderr, "parallax9 render: error: %s\n", e.c_str());
+    CommandError("render", "cannot write --out " + QuoteValue(a.out) + ": " + e);
     return kExitUsage;
   }
   std::printf("parallax9 render: wrote %s (%dx%d, %zu draws)\n", a.out.c_str(), w, h, view.draws.size());
   if (!a.trace.empty()) {
     if (const std::string e = WriteFileAtomically(a.trace, RenderTraceJson(view).dump(1) + "\n"); !e.empty()) {
-      std::fprintf(stderr, "parallax9 render: error: %s\n", e.c_str());
+      CommandError("render", "cannot write --trace " + QuoteValue(a.trace) + ": " + e);
       return kExitUsage;
     }
     std::printf("parallax9 render: wrote %s\n", a.trace.c_str());
@@ -102,7 +125,7 @@ int RunRender(const RenderArgs& a) {
 const bool registered = RegisterCommand({[](CLI::App& app) {
   auto* sub = app.add_subcommand("render", "Render a view of a map (compiling it and building its cubemaps first when stale)");
   auto a = std::make_shared<RenderArgs>();
-  sub->add_option("input", a->input, "Hammer map (.vmf) or a `parallax9 compile` output folder")->required()->check(CLI::ExistingPath);
+  sub->add_option("input", a->input, "Hammer map (.vmf) or a `parallax9 compile` output folder")->required();
   sub->add_option("--game", a->games, "Game directory with materials/ and models/ (repeatable)")->check(CLI::ExistingDirectory);
   auto* camera = sub->add_option("--camera", a->camera, "Camera position X,Y,Z (Source units, Z up)");
   sub->add_option("--angles", a->angles, "Camera angles P,Y,R in degrees (positive pitch looks down)")->needs(camera)->capture_default_str();
