@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
@@ -14,6 +15,7 @@
 #include <tiny_obj_loader.h>
 
 #include "engine/camera.h"  // AngleMatrix
+#include "engine/winding.h"  // kMaxMapCoord
 #include "entitykeys.h"
 #include "materialsystem/icubemaptexture.h"
 
@@ -162,11 +164,14 @@ ObjScan ScanObj(const std::string& text, const std::string& file, Diagnostics& d
       if (values.size() < lo || values.size() > hi)
         error(name + " line with " + std::to_string(values.size()) + " values (expected " +
               (lo == hi ? std::to_string(lo) : std::to_string(lo) + " to " + std::to_string(hi)) + ")");
-      for (const std::string& v : values)
-        if (!ParseFiniteNumber(v)) {
-          error(name + " value " + QuoteForMessage(v) + " is not a finite number");
+      for (const std::string& v : values) {
+        // tinyobjloader stores floats: 1e39 is finite here but infinite there.
+        const std::optional<double> parsed = ParseFiniteNumber(v);
+        if (!parsed || std::fabs(*parsed) > std::numeric_limits<float>::max()) {
+          error(name + " value " + QuoteForMessage(v) + " is not a finite number in float range");
           break;
         }
+      }
     }
   }
   return scan;
@@ -358,7 +363,12 @@ std::vector<PropInstance> CollectProps(const VmfMap& map, const std::vector<std:
                                                   std::to_string(e.id) + ") is not an .obj file; parallax9 loads OBJ models only, so props using it are skipped");
       continue;
     }
-    const auto origin = TripleKey(e, "origin", std::nullopt, "x y z", r);
+    auto origin = TripleKey(e, "origin", std::nullopt, "x y z", r);
+    // Beyond Source's map limit the float model_to_world rows overflow (and nothing is drawn there).
+    if (origin && (std::fabs(origin->x) > kMaxMapCoord || std::fabs(origin->y) > kMaxMapCoord || std::fabs(origin->z) > kMaxMapCoord)) {
+      r.Error("\"origin\" " + QuoteForMessage(e.GetOr("origin", "")) + " is outside the map limit ±16384");
+      origin.reset();
+    }
     const auto angles = TripleKey(e, "angles", glm::dvec3(0.0), "pitch yaw roll", r);
     double scale = 1;
     bool scale_ok = true;
@@ -464,7 +474,7 @@ std::optional<ModelMesh> LoadObjModel(const std::filesystem::path& path, Diagnos
   for (const auto& m : materials) names.push_back(m.name);
   ModelMesh mesh = builder.Finish(names, file, diagnostics);
   for (const ModelVertex& v : mesh.vertices)
-    if (!Finite(v.pos) || !Finite(v.normal)) {
+    if (!Finite(v.pos) || !Finite(v.normal) || !std::isfinite(v.uv.x) || !std::isfinite(v.uv.y)) {
       diagnostics.Error({file, 0, 0}, "the model has a value that is not a finite number");
       return std::nullopt;
     }
