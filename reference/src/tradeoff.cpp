@@ -205,7 +205,10 @@ nlohmann::json TradeoffJson(const TradeoffReport& report) {
                        {"profile", r.cost.profile},
                        {"notes", r.notes}});
   }
-  return {{"results", results}, {"reference_cubemap_size", report.reference_size}, {"skipped", report.skipped}};
+  nlohmann::json shape = nlohmann::json::array();
+  for (const ShapeCheck& c : CheckExpectedShape(report))
+    shape.push_back({{"claim", c.claim}, {"measured", c.measured}, {"holds", c.holds ? nlohmann::json(*c.holds) : nlohmann::json(nullptr)}});
+  return {{"results", results}, {"reference_cubemap_size", report.reference_size}, {"skipped", report.skipped}, {"expected_shape", shape}};
 }
 
 std::string TradeoffMarkdown(const TradeoffReport& report, const std::string& command_line, const std::string& sheet_name,
@@ -229,6 +232,9 @@ std::string TradeoffMarkdown(const TradeoffReport& report, const std::string& co
        << Fixed(r.frame_ms.min, 2) << "–" << Fixed(r.frame_ms.max, 2) << " | " << Fixed(r.error.rmse, 4) << " | " << Fixed(r.error.psnr_db, 2)
        << " | " << Fixed(r.error.max_error, 3) << " | " << r.cost.slots << " | " << (r.cost.profile.empty() ? "—" : r.cost.profile) << " |\n";
   }
+  md << "\n## Expected shape\n\n| claim | holds | measured |\n|---|---|---|\n";
+  for (const ShapeCheck& c : CheckExpectedShape(report))
+    md << "| " << c.claim << " | " << (c.holds ? (*c.holds ? "yes" : "**no**") : "—") << " | " << c.measured << " |\n";
   if (!report.skipped.empty()) {
     md << "\n## Not applicable\n\n";
     for (const std::string& s : report.skipped) md << "* " << s << "\n";

@@ -25,6 +25,7 @@ layout(binding = 0) uniform sampler2D Positions;
 layout(binding = 1) uniform sampler2D Reflections;
 layout(binding = 2) uniform sampler2D Origins;
 layout(binding = 3) uniform sampler2D Geometry;
+layout(binding = 4) uniform sampler2D ObbOrigins;  // u(origin) per input, as the CPU computes it per draw (c29)
 layout(std140, binding = 1) uniform PSConstants {
   layout(offset = 0) vec4 g_Obb1;
   layout(offset = 16) vec4 g_Obb2;
@@ -33,6 +34,7 @@ layout(std140, binding = 1) uniform PSConstants {
   layout(offset = 64) vec4 g_BoxMax;
   layout(offset = 80) vec4 g_Params;  // radius, fade distance, 0, 0
   layout(offset = 96) vec4 g_Sizes;   // geometry width, rows, input width, height
+  layout(offset = 112) vec4 g_ObbInvRowLength2;  // 1 / |row i|^2 (c30)
 };
 layout(location = 0) out vec4 o;
 
@@ -116,7 +118,9 @@ void main() {
 #elif MODE == 2
   o = p9ParallaxAabb(p, r, origin, g_BoxMin.xyz, g_BoxMax.xyz, g_Params.y);
 #elif MODE == 3
-  o = p9ParallaxObb(p, r, origin, g_Obb1, g_Obb2, g_Obb3, g_Params.y);
+  // The shipped path: the standard shaders' per-draw terms from the CPU (MakeObbShaderTerms).
+  o = p9ParallaxObbPrepared(p, r, origin, g_Obb1.xyz, g_Obb2.xyz, g_Obb3.xyz, texelFetch(ObbOrigins, texel, 0).xyz,
+                            g_ObbInvRowLength2.xyz, g_Params.y);
 #elif MODE == 4
   o = p9ParallaxConvex(p, r, origin, Geometry, g_Sizes.xy, row, g_Params.y);
 #elif MODE == 5

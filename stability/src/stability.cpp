@@ -20,6 +20,7 @@
 #include "mathlib/parallax.h"
 #include "shaderapi/ishaderapi.h"
 #include "shadercompile/glsl.h"
+#include "stdshaders/envmapparallax.h"
 #include "shader.h"
 #include "testscene/testscene.h"
 #include "texturepack/fetch.h"
@@ -44,7 +45,7 @@ enum Mode : int {
 };
 constexpr int kModeCount = 9;
 const char* const kFunctionNames[kModeCount] = {"p9ParallaxNone",   "p9ParallaxSphere",        "p9ParallaxAabb",
-                                                "p9ParallaxObb",    "p9ParallaxConvex",        "p9ParallaxConcave",
+                                                "p9ParallaxObbPrepared", "p9ParallaxConvex",        "p9ParallaxConcave",
                                                 "contrast: convex, absolute plane distances",
                                                 "contrast: convex, texel-edge addressing (i / width)",
                                                 "contrast: the dissertation's convex prototype"};
@@ -432,7 +433,7 @@ Bound ShippedBound(const std::string& name) {
       {"aabb_parallel_rays", {5e-06, 5e-07}},
       {"aabb_faces_edges_corners", {2e-06, 5e-07}},
       {"aabb_outside", {5e-06, 5e-07}},
-      {"obb_parallel_rays", {5e-02, 1e-06}},
+      {"obb_parallel_rays", {5e-02, 5e-07}},
       {"obb_faces_edges_corners", {5e-03, 2e-06}},
       {"obb_outside", {5e-05, 1e-05}},
       {"convex_parallel_rays", {5e-02, 5e-07}},  // max: grazing rays off a rotated face edge
@@ -447,9 +448,9 @@ Bound ShippedBound(const std::string& name) {
       {"aabb_at_16384", {5e-07, 2e-07}},
       {"aabb_at_32768", {1e-06, 2e-07}},
       {"aabb_at_100000", {5e-07, 2e-07}},
-      {"obb_at_16384", {5e-03, 1e-04}},
-      {"obb_at_32768", {1e-01, 2e-04}},
-      {"obb_at_100000", {2e-02, 5e-04}},
+      {"obb_at_16384", {1e-04, 5e-06}},
+      {"obb_at_32768", {5e-04, 5e-06}},
+      {"obb_at_100000", {5e-05, 5e-06}},
       {"convex_at_16384", {5e-04, 5e-06}},
       {"convex_at_32768", {5e-04, 5e-06}},
       {"convex_at_100000", {2e-04, 5e-06}},
@@ -466,7 +467,7 @@ Bound ShippedBound(const std::string& name) {
       {"sphere_over_10000", {5e-04, 5e-06}},
       {"aabb_under_1_unit", {5e-07, 2e-07}},
       {"aabb_over_10000", {2e-05, 5e-07}},
-      {"obb_under_1_unit", {2e-02, 2e-03}},
+      {"obb_under_1_unit", {1e-02, 2e-03}},
       {"obb_over_10000", {5e-05, 1e-06}},
       {"convex_under_1_unit", {2e+00, 2e-03}},
       {"convex_over_10000", {1e-04, 1e-06}},
@@ -697,17 +698,21 @@ class Device {
     const int n = static_cast<int>(c.inputs.size());
     const int width = std::min(n, kWidth);
     const int height = (n + width - 1) / width;
-    Image pos(width, height), refl(width, height), orig(width, height);
+    Image pos(width, height), refl(width, height), orig(width, height), obb_orig(width, height);
     for (int i = 0; i < width * height; ++i) {
       const Input& in = c.inputs[static_cast<std::size_t>(std::min(i, n - 1))];
       const std::size_t k = static_cast<std::size_t>(i) * 4;
       pos.pixels[k] = in.p.x, pos.pixels[k + 1] = in.p.y, pos.pixels[k + 2] = in.p.z, pos.pixels[k + 3] = static_cast<float>(in.row);
       refl.pixels[k] = in.r.x, refl.pixels[k + 1] = in.r.y, refl.pixels[k + 2] = in.r.z;
       orig.pixels[k] = in.o.x, orig.pixels[k + 1] = in.o.y, orig.pixels[k + 2] = in.o.z;
+      const glm::vec3 u = MakeObbShaderTerms(c.rows, in.o).unit_origin;
+      obb_orig.pixels[k] = u.x, obb_orig.pixels[k + 1] = u.y, obb_orig.pixels[k + 2] = u.z;
     }
+    const glm::vec3 inverse_row_length2 = MakeObbShaderTerms(c.rows, glm::vec3(0.0f)).inverse_row_length2;
     const auto positions = Texture("positions", ImageFormat::kRGBA32F, pos);
     const auto reflections = Texture("reflections", ImageFormat::kRGBA32F, refl);
     const auto origins = Texture("origins", ImageFormat::kRGBA32F, orig);
+    const auto obb_origins = Texture("obb_origins", ImageFormat::kRGBA32F, obb_orig);
     Image geo(c.geometry.width, c.geometry.rows);
     geo.pixels = c.geometry.texels;
     const auto geometry = Texture(
@@ -725,26 +730,28 @@ class Device {
     point.min_filter = point.mag_filter = TextureFilter::kPoint;
     point.mip_filter = TextureFilter::kNone;
     point.address_u = point.address_v = TextureAddress::kClamp;
-    for (Sampler_t s : {SHADER_SAMPLER0, SHADER_SAMPLER1, SHADER_SAMPLER2, SHADER_SAMPLER3}) api_->SetSamplerState(s, point);
+    for (Sampler_t s : {SHADER_SAMPLER0, SHADER_SAMPLER1, SHADER_SAMPLER2, SHADER_SAMPLER3, SHADER_SAMPLER4}) api_->SetSamplerState(s, point);
     api_->BindTexture(SHADER_SAMPLER0, positions);
     api_->BindTexture(SHADER_SAMPLER1, reflections);
     api_->BindTexture(SHADER_SAMPLER2, origins);
     api_->BindTexture(SHADER_SAMPLER3, geometry);
-    const float constants[7][4] = {{c.rows[0].x, c.rows[0].y, c.rows[0].z, c.rows[0].w},
+    api_->BindTexture(SHADER_SAMPLER4, obb_origins);
+    const float constants[8][4] = {{c.rows[0].x, c.rows[0].y, c.rows[0].z, c.rows[0].w},
                                    {c.rows[1].x, c.rows[1].y, c.rows[1].z, c.rows[1].w},
                                    {c.rows[2].x, c.rows[2].y, c.rows[2].z, c.rows[2].w},
                                    {c.box_lo.x, c.box_lo.y, c.box_lo.z, 0.0f},
                                    {c.box_hi.x, c.box_hi.y, c.box_hi.z, 0.0f},
                                    {c.radius, c.fade_distance, 0.0f, 0.0f},
                                    {static_cast<float>(c.geometry.width), static_cast<float>(c.geometry.rows),
-                                    static_cast<float>(width), static_cast<float>(height)}};
-    api_->SetPixelShaderConstant(0, &constants[0][0], 7);
+                                    static_cast<float>(width), static_cast<float>(height)},
+                                   {inverse_row_length2.x, inverse_row_length2.y, inverse_row_length2.z, 0.0f}};
+    api_->SetPixelShaderConstant(0, &constants[0][0], 8);
     api_->SetVertexShader(vs_);
     api_->SetPixelShader(ps_[c.mode]);
     api_->Draw(quad_);
     const Image image = api_->ReadRenderTarget(target, 0);
     api_->SetRenderTarget(INVALID_SHADERAPI_TEXTURE_HANDLE, 0, INVALID_SHADERAPI_TEXTURE_HANDLE);
-    for (auto t : {positions, reflections, origins, geometry, target}) api_->DeleteTexture(t);
+    for (auto t : {positions, reflections, origins, obb_origins, geometry, target}) api_->DeleteTexture(t);
     Check();
     std::vector<glm::vec4> out(static_cast<std::size_t>(n));
     for (int i = 0; i < n; ++i) {

@@ -31,6 +31,10 @@ TEST(Tradeoff, ObbBeatsNoneInTheBoxRooms) {
   const TradeoffReport r = RunScenes({"box_room", "rotated_room"}, {64});
   for (const char* scene : {"box_room", "rotated_room"})
     EXPECT_GE(Psnr(r, scene, ParallaxMode::kObb) - Psnr(r, scene, ParallaxMode::kNone), 3.0) << scene;
+  for (const ShapeCheck& c : CheckExpectedShape(r))
+    if (c.claim.rfind("obb beats none", 0) == 0) {
+      EXPECT_EQ(c.holds, std::optional<bool>(true)) << c.claim << ": " << c.measured;
+    }
   // In the axis-aligned room aabb and obb are the same box.
   EXPECT_NEAR(Psnr(r, "box_room", ParallaxMode::kAabb), Psnr(r, "box_room", ParallaxMode::kObb), 0.5);
   // Every mode is applicable in a box room except concave and convex (no packed geometry).
@@ -41,6 +45,10 @@ TEST(Tradeoff, ConvexBeatsObbInTheHexRoom) {
   const TradeoffReport r = RunScenes({"hex_room"}, {64});
   // Forcing obb on the hexagonal volume uses its bounds' box.
   EXPECT_GT(Psnr(r, "hex_room", ParallaxMode::kConvex), Psnr(r, "hex_room", ParallaxMode::kObb));
+  for (const ShapeCheck& c : CheckExpectedShape(r))
+    if (c.claim == "convex beats obb in hex_room") {
+      EXPECT_EQ(c.holds, std::optional<bool>(true)) << c.measured;
+    }
 }
 
 TEST(Tradeoff, ConcaveBeatsEveryApplicableModeInTheLRoom) {
@@ -50,6 +58,15 @@ TEST(Tradeoff, ConcaveBeatsEveryApplicableModeInTheLRoom) {
   const double concave = Psnr(r, "l_room", ParallaxMode::kConcave);
   for (ParallaxMode mode : {ParallaxMode::kNone, ParallaxMode::kSphere, ParallaxMode::kAabb, ParallaxMode::kObb, ParallaxMode::kConvex})
     EXPECT_GT(concave, Psnr(r, "l_room", mode)) << ParallaxModeName(mode);
+  // The report's own check says the same, and cannot judge what this run did not measure.
+  const std::vector<ShapeCheck> shape = CheckExpectedShape(r);
+  ASSERT_EQ(shape.size(), 6u);
+  for (const ShapeCheck& c : shape) {
+    if (c.claim == "concave beats convex in l_room") {
+      EXPECT_EQ(c.holds, std::optional<bool>(true)) << c.measured;
+    }
+    else EXPECT_EQ(c.holds, std::nullopt) << c.claim << ": " << c.measured;
+  }
 }
 
 TEST(Tradeoff, ErrorFallsAsTheCubemapGrows) {
@@ -58,12 +75,17 @@ TEST(Tradeoff, ErrorFallsAsTheCubemapGrows) {
   EXPECT_EQ(r.reference_size, 64);
   for (ParallaxMode mode : {ParallaxMode::kAabb, ParallaxMode::kObb})
     EXPECT_GT(Psnr(r, "box_room", mode, 64), Psnr(r, "box_room", mode, 16)) << ParallaxModeName(mode);
+  for (const ShapeCheck& c : CheckExpectedShape(r))
+    if (c.claim.rfind("error falls", 0) == 0) {
+      EXPECT_EQ(c.holds, std::optional<bool>(true)) << c.measured;
+    }
 }
 
-// Cost from the validator's slot estimate, never from the clock. Issue 7 asks for OBB <= 1.3x none;
-// the estimate for LightmappedGeneric is 180 / 122 = 1.48x (the OBB here also clamps the position
-// into the box and computes the edge fade), so 1.3x is NOT met on slots: the bound asserted is the
-// measured one with a little room, and docs/accuracy.md and docs/performance.md say so.
+// Cost from the validator's slot estimate, never from the clock. Issue 7 asks for OBB <= 1.3x none,
+// which `parallax9 tradeoff` checks on frame time (its "Expected shape" table). On slots the OBB,
+// with its per-draw terms taken from c29/c30, is 166 / 122 = 1.36x (it also clamps the position
+// into the box and computes the edge fade, which Mapbase's does not): the bound asserted is that
+// figure with a little room, so a costlier OBB fails here.
 TEST(Tradeoff, ObbSlotCostOverNone) {
   const ShaderCost none = ModeShaderCost(ParallaxMode::kNone);
   const ShaderCost obb = ModeShaderCost(ParallaxMode::kObb);
@@ -71,7 +93,7 @@ TEST(Tradeoff, ObbSlotCostOverNone) {
   ASSERT_EQ(obb.error, "");
   ASSERT_GT(none.slots, 0);
   EXPECT_GT(obb.slots, none.slots);
-  EXPECT_LE(obb.slots, 1.5 * none.slots) << "none " << none.slots << ", obb " << obb.slots;
+  EXPECT_LE(obb.slots, 1.4 * none.slots) << "none " << none.slots << ", obb " << obb.slots;
   for (ParallaxMode mode : {ParallaxMode::kSphere, ParallaxMode::kAabb})
     EXPECT_LE(ModeShaderCost(mode).slots, obb.slots) << ParallaxModeName(mode);
   // The OBB fits ps_2_b (the dissertation's finding); convex and concave need ps_3_0.

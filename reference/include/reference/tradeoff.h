@@ -87,6 +87,17 @@ TradeoffReport RunTradeoff(const TradeoffOptions& options, Diagnostics& diagnost
 const TradeoffResult* FindResult(const TradeoffReport& report, const std::string& scene, const std::string& view, ParallaxMode mode,
                                  int cubemap_size);
 
+// One of issue 7's expected-shape claims, checked on a report's own figures (at each view's largest
+// cubemap size): OBB beats none by >= 3 dB in the box rooms, convex beats OBB in the hexagonal
+// room, concave beats convex in the L room, the best mode's error falls as the cubemap grows, and
+// OBB's median frame time is <= 1.3x none's.
+struct ShapeCheck {
+  std::string claim;
+  std::string measured;       // the figures behind the verdict
+  std::optional<bool> holds;  // nullopt: this run cannot tell (scene, mode, size or timing missing)
+};
+std::vector<ShapeCheck> CheckExpectedShape(const TradeoffReport& report);
+
 nlohmann::json TradeoffJson(const TradeoffReport& report);
 std::string TradeoffMarkdown(const TradeoffReport& report, const std::string& command_line, const std::string& sheet_name,
                              const std::string& plot_name);

@@ -1,10 +1,12 @@
-// The parallax data a standard shader reads for a cubemap: pixel registers c21..c28 (Mapbase's
+// The parallax data a standard shader reads for a cubemap: pixel registers c21..c30 (Mapbase's
 // c21 = origin with w = 1 when correction is on, c22..c25 = OBB rows and (0 0 0 1); parallax9's
-// c26 = (sphere radius, geometry row, geometry width, geometry rows), c27/c28 = AABB min/max), the
+// c26 = (sphere radius, geometry row, geometry width, geometry rows), c27/c28 = AABB min/max,
+// c29/c30 = the OBB's per-draw terms), the
 // mode (the shaders' MODE combo) and the geometry texture. Header-only: the engine packs it into
 // InstanceContext::extension for models, stdshaders' SET_ENV_CUBEMAP_PARALLAX unpacks it.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cstring>
@@ -21,13 +23,32 @@ inline constexpr int kEnvmapParallaxFirstRegister = 21;
 // compile refuses volumes over them, since a shader would silently skip the rest.
 inline constexpr int kMaxParallaxPlanes = 255;
 inline constexpr int kMaxParallaxTriangles = 768;
-inline constexpr int kEnvmapParallaxRegisterCount = 8;
+inline constexpr int kEnvmapParallaxRegisterCount = 10;  // c21..c30
 
 struct EnvmapParallaxData {
-  std::array<float, 4 * kEnvmapParallaxRegisterCount> registers{};  // c21..c28
+  std::array<float, 4 * kEnvmapParallaxRegisterCount> registers{};  // c21..c30
   int mode = 0;                                                    // ParallaxMode as an int
   ShaderAPITextureHandle_t geometry = INVALID_SHADERAPI_TEXTURE_HANDLE;
 };
+
+// The OBB's per-draw terms (c29, c30), computed once on the CPU in double rather than per pixel in
+// float: u(origin) = the rows applied to (origin, 1), whose world translation in w cancels the
+// origin's large terms, and 1 / |row_i|^2, which maps the unit-box clamp back to world units.
+struct ObbShaderTerms {
+  glm::vec3 unit_origin{0.0f};
+  glm::vec3 inverse_row_length2{0.0f};
+};
+
+inline ObbShaderTerms MakeObbShaderTerms(const ObbMatrix& rows, const glm::vec3& origin) {
+  ObbShaderTerms t;
+  for (int i = 0; i < 3; ++i) {
+    const glm::vec4& row = rows[static_cast<std::size_t>(i)];
+    const double x = row.x, y = row.y, z = row.z;
+    t.unit_origin[i] = static_cast<float>(x * origin.x + y * origin.y + z * origin.z + static_cast<double>(row.w));
+    t.inverse_row_length2[i] = static_cast<float>(1.0 / std::max(x * x + y * y + z * z, 1e-18));
+  }
+  return t;
+}
 
 // The registers for `params`; `geometry` is the sample's geometry texture (may be null).
 inline EnvmapParallaxData MakeEnvmapParallaxData(const CubemapParallaxParams& params, const ITexture* geometry) {
@@ -48,6 +69,9 @@ inline EnvmapParallaxData MakeEnvmapParallaxData(const CubemapParallaxParams& pa
   set(26, params.sphere_radius, static_cast<float>(params.geometry_row), width, rows);
   set(27, params.aabb_min.x, params.aabb_min.y, params.aabb_min.z, 0);
   set(28, params.aabb_max.x, params.aabb_max.y, params.aabb_max.z, 0);
+  const ObbShaderTerms obb = MakeObbShaderTerms(params.obb, params.origin);
+  set(29, obb.unit_origin.x, obb.unit_origin.y, obb.unit_origin.z, 0);
+  set(30, obb.inverse_row_length2.x, obb.inverse_row_length2.y, obb.inverse_row_length2.z, 0);
   d.mode = static_cast<int>(params.mode);
   d.geometry = geometry != nullptr ? geometry->GetTextureHandle() : INVALID_SHADERAPI_TEXTURE_HANDLE;
   return d;

@@ -20,8 +20,8 @@ vec4 p9CorrectedLookup(vec3 reflectWorld) {
 #elif MODE == 2
   return p9ParallaxAabb(v_worldPos, reflectWorld, origin, g_EnvmapAabbMin.xyz, g_EnvmapAabbMax.xyz, P9_PARALLAX_FADE_DISTANCE);
 #elif MODE == 3
-  return p9ParallaxObb(v_worldPos, reflectWorld, origin, g_EnvmapParallaxObb[0], g_EnvmapParallaxObb[1], g_EnvmapParallaxObb[2],
-                       P9_PARALLAX_FADE_DISTANCE);
+  return p9ParallaxObbPrepared(v_worldPos, reflectWorld, origin, g_EnvmapParallaxObb[0].xyz, g_EnvmapParallaxObb[1].xyz,
+                               g_EnvmapParallaxObb[2].xyz, g_EnvmapObbOrigin.xyz, g_EnvmapObbInvRowLength2.xyz, P9_PARALLAX_FADE_DISTANCE);
 #elif MODE == 4
   return p9ParallaxConvex(v_worldPos, reflectWorld, origin, GeometrySampler, g_EnvmapParallaxExtra.zw, int(g_EnvmapParallaxExtra.y),
                           P9_PARALLAX_FADE_DISTANCE);

@@ -53,7 +53,8 @@ vec3 p9ParallaxDirection(vec3 v) {
 
 // 1 inside (outside = 0), 0 at `fadeDistance` and beyond.
 float p9ParallaxFade(float outside, float fadeDistance) {
-  return clamp(1.0 - outside / max(fadeDistance, 1.0e-4), 0.0, 1.0);
+  // A reciprocal, not a division: with the usual constant distance it folds to one mad.
+  return clamp(1.0 - outside * (1.0 / max(fadeDistance, 1.0e-4)), 0.0, 1.0);
 }
 
 // Mode "none": infinite parallax, the reflection vector itself.
@@ -97,22 +98,35 @@ vec4 p9ParallaxAabb(vec3 worldPos, vec3 reflectWorld, vec3 origin, vec3 boxMin, 
 // Mapbase's c22..c24, Lagarde & Zanuttini 2012 with the dissertation's 0..1 bounds). The rows
 // must be orthogonal (a box, as the map compiler's UnitBoxMatrix gives): the clamp maps the
 // unit-space correction back with inverse = transpose / |row|^2.
-vec4 p9ParallaxObb(vec3 worldPos, vec3 reflectWorld, vec3 origin, vec4 obb1, vec4 obb2, vec4 obb3, float fadeDistance) {
+// This form takes the two per-draw terms precomputed: uOrigin = u(origin) (so the large
+// translation terms cancel once, in double, not per pixel in float) and invRowLength2 =
+// 1 / |row_i|^2 (the standard shaders' c29/c30, EnvmapParallaxData).
+vec4 p9ParallaxObbPrepared(vec3 worldPos, vec3 reflectWorld, vec3 origin, vec3 obb1, vec3 obb2, vec3 obb3, vec3 uOrigin,
+                           vec3 invRowLength2, float fadeDistance) {
   vec3 r = p9ParallaxDirection(reflectWorld);
   vec3 q = worldPos - origin;
-  vec4 o = vec4(origin, 1.0);
-  // u(p) = u(origin) + M (p - origin): the large terms cancel once, per draw, not per pixel.
-  vec3 u = vec3(dot(obb1, o), dot(obb2, o), dot(obb3, o)) + vec3(dot(obb1.xyz, q), dot(obb2.xyz, q), dot(obb3.xyz, q));
-  vec3 du = clamp(u, 0.0, 1.0) - u;
-  vec3 inv2 = du / max(vec3(dot(obb1.xyz, obb1.xyz), dot(obb2.xyz, obb2.xyz), dot(obb3.xyz, obb3.xyz)), vec3(1.0e-18));
-  vec3 w = obb1.xyz * inv2.x + obb2.xyz * inv2.y + obb3.xyz * inv2.z;
-  vec3 uc = u + du;
-  vec3 ray = vec3(dot(obb1.xyz, r), dot(obb2.xyz, r), dot(obb3.xyz, r));
-  vec3 gap = mix(uc, 1.0 - uc, step(0.0, ray));
-  vec3 t3 = max(gap, 0.0) / max(abs(ray), vec3(P9_PARALLAX_EPSILON));
-  t3 = max(t3, P9_PARALLAX_FAR * step(abs(ray), vec3(P9_PARALLAX_EPSILON)));
-  float t = min(min(t3.x, t3.y), min(t3.z, P9_PARALLAX_FAR));
+  // u(p) = u(origin) + M (p - origin).
+  vec3 u = uOrigin + vec3(dot(obb1, q), dot(obb2, q), dot(obb3, q));
+  vec3 uc = clamp(u, 0.0, 1.0);
+  vec3 inv2 = (uc - u) * invRowLength2;
+  vec3 w = obb1 * inv2.x + obb2 * inv2.y + obb3 * inv2.z;
+  vec3 ray = vec3(dot(obb1, r), dot(obb2, r), dot(obb3, r));
+  // Per axis, the distance to the face the ray leaves through: 1 - uc going up, uc going down.
+  vec3 gap = abs(step(0.0, ray) - uc);
+  vec3 speed = max(abs(ray), vec3(P9_PARALLAX_EPSILON));
+  // A parallel axis (|ray| <= epsilon) never bounds the ray, even from a point on its face: its
+  // gap gains 1, so its distance is at least 1 / epsilon = P9_PARALLAX_FAR (and at most twice it).
+  vec3 t3 = (gap + step(speed, vec3(P9_PARALLAX_EPSILON))) / speed;
+  float t = min(min(t3.x, t3.y), t3.z);
   return vec4(q + w + r * t, p9ParallaxFade(length(w), fadeDistance));
+}
+
+// The same from the rows alone (the per-draw terms computed here, in float).
+vec4 p9ParallaxObb(vec3 worldPos, vec3 reflectWorld, vec3 origin, vec4 obb1, vec4 obb2, vec4 obb3, float fadeDistance) {
+  vec4 o = vec4(origin, 1.0);
+  vec3 uOrigin = vec3(dot(obb1, o), dot(obb2, o), dot(obb3, o));
+  vec3 invRowLength2 = 1.0 / max(vec3(dot(obb1.xyz, obb1.xyz), dot(obb2.xyz, obb2.xyz), dot(obb3.xyz, obb3.xyz)), vec3(1.0e-18));
+  return p9ParallaxObbPrepared(worldPos, reflectWorld, origin, obb1.xyz, obb2.xyz, obb3.xyz, uOrigin, invRowLength2, fadeDistance);
 }
 
 // The OBB mode from Mapbase's pixel registers: c21 = (origin, 1 when correction is on, else 0),

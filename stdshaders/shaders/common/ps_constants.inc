@@ -1,4 +1,4 @@
-// Pixel constants of LightmappedGeneric and VertexLitGeneric (registers c0..c28; fits ps_2_b's 32).
+// Pixel constants of LightmappedGeneric and VertexLitGeneric (registers c0..c30; fits ps_2_b's 32).
 // c21..c25 are Mapbase's parallax-corrected cubemap registers; docs/stdshaders.md has the table.
 layout(std140, binding = 1) uniform PSConstants {
   vec4 g_EnvmapTint;             // c0: $envmaptint, w unused
@@ -15,4 +15,6 @@ layout(std140, binding = 1) uniform PSConstants {
   vec4 g_EnvmapParallaxExtra;    // c26: (sphere radius, geometry row, geometry width, geometry rows)
   vec4 g_EnvmapAabbMin;          // c27
   vec4 g_EnvmapAabbMax;          // c28
+  vec4 g_EnvmapObbOrigin;        // c29: obb: u(sample origin), the rows applied to the origin (per draw, in double)
+  vec4 g_EnvmapObbInvRowLength2; // c30: obb: 1 / |row i|^2 (per draw)
 };

@@ -1,0 +1,123 @@
+// CheckExpectedShape: the claims of issue 7's "expected shape", evaluated on a tradeoff report, so
+// every `parallax9 tradeoff` run says whether they held on this machine (the tests check the
+// accuracy claims; frame time is measured here only, never asserted by a test).
+#include <algorithm>
+#include <cstdio>
+#include <set>
+
+#include "reference/tradeoff.h"
+
+namespace p9 {
+namespace {
+
+std::string Db(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2f dB", v);
+  return text;
+}
+
+std::string Ratio(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2fx", v);
+  return text;
+}
+
+struct View {
+  std::string scene, view;
+  bool operator<(const View& o) const { return scene != o.scene ? scene < o.scene : view < o.view; }
+};
+
+std::set<View> Views(const TradeoffReport& report) {
+  std::set<View> views;
+  for (const TradeoffResult& r : report.results) views.insert({r.scene, r.view});
+  return views;
+}
+
+int LargestSize(const TradeoffReport& report, const View& v) {
+  int size = 0;
+  for (const TradeoffResult& r : report.results)
+    if (r.scene == v.scene && r.view == v.view) size = std::max(size, r.cubemap_size);
+  return size;
+}
+
+// "better beats worse by at least margin dB" on every view of `scene` in the report.
+void Beats(const TradeoffReport& report, const std::string& scene, ParallaxMode better, ParallaxMode worse, double margin,
+           std::vector<ShapeCheck>& out) {
+  ShapeCheck check;
+  check.claim = std::string(ParallaxModeName(better)) + " beats " + std::string(ParallaxModeName(worse)) +
+                (margin > 0 ? " by >= " + Db(margin) : "") + " in " + scene;
+  for (const View& v : Views(report)) {
+    if (v.scene != scene) continue;
+    const int size = LargestSize(report, v);
+    const TradeoffResult* b = FindResult(report, v.scene, v.view, better, size);
+    const TradeoffResult* w = FindResult(report, v.scene, v.view, worse, size);
+    if (b == nullptr || w == nullptr) continue;
+    const double gain = b->error.psnr_db - w->error.psnr_db;
+    check.measured += (check.measured.empty() ? "" : "; ") + v.view + " at " + std::to_string(size) + ": " + Db(b->error.psnr_db) + " vs " +
+                      Db(w->error.psnr_db);
+    check.holds = check.holds.value_or(true) && gain > margin;
+  }
+  if (!check.holds) check.measured = "not in this run";
+  out.push_back(std::move(check));
+}
+
+// The best mode at the largest size has less error at that size than at the smallest.
+ShapeCheck ErrorFallsWithSize(const TradeoffReport& report) {
+  ShapeCheck check;
+  check.claim = "error falls as the cubemap grows (each view's best mode, smallest vs largest size)";
+  for (const View& v : Views(report)) {
+    int smallest = 1 << 30;
+    const int largest = LargestSize(report, v);
+    const TradeoffResult* best = nullptr;
+    for (const TradeoffResult& r : report.results) {
+      if (r.scene != v.scene || r.view != v.view) continue;
+      smallest = std::min(smallest, r.cubemap_size);
+      if (r.cubemap_size == largest && (best == nullptr || r.error.psnr_db > best->error.psnr_db)) best = &r;
+    }
+    if (best == nullptr || smallest == largest) continue;
+    const TradeoffResult* small = FindResult(report, v.scene, v.view, best->mode, smallest);
+    if (small == nullptr) continue;
+    check.measured += (check.measured.empty() ? "" : "; ") + v.scene + " " + std::string(ParallaxModeName(best->mode)) + ": " +
+                      Db(small->error.psnr_db) + " at " + std::to_string(smallest) + ", " + Db(best->error.psnr_db) + " at " +
+                      std::to_string(largest);
+    check.holds = check.holds.value_or(true) && best->error.psnr_db > small->error.psnr_db;
+  }
+  if (!check.holds) check.measured = "needs two or more cubemap sizes";
+  return check;
+}
+
+// OBB's median frame time over none's, per view at the largest size (with the slot ratio).
+ShapeCheck ObbCost(const TradeoffReport& report) {
+  ShapeCheck check;
+  check.claim = "obb costs <= 1.3x none (median frame time)";
+  for (const View& v : Views(report)) {
+    const int size = LargestSize(report, v);
+    const TradeoffResult* obb = FindResult(report, v.scene, v.view, ParallaxMode::kObb, size);
+    const TradeoffResult* none = FindResult(report, v.scene, v.view, ParallaxMode::kNone, size);
+    if (obb == nullptr || none == nullptr || none->frame_ms.median <= 0) continue;
+    const double ratio = obb->frame_ms.median / none->frame_ms.median;
+    check.measured += (check.measured.empty() ? "" : "; ") + v.scene + " " + Ratio(ratio);
+    check.holds = check.holds.value_or(true) && ratio <= 1.3;
+  }
+  const ShaderCost obb = ModeShaderCost(ParallaxMode::kObb), none = ModeShaderCost(ParallaxMode::kNone);
+  const std::string slots = none.slots > 0 ? "slots " + std::to_string(obb.slots) + " / " + std::to_string(none.slots) + " = " +
+                                                 Ratio(static_cast<double>(obb.slots) / none.slots)
+                                           : "no slot estimate";
+  check.measured = check.holds ? check.measured + " (" + slots + ")" : "not timed in this run (" + slots + ")";
+  return check;
+}
+
+}  // namespace
+
+std::vector<ShapeCheck> CheckExpectedShape(const TradeoffReport& report) {
+  std::vector<ShapeCheck> checks;
+  Beats(report, "box_room", ParallaxMode::kObb, ParallaxMode::kNone, 3.0, checks);
+  Beats(report, "rotated_room", ParallaxMode::kObb, ParallaxMode::kNone, 3.0, checks);
+  Beats(report, "hex_room", ParallaxMode::kConvex, ParallaxMode::kObb, 0.0, checks);
+  Beats(report, "l_room", ParallaxMode::kConcave, ParallaxMode::kConvex, 0.0, checks);
+  checks.push_back(ErrorFallsWithSize(report));
+  checks.push_back(ObbCost(report));
+  return checks;
+}
+
+}  // namespace p9
