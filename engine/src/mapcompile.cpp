@@ -89,8 +89,15 @@ GeometryTexture PackSampleGeometry(CompiledMap& out, const CompileOptions& optio
     for (std::size_t owner : owners) FallBack(out.samples[owner]);  // keep the map usable
     return {};
   }
-  for (std::size_t r = 0; r < owners.size(); ++r) out.vpds[owners[r]].geometry_row = static_cast<int>(r);
-  for (std::size_t h = 0; h < hull_owners.size(); ++h) out.vpds[hull_owners[h]].hull_row = static_cast<int>(owners.size() + h);
+  auto count = [&](std::size_t row) { return static_cast<int>(rows[row].planes.size() + rows[row].triangles.size()); };
+  for (std::size_t r = 0; r < owners.size(); ++r) {
+    out.vpds[owners[r]].geometry_row = static_cast<int>(r);
+    out.vpds[owners[r]].geometry_count = count(r);
+  }
+  for (std::size_t h = 0; h < hull_owners.size(); ++h) {
+    out.vpds[hull_owners[h]].hull_row = static_cast<int>(owners.size() + h);
+    out.vpds[hull_owners[h]].hull_count = count(owners.size() + h);
+  }
   return std::move(*packed.texture);
 }
 

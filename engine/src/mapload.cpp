@@ -66,6 +66,7 @@ CubemapParallaxParams ParallaxParamsFromVpd(const VpdData& vpd) {
   p.aabb_min = glm::vec3(vpd.aabb_min);
   p.aabb_max = glm::vec3(vpd.aabb_max);
   p.geometry_row = vpd.geometry_row;
+  p.geometry_count = vpd.geometry_count;
   p.apply_to = static_cast<std::uint32_t>(vpd.apply_to);
   p.priority = vpd.priority;
   p.influence_radius = static_cast<float>(vpd.influence_radius);

@@ -33,6 +33,7 @@ std::string Apply(const VpdData& v, ParallaxMode mode, CubemapParallaxParams& pa
     case ParallaxMode::kConvex:
       if (v.mode == ParallaxMode::kConcave && v.hull_row >= 0) {
         params.geometry_row = v.hull_row;  // the concave volume's convex hull
+        params.geometry_count = v.hull_count;
         break;
       }
       [[fallthrough]];

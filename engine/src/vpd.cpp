@@ -84,6 +84,8 @@ std::string VpdText(const VpdData& d) {
   e->SetFloat("sphere_radius", static_cast<float>(d.sphere_radius));
   e->SetInt("geometry_row", d.geometry_row);
   e->SetInt("hull_row", d.hull_row);
+  e->SetInt("geometry_count", d.geometry_count);
+  e->SetInt("hull_count", d.hull_count);
   e->SetInt("apply_to", d.apply_to);
   e->SetInt("priority", d.priority);
   e->SetString("influence", InfluenceName(d.influence));
@@ -140,7 +142,10 @@ std::optional<VpdData> ReadVpd(const std::filesystem::path& path, Diagnostics& d
   d.aabb_max = r.Vec3("aabb_max");
   d.sphere_radius = r.Float("sphere_radius");
   d.geometry_row = r.Int("geometry_row");
-  d.hull_row = r.e.Find("hull_row") ? r.Int("hull_row") : -1;  // optional: files before it was added
+  // Optional: files written before they were added.
+  d.hull_row = r.e.Find("hull_row") ? r.Int("hull_row") : -1;
+  d.geometry_count = r.e.Find("geometry_count") ? r.Int("geometry_count") : 0;
+  d.hull_count = r.e.Find("hull_count") ? r.Int("hull_count") : 0;
   d.apply_to = r.Int("apply_to");
   d.priority = r.Int("priority");
   const std::string influence = r.String("influence");

@@ -51,6 +51,7 @@ void CShaderAPIOSMesa::RecordDraw(const GlShader& vs, const GlShader& ps, std::u
   record.ps_static = ps.desc.static_index;
   record.vs_dynamic = vs_index_;
   record.ps_dynamic = ps_index_;
+  for (const SpecConstant& c : ps.desc.spec_constants) record.ps_spec_constants.push_back({c.id, c.value});
   record.shadow_state_hash = Hash(shadow_);
   record.primitive_count = primitives;
   const ShaderReflection& vr = vs.modules[static_cast<std::size_t>(vs_index_)].reflection;
@@ -90,11 +91,13 @@ std::string TraceToJson(const std::vector<DrawRecord>& trace) {
     nlohmann::ordered_json textures = nlohmann::ordered_json::array();
     for (const auto& t : d.textures)
       textures.push_back({{"stage", t.stage}, {"sampler", t.sampler}, {"name", t.name}, {"type", t.type}});
+    nlohmann::ordered_json spec = nlohmann::ordered_json::array();
+    for (const auto& c : d.ps_spec_constants) spec.push_back({{"id", c.id}, {"value", c.value}});
     char hash[17];
     std::snprintf(hash, sizeof(hash), "%016llx", static_cast<unsigned long long>(d.shadow_state_hash));
     draws.push_back({{"draw", d.draw},
                      {"vertex_shader", {{"name", d.vertex_shader}, {"static", d.vs_static}, {"dynamic", d.vs_dynamic}}},
-                     {"pixel_shader", {{"name", d.pixel_shader}, {"static", d.ps_static}, {"dynamic", d.ps_dynamic}}},
+                     {"pixel_shader", {{"name", d.pixel_shader}, {"static", d.ps_static}, {"dynamic", d.ps_dynamic}, {"spec_constants", spec}}},
                      {"shadow_state_hash", hash},
                      {"primitives", d.primitive_count},
                      {"constants", constants},

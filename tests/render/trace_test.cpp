@@ -128,5 +128,32 @@ TEST(SceneOutputs, AnalysisBuffersMarkTheReflectiveFloorWithItsPositionNormalAnd
   EXPECT_LT(position.At(camera.width / 2, 2)[3], 0.5f) << "the top rows show walls, which do not reflect";
 }
 
+// "Model only what the scene requires": the ps_3_0 loop bound (spec constant 1 = planes,
+// 2 = triangles) is the sample's own count, also when convex runs on a concave volume's hull.
+TEST(SceneTrace, LoopBoundsAreTheSamplesOwnGeometryCounts) {
+  auto renderer = test::OpenScene("l_room");
+  ASSERT_NE(renderer, nullptr);
+  const LoadedCubemap& sample = renderer->GetScene().Compiled().cubemaps.at(0);
+  ASSERT_EQ(sample.vpd.mode, ParallaxMode::kConcave);
+  ASSERT_GT(sample.vpd.geometry_count, 0);
+  ASSERT_GT(sample.vpd.hull_count, 3);
+  auto bound = [](const DrawRecord& r, std::uint32_t id) -> std::optional<std::uint32_t> {
+    for (const TracedSpecConstant& c : r.ps_spec_constants)
+      if (c.id == id) return c.value;
+    return std::nullopt;
+  };
+  for (const auto& [mode, id, want] : {std::tuple{ParallaxMode::kConcave, 2u, sample.vpd.geometry_count},
+                                       std::tuple{ParallaxMode::kConvex, 1u, sample.vpd.hull_count}}) {
+    const RenderedView view = renderer->Render(test::SceneCamera(*renderer, "view_main"), mode, true);
+    int reflective = 0;
+    for (const DrawRecord& r : view.trace) {
+      if (Cube(r) == nullptr) continue;
+      ++reflective;
+      EXPECT_EQ(bound(r, id), std::optional<std::uint32_t>(static_cast<std::uint32_t>(want))) << ParallaxModeName(mode) << " " << r.pixel_shader;
+    }
+    EXPECT_GE(reflective, 1) << ParallaxModeName(mode);
+  }
+}
+
 }  // namespace
 }  // namespace p9

@@ -36,6 +36,9 @@ struct VpdData {
   // Concave samples: the row of the volume's convex hull planes, so the sample can also be
   // corrected in convex mode (for comparisons); -1 when none was packed.
   int hull_row = -1;
+  // Planes or triangles in geometry_row, and planes in hull_row (0 when there is no row).
+  int geometry_count = 0;
+  int hull_count = 0;
 
   bool operator==(const VpdData&) const = default;
 };

@@ -48,6 +48,9 @@ struct CubemapParallaxParams {
   glm::vec3 aabb_min{0.0f};
   glm::vec3 aabb_max{0.0f};
   int geometry_row = -1;  // row of the convex/concave geometry texture; -1 = none
+  // Planes (convex) or triangles (concave) in that row, so a shader's loop bound can be the
+  // sample's own ("model only what the scene requires"); 0 = unknown: the row's width bounds it.
+  int geometry_count = 0;
   std::uint32_t apply_to = CUBEMAP_APPLY_ALL;
   int priority = 0;
   PriorityVolume influence = PriorityVolume::kNone;

@@ -25,11 +25,19 @@ struct TracedTexture {
   friend bool operator==(const TracedTexture&, const TracedTexture&) = default;
 };
 
+// A specialisation constant the draw's pixel shader was created with (SPIR-V SpecId, raw bits).
+struct TracedSpecConstant {
+  std::uint32_t id = 0;
+  std::uint32_t value = 0;
+  friend bool operator==(const TracedSpecConstant&, const TracedSpecConstant&) = default;
+};
+
 struct DrawRecord {
   int draw = 0;  // index since tracing was enabled
   std::string vertex_shader;
   std::string pixel_shader;
   int vs_static = 0, vs_dynamic = 0, ps_static = 0, ps_dynamic = 0;
+  std::vector<TracedSpecConstant> ps_spec_constants;  // e.g. the parallax loop bounds
   std::vector<TracedConstant> constants;
   std::vector<TracedTexture> textures;
   std::uint64_t shadow_state_hash = 0;
