@@ -53,6 +53,10 @@ std::optional<glm::dvec3> Origin(const VmfEntity& e, const Reporter& r) {
     r.Error("\"origin\" " + QuoteForMessage(*text) + " is not three numbers");
     return std::nullopt;
   }
+  if (std::max({std::fabs(*vx), std::fabs(*vy), std::fabs(*vz)}) > kMaxMapCoord) {
+    r.Error("\"origin\" " + QuoteForMessage(*text) + " is outside the map limit of +-" + std::to_string(static_cast<int>(kMaxMapCoord)));
+    return std::nullopt;
+  }
   return glm::dvec3(*vx, *vy, *vz);
 }
 

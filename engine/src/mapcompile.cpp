@@ -158,6 +158,8 @@ std::filesystem::path ManifestPath(const std::filesystem::path& out_dir, std::st
 
 std::string WriteCompiledMap(const CompiledMap& map, const std::filesystem::path& out_dir,
                              const std::function<void(const std::string&)>& progress) {
+  // A compile killed during its commit left a journal: finish that one before writing over it.
+  if (std::string error = RecoverInterruptedCommit(out_dir); !error.empty()) return error;
   StagedFiles staged;
   const auto note = [&](const std::filesystem::path& path) {
     if (progress) progress(path.string());

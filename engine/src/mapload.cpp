@@ -6,6 +6,7 @@
 
 #include "engine/mapcompile.h"
 #include "texturepack/exr.h"
+#include "tier1/atomicfile.h"
 
 namespace p9 {
 namespace {
@@ -55,7 +56,40 @@ std::optional<nlohmann::json> ReadJson(const std::filesystem::path& path, Diagno
   return json;
 }
 
+// Names from a manifest are joined to OUTDIR: they must not reach outside it.
+bool IsPlainName(std::string_view name) {
+  return !name.empty() && name.find_first_of("/\\") == std::string_view::npos && name != "." && name != "..";
+}
+
+bool IsInside(const std::string& relative) {
+  const std::filesystem::path path(relative);
+  if (path.is_absolute() || relative.find('\\') != std::string::npos) return false;
+  for (const auto& part : path)
+    if (part == "..") return false;
+  return true;
+}
+
+// Every sample's geometry rows exist in the geometry texture (a shader would read past it).
+bool RowsExist(const LoadedMap& map, const std::filesystem::path& out_dir, Diagnostics& diagnostics) {
+  const int rows = map.geometry ? map.geometry->rows : 0;
+  for (const LoadedCubemap& c : map.cubemaps)
+    for (const auto& [key, row] : {std::pair{"geometry_row", c.vpd.geometry_row}, std::pair{"hull_row", c.vpd.hull_row}})
+      if (row < -1 || row >= rows) {
+        diagnostics.Error({(out_dir / "cubemaps" / (c.vpd.name + ".vpd")).string(), 0, 0},
+                          std::string("\"") + key + "\" " + QuoteForMessage(std::to_string(row)) + " is not a row of the geometry texture (" +
+                              std::to_string(rows) + " rows)");
+        return false;
+      }
+  return true;
+}
+
 }  // namespace
+
+bool RecoverCompileOutput(const std::filesystem::path& out_dir, Diagnostics& diagnostics) {
+  const std::string error = RecoverInterruptedCommit(out_dir);
+  if (!error.empty()) diagnostics.Error({(out_dir / kCommitJournalName).string(), 0, 0}, error);
+  return error.empty();
+}
 
 CubemapParallaxParams ParallaxParamsFromVpd(const VpdData& vpd) {
   CubemapParallaxParams p;
@@ -84,6 +118,7 @@ CubemapParallaxParams ParallaxParamsFromVpd(const VpdData& vpd) {
 
 std::optional<LoadedMap> LoadCompiledMap(const std::filesystem::path& out_dir, std::string_view map_name, IMaterialSystem& materials,
                                          Diagnostics& diagnostics) {
+  if (!RecoverCompileOutput(out_dir, diagnostics)) return std::nullopt;
   const std::filesystem::path manifest_path = ManifestPath(out_dir, map_name);
   const std::optional<nlohmann::json> manifest = ReadJson(manifest_path, diagnostics);
   if (!manifest) return std::nullopt;
@@ -91,6 +126,10 @@ std::optional<LoadedMap> LoadCompiledMap(const std::filesystem::path& out_dir, s
   map.name = std::string(map_name);
   try {
     for (const auto& name : manifest->at("samples")) {
+      if (!IsPlainName(name.get<std::string>())) {
+        diagnostics.Error({manifest_path.string(), 0, 0}, "sample name " + QuoteForMessage(name.get<std::string>()) + " is not a plain file name");
+        return std::nullopt;
+      }
       const auto path = out_dir / "cubemaps" / (name.get<std::string>() + ".vpd");
       std::optional<VpdData> vpd = ReadVpd(path, diagnostics);
       if (!vpd) return std::nullopt;
@@ -105,6 +144,10 @@ std::optional<LoadedMap> LoadCompiledMap(const std::filesystem::path& out_dir, s
       if (const std::string material = face.at("material").get<std::string>(); !material.empty()) map.side_materials[map.faces.back().side_id] = material;
     }
     if (const std::string geometry = manifest->value("geometry", ""); !geometry.empty()) {
+      if (!IsInside(geometry)) {
+        diagnostics.Error({manifest_path.string(), 0, 0}, "\"geometry\" " + QuoteForMessage(geometry) + " is not a path inside the compile output");
+        return std::nullopt;
+      }
       GeometryReadResult read = ReadGeometryExr((out_dir / geometry).string());
       if (!read.ok()) {
         diagnostics.Error({(out_dir / geometry).string(), 0, 0}, read.error);
@@ -116,7 +159,7 @@ std::optional<LoadedMap> LoadCompiledMap(const std::filesystem::path& out_dir, s
     diagnostics.Error({manifest_path.string(), 0, 0}, std::string("malformed manifest: ") + e.what());
     return std::nullopt;
   }
-  return map;
+  return RowsExist(map, out_dir, diagnostics) ? std::optional<LoadedMap>(std::move(map)) : std::nullopt;
 }
 
 }  // namespace p9

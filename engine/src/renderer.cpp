@@ -33,6 +33,7 @@ std::string ReadAll(const std::filesystem::path& path) {
 
 // The VMF a compile output was made from (the manifest's "source").
 std::optional<std::filesystem::path> SourceOf(const std::filesystem::path& out_dir, Diagnostics& diagnostics) {
+  if (!RecoverCompileOutput(out_dir, diagnostics)) return std::nullopt;  // before reading its manifests
   std::error_code ec;
   for (const auto& entry : std::filesystem::directory_iterator(out_dir / "maps", ec)) {
     if (entry.path().extension() != ".json") continue;

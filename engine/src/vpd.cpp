@@ -1,5 +1,6 @@
 #include "engine/vpd.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "tier1/atomicfile.h"
@@ -58,7 +59,9 @@ struct Reader {
 }  // namespace
 
 std::string CubemapName(const glm::dvec3& origin) {
-  auto i = [](double v) { return std::to_string(static_cast<long long>(std::trunc(v))); };
+  // Clamped before the cast (a double beyond long long's range is undefined behaviour to convert);
+  // map load refuses origins outside the map limit long before this matters.
+  auto i = [](double v) { return std::to_string(static_cast<long long>(std::trunc(std::clamp(std::isfinite(v) ? v : 0.0, -1e15, 1e15)))); };
   return "c" + i(origin.x) + "_" + i(origin.y) + "_" + i(origin.z);
 }
 

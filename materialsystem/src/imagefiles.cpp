@@ -7,14 +7,26 @@
 #include <numbers>
 
 namespace p9 {
+namespace {
+
+// Images are held as RGBA float (16 bytes a texel): 2^27 texels is 2 GiB, enough for a 4096-texel
+// cube as a 4096 x 24576 strip, and the check comes before anything is allocated, so a 70-byte
+// header claiming 16384 x 98304 is refused rather than thrown as std::bad_alloc.
+constexpr std::size_t kMaxImageTexels = std::size_t{1} << 27;
+
+}  // namespace
 
 std::string ReadImage(const std::string& path, ImageFile& out) {
   auto input = OIIO::ImageInput::open(path);
   if (!input) return path + ": " + OIIO::geterror();
   const OIIO::ImageSpec& spec = input->spec();
-  const int channels = spec.nchannels;
+  const int channels = std::min(spec.nchannels, 4);  // RGBA; further channels are not read
   if (spec.width < 1 || spec.height < 1 || spec.width > 16384 || spec.height > 16384 * 6 || channels < 1)
     return path + ": bad image size " + std::to_string(spec.width) + "x" + std::to_string(spec.height);
+  const std::size_t texels = static_cast<std::size_t>(spec.width) * static_cast<std::size_t>(spec.height);
+  if (texels > kMaxImageTexels)
+    return path + ": image " + std::to_string(spec.width) + "x" + std::to_string(spec.height) + " is too large to load (over " +
+           std::to_string(kMaxImageTexels) + " texels)";
   std::vector<float> raw(static_cast<std::size_t>(spec.width) * static_cast<std::size_t>(spec.height) * static_cast<std::size_t>(channels));
   if (!input->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, raw.data())) return path + ": " + input->geterror();
   out.image = Image(spec.width, spec.height);

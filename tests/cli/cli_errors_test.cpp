@@ -146,7 +146,7 @@ const std::vector<Case>& Cases() {
       {"shadercompile_binary_garbage", {"shadercompile", "{dir}/garbage.frag", "-o", "{dir}/sc"}, 1, F, "{dir}/garbage.frag", ""},
       {"shadercompile_unwritable_output", {"shadercompile", "{dir}/tiny.vert", "-o", "{dir}/afile/sc"}, 2, C, "parallax9 shadercompile",
        "{dir}/afile/sc"},
-      // tradeoff and stability: option errors (their other checks are their own tests')
+      // tradeoff and stability: option errors, inputs and outputs checked before any measuring
       {"tradeoff_no_out", {"tradeoff"}, 2, C, "parallax9 tradeoff", "", "missing required option --out"},
       {"tradeoff_bad_frames", {"tradeoff", "--frames", "2", "--out", "{dir}/t"}, 2, C, "parallax9 tradeoff", "2"},
       {"tradeoff_bad_cubemap_sizes", {"tradeoff", "--cubemap-sizes", "16,abc", "--out", "{dir}/t"}, 2, C, "parallax9 tradeoff", "16,abc"},
@@ -154,6 +154,11 @@ const std::vector<Case>& Cases() {
       {"tradeoff_empty_map", {"tradeoff", "{dir}/empty.vmf", "--out", "{dir}/t"}, 1, F, "{dir}/empty.vmf", ""},
       {"stability_bad_inputs_per_case", {"stability", "--inputs-per-case", "0", "--out", "{dir}/s"}, 2, C, "parallax9 stability", "0"},
       {"stability_unknown_option", {"stability", "--frob"}, 2, C, "parallax9 stability", "--frob"},
+      {"tradeoff_missing_file", {"tradeoff", "{dir}/missing.vmf", "--out", "{dir}/t"}, 1, F, "{dir}/missing.vmf", "", "cannot read"},
+      {"tradeoff_unwritable_out", {"tradeoff", "{data}/obb_room.vmf", "--out", "{dir}/afile/t"}, 2, C, "parallax9 tradeoff", "{dir}/afile/t"},
+      {"stability_filter_matches_nothing", {"stability", "--filter", "no_such_case", "--out", "{dir}/s"}, 2, C, "parallax9 stability",
+       "no_such_case"},
+      {"stability_unwritable_out", {"stability", "--out", "{dir}/afile/s"}, 2, C, "parallax9 stability", "{dir}/afile/s"},
   };
   return cases;
 }

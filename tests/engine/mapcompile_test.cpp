@@ -260,6 +260,15 @@ TEST(MapCompile, LoadReportsMissingAndMalformedFiles) {
   Diagnostics d3;
   EXPECT_FALSE(LoadCompiledMap(dir, "worse", *materials, d3));
   EXPECT_NE(d3.ToString().find("malformed manifest"), std::string::npos) << d3.ToString();
+  // Names from the manifest never reach outside OUTDIR.
+  WriteText(dir / "maps" / "escape.json", "{\"format\": \"parallax9-map\", \"samples\": [\"../../x\"], \"faces\": []}");
+  Diagnostics d6;
+  EXPECT_FALSE(LoadCompiledMap(dir, "escape", *materials, d6));
+  EXPECT_NE(d6.ToString().find("sample name '../../x' is not a plain file name"), std::string::npos) << d6.ToString();
+  WriteText(dir / "maps" / "far.json", "{\"format\": \"parallax9-map\", \"samples\": [], \"faces\": [], \"geometry\": \"../../etc/passwd\"}");
+  Diagnostics d7;
+  EXPECT_FALSE(LoadCompiledMap(dir, "far", *materials, d7));
+  EXPECT_NE(d7.ToString().find("\"geometry\" '../../etc/passwd' is not a path inside"), std::string::npos) << d7.ToString();
   // A manifest from a newer compile, and a mistyped format, are refused by name.
   WriteText(dir / "maps" / "newer.json", "{\"format\": \"parallax9-map\", \"version\": 99, \"samples\": []}");
   Diagnostics d4;
@@ -349,6 +358,36 @@ TEST(MapCompile, ManySidedConvexVolumesAreCorrectedUpToThePlaneBound) {
       EXPECT_EQ(compiled.geometry.rows, 0);
     }
   }
+}
+
+}  // namespace
+}  // namespace p9
+
+namespace p9 {
+namespace {
+
+// A VPD naming a geometry row the texture does not have would make the shader read past it.
+TEST(MapCompile, LoadRefusesAGeometryRowTheTextureDoesNotHave) {
+  const auto dir = TestDir();
+  Diagnostics d;
+  const CompiledMap compiled = CompileMap(EveryModeMap(), {}, d);
+  ASSERT_EQ(WriteCompiledMap(compiled, dir), "");
+  const auto vpd = dir / "cubemaps" / (compiled.vpds[2].name + ".vpd");
+  std::ifstream in(vpd);
+  std::stringstream text;
+  text << in.rdbuf();
+  in.close();
+  std::string edited = text.str();
+  const std::string row = "\"geometry_row\" \"int\" \"0\"";
+  ASSERT_NE(edited.find(row), std::string::npos) << edited;
+  edited.replace(edited.find(row), row.size(), "\"geometry_row\" \"int\" \"9\"");
+  std::ofstream(vpd) << edited;
+  auto api = CreateShaderAPIOSMesa();
+  auto materials = CreateMaterialSystem(*api);
+  materials->SetWarningHandler([](std::string_view) {});
+  Diagnostics load;
+  EXPECT_FALSE(LoadCompiledMap(dir, "modes", *materials, load));
+  EXPECT_NE(load.ToString().find("\"geometry_row\" '9' is not a row of the geometry texture (3 rows)"), std::string::npos) << load.ToString();
 }
 
 }  // namespace

@@ -241,10 +241,9 @@ TEST(Limits, NonFiniteEntityOriginsAreRefused) {
   }
 }
 
-// Not handled yet (engine/src/cubemaps.cpp, Origin): a finite origin beyond the map limit is
-// accepted with a warning, and CubemapName's cast of 1e308 to long long is undefined behaviour
-// (on x86 the VPD is named c-9223372036854775808_0_48). Enable once Origin refuses |v| > 16384.
-TEST(Limits, DISABLED_EntityOriginsOutsideTheMapLimitAreRefused) {
+// A finite origin beyond the map limit was accepted with a warning, and CubemapName's cast of 1e308
+// to long long was undefined behaviour (on x86 the VPD was named c-9223372036854775808_0_48).
+TEST(Limits, EntityOriginsOutsideTheMapLimitAreRefused) {
   Diagnostics d;
   const auto map = LoadVmfFromBuffer("origin.vmf", World(BoxSolid(2, 1, {-256, -256, -16}, {256, 256, 0})) +
                                                         Entity(7, "env_cubemap", "\t\"origin\" \"1e308 0 48\"\n"), d);
@@ -480,11 +479,9 @@ TEST_F(TextureLimits, ImageFilesBeyondTheSizeLimitAreRefusedBeforeReading) {
   EXPECT_NE(warnings_.find("bad image size 20000x20000"), std::string::npos) << warnings_;
 }
 
-// Not handled yet (materialsystem/src/imagefiles.cpp, ReadImage): the size check allows up to
-// 16384 x 98304, and the float buffer for it (25 GB for this 70-byte file) is allocated before any
-// pixel is read, so FindTexture throws std::bad_alloc (16384 x 16384 allocates and zeroes 4 GB).
-// Enable once ReadImage refuses images over a texel budget before allocating.
-TEST_F(TextureLimits, DISABLED_ImageFilesThatWouldNeedGigabytesAreRefused) {
+// The size check used to allow up to 16384 x 98304 and the float buffer for it (25 GB for this
+// 70-byte file) was allocated before any pixel was read, so FindTexture threw std::bad_alloc.
+TEST_F(TextureLimits, ImageFilesThatWouldNeedGigabytesAreRefused) {
   std::ofstream(dir_ / "materials" / "big" / "tall.png", std::ios::binary) << PngHeader(16384, 98304);
   ITexture* texture = nullptr;
   EXPECT_NO_THROW(texture = materials_->FindTexture("big/tall", TEXTURE_GROUP_WORLD));

@@ -82,8 +82,8 @@ TEST(StagedFilesTest, CommitFailureNamesTheTarget) {
 }
 
 // --- Interrupted commits -------------------------------------------------------------------------
-// The child below is this test program run again (fork + exec) with P9_FAULT_INJECT set, so it
-// is really killed part-way (SIGKILL: no destructors run) rather than simulated. It stages four
+// The child is tests/tier1/atomicfile_child.cpp (fork + exec with P9_FAULT_INJECT set), so it is
+// really killed part-way (SIGKILL: no destructors run) rather than simulated. It stages four
 // files, "new 0".."new 3", over a folder holding "old 0".."old 3", in two sub-folders, and commits.
 
 constexpr int kFiles = 4;
@@ -114,32 +114,13 @@ std::size_t Temporaries(const std::filesystem::path& dir) {
   return n;
 }
 
-// Not run by itself (DISABLED_); the interruption tests run it in a child process.
-TEST(StagedFilesChild, DISABLED_CommitFourFiles) {
-  const char* dir = std::getenv("P9_ATOMICFILE_CHILD_DIR");
-  ASSERT_NE(dir, nullptr);
-  StagedFiles staged;
-  for (int i = 0; i < kFiles; ++i) {
-    if (i == 1) {
-      std::ofstream(staged.StagePath(Target(dir, i)), std::ios::binary) << "new " << i;  // flushed at Commit
-    } else {
-      ASSERT_EQ(staged.Stage(Target(dir, i), "new " + std::to_string(i)), "");
-    }
-  }
-  ASSERT_EQ(staged.Commit(), "");
-}
-
 // Runs the child with P9_FAULT_INJECT=fault; returns the wait status.
 int RunChild(const std::filesystem::path& dir, const std::string& fault) {
   const pid_t pid = ::fork();
   if (pid == 0) {
-    ::setenv("P9_ATOMICFILE_CHILD_DIR", dir.c_str(), 1);
     ::setenv("P9_FAULT_INJECT", fault.c_str(), 1);
-    std::FILE* quiet = std::freopen("/dev/null", "w", stdout);
-    (void)quiet;
-    const char* argv[] = {"/proc/self/exe", "--gtest_filter=StagedFilesChild.DISABLED_CommitFourFiles", "--gtest_also_run_disabled_tests",
-                          nullptr};
-    ::execv("/proc/self/exe", const_cast<char* const*>(argv));
+    const char* argv[] = {P9_ATOMICFILE_CHILD, dir.c_str(), nullptr};
+    ::execv(P9_ATOMICFILE_CHILD, const_cast<char* const*>(argv));
     ::_exit(127);
   }
   int status = 0;

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "command.h"
+#include "error_style.h"
 #include "stability/stability.h"
 #include "tier1/atomicfile.h"
 
@@ -20,17 +21,29 @@ struct StabilityArgs {
   std::string filter;
 };
 
+using p9::tools::CommandError;
+using p9::tools::QuoteValue;
+
 int RunStabilityCommand(const StabilityArgs& args) {
+  // The output folder is made first, so a bad --out fails before the run, not after it.
+  if (const std::string problem = p9::tools::CreateOutputFolder("--out", args.out); !problem.empty()) {
+    CommandError("stability", problem);
+    return p9::tools::kExitUsage;
+  }
   p9::stability::Options options;
   options.inputs_per_case = args.inputs_per_case;
   options.filter = args.filter;
-  options.progress = [](std::string_view line) { std::cerr << line << std::endl; };
+  options.progress = [](std::string_view line) { std::cout << line << std::endl; };
   p9::stability::Report report;
   try {
     report = p9::stability::RunStability(options);
   } catch (const std::exception& e) {
-    std::cerr << "parallax9 stability: " << e.what() << "\n";
+    CommandError("stability", e.what());
     return p9::tools::kExitFailed;
+  }
+  if (report.cases.empty()) {
+    CommandError("stability", "--filter " + QuoteValue(args.filter) + " matches no case");
+    return p9::tools::kExitUsage;
   }
   std::string command_line = "parallax9 stability --out " + args.out;
   if (args.inputs_per_case != 16384) command_line += " --inputs-per-case " + std::to_string(args.inputs_per_case);
@@ -40,7 +53,7 @@ int RunStabilityCommand(const StabilityArgs& args) {
                                    {"report.md", p9::stability::ReportMarkdown(report, command_line)}}) {
     const std::string error = p9::WriteFileAtomically(dir / name, text);
     if (!error.empty()) {
-      std::cerr << "parallax9 stability: " << error << "\n";
+      CommandError("stability", error);
       return p9::tools::kExitUsage;
     }
   }
@@ -51,8 +64,8 @@ int RunStabilityCommand(const StabilityArgs& args) {
                                    c.p99_angle_error_rad > c.p99_angle_bound);
     if (bad) {
       ++failed;
-      std::cerr << "parallax9 stability: " << c.name << ": "
-                << (c.contrast ? "contrast case is not worse than expected" : "outside its documented bound") << "\n";
+      CommandError("stability", "case " + QuoteValue(c.name) + ": " +
+                                    (c.contrast ? "contrast case is not worse than expected" : "outside its documented bound"));
     }
   }
   std::cout << "stability: " << report.cases.size() << " cases, " << report.total_inputs << " inputs, " << report.total_nan_or_inf

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "command.h"
+#include "error_style.h"
 #include "reference/tradeoff.h"
 #include "testscene/imageio.h"
 #include "tier1/atomicfile.h"
@@ -40,14 +41,24 @@ int RunTradeoffCommand(const TradeoffArgs& a, const std::string& command_line) {
   TradeoffOptions options;
   options.cubemap_sizes.clear();
   if (!ParseSizes(a.sizes, options.cubemap_sizes)) {
-    std::fprintf(stderr, "parallax9 tradeoff: error: --cubemap-sizes '%s' is not a list of sizes 1..2048 separated by commas\n", a.sizes.c_str());
+    CommandError("tradeoff", "--cubemap-sizes " + QuoteValue(a.sizes) + " is not a list of sizes 1..2048 separated by commas");
     return kExitUsage;
   }
   char x = 0;
   std::istringstream size_in(a.image_size);
   if (!(size_in >> options.width >> x >> options.height) || x != 'x' || size_in.peek() != EOF || options.width < 1 || options.height < 1 ||
       options.width > 4096 || options.height > 4096) {
-    std::fprintf(stderr, "parallax9 tradeoff: error: --size '%s' is not WxH\n", a.image_size.c_str());
+    CommandError("tradeoff", "--size " + QuoteValue(a.image_size) + " is not WxH");
+    return kExitUsage;
+  }
+  for (const std::string& input : a.inputs)
+    if (const std::string problem = InputProblem(input, true); !problem.empty()) {
+      std::fprintf(stderr, "%s: error: cannot read the map: %s\n", input.c_str(), problem.c_str());
+      return kExitFailed;
+    }
+  // The output folder is made before minutes of measuring, so a bad --out fails at once.
+  if (const std::string problem = CreateOutputFolder("--out", a.out); !problem.empty()) {
+    CommandError("tradeoff", problem);
     return kExitUsage;
   }
   if (a.inputs.empty()) {
@@ -70,7 +81,7 @@ int RunTradeoffCommand(const TradeoffArgs& a, const std::string& command_line) {
   const TradeoffReport report = RunTradeoff(options, d);
   for (const Diagnostic& e : d.All()) std::fprintf(stderr, "%s\n", e.ToString().c_str());
   if (report.results.empty()) {
-    std::fprintf(stderr, "parallax9 tradeoff: error: nothing was measured\n");
+    CommandError("tradeoff", "nothing was measured");
     return kExitFailed;
   }
   StagedFiles files;
@@ -89,7 +100,7 @@ int RunTradeoffCommand(const TradeoffArgs& a, const std::string& command_line) {
   }
   if (error.empty()) error = files.Commit();
   if (!error.empty()) {
-    std::fprintf(stderr, "parallax9 tradeoff: error: %s\n", error.c_str());
+    CommandError("tradeoff", error);
     return kExitUsage;
   }
   std::printf("parallax9 tradeoff: wrote %s/report.json, report.md, contact_sheet.png, error_vs_cost.svg (%zu results)\n", out.string().c_str(),
@@ -100,7 +111,7 @@ int RunTradeoffCommand(const TradeoffArgs& a, const std::string& command_line) {
 const bool registered = RegisterCommand({[](CLI::App& app) {
   auto* sub = app.add_subcommand("tradeoff", "Measure every correction mode's speed and accuracy against a ray-traced reference");
   auto a = std::make_shared<TradeoffArgs>();
-  sub->add_option("input", a->inputs, "Hammer maps (.vmf) or compile output folders (default: the bundled scenes)")->check(CLI::ExistingPath);
+  sub->add_option("input", a->inputs, "Hammer maps (.vmf) or compile output folders (default: the bundled scenes)");
   sub->add_option("--game", a->games, "Game directory with materials/ and models/ (repeatable)")->check(CLI::ExistingDirectory);
   sub->add_option("--camera-entity", a->views, "Views: camera entity targetnames (repeatable; default view_main)");
   sub->add_option("--cubemap-sizes", a->sizes, "Cubemap face sizes, comma-separated")->capture_default_str();

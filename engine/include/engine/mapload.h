@@ -38,6 +38,11 @@ CubemapParallaxParams ParallaxParamsFromVpd(const VpdData& vpd);
 // World -> unit box [0,1]^3 rows of the axis-aligned box lo..hi (a degenerate axis gives a 0 row).
 ObbMatrix BoundsRows(const glm::dvec3& lo, const glm::dvec3& hi);
 
+// Finishes a compile that was killed while committing its outputs (tier1's roll-forward journal
+// in OUTDIR), so OUTDIR holds one whole compile; false, with an error naming the journal, when the
+// journal is malformed. LoadCompiledMap calls it first.
+bool RecoverCompileOutput(const std::filesystem::path& out_dir, Diagnostics& diagnostics);
+
 // Reads OUTDIR/maps/<map>.json and the files it names. Missing or malformed files are reported
 // naming them; returns nullopt when the manifest or a VPD cannot be read.
 std::optional<LoadedMap> LoadCompiledMap(const std::filesystem::path& out_dir, std::string_view map_name, IMaterialSystem& materials,
