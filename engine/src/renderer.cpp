@@ -98,11 +98,30 @@ struct Renderer::Impl {
   std::unique_ptr<IShaderAPI> api;
   std::unique_ptr<IMaterialSystem> materials;
   std::unique_ptr<Scene> scene;
+  // The view's render target and depth, kept between frames of the same size and format (making
+  // them is not part of a frame's cost).
+  ShaderAPITextureHandle_t color = INVALID_SHADERAPI_TEXTURE_HANDLE, depth = INVALID_SHADERAPI_TEXTURE_HANDLE;
+  int width = 0, height = 0;
+  ImageFormat format = ImageFormat::kRGBA8;
+
+  void Targets(int w, int h, ImageFormat f) {
+    if (color != INVALID_SHADERAPI_TEXTURE_HANDLE && w == width && h == height && f == format) return;
+    ReleaseTargets();
+    color = api->CreateTexture({"_rt_view", TextureType::k2D, f, w, h, 1, true});
+    depth = api->CreateTexture({"_rt_view_depth", TextureType::k2D, ImageFormat::kDepth24, w, h, 1, true});
+    width = w, height = h, format = f;
+  }
+  void ReleaseTargets() {
+    for (ShaderAPITextureHandle_t t : {color, depth})
+      if (t != INVALID_SHADERAPI_TEXTURE_HANDLE) api->DeleteTexture(t);
+    color = depth = INVALID_SHADERAPI_TEXTURE_HANDLE;
+  }
 };
 
 Renderer::Renderer(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 Renderer::~Renderer() {
   if (!impl_) return;
+  if (impl_->api) impl_->ReleaseTargets();
   impl_->scene.reset();  // before the material system and device it draws with
   impl_->materials.reset();
   impl_->api.reset();
@@ -191,12 +210,9 @@ RenderedView Renderer::Render(const Camera& camera, std::optional<ParallaxMode> 
   } else {
     scene.RestoreModes();
   }
-  const ShaderAPITextureHandle_t color =
-      api.CreateTexture({"_rt_view", TextureType::k2D, output == RenderOutput::kColor ? ImageFormat::kRGBA16F : ImageFormat::kRGBA32F,
-                         camera.width, camera.height, 1, true});
-  const ShaderAPITextureHandle_t depth =
-      api.CreateTexture({"_rt_view_depth", TextureType::k2D, ImageFormat::kDepth24, camera.width, camera.height, 1, true});
-  api.SetRenderTarget(color, 0, depth);
+  impl_->Targets(camera.width, camera.height, output == RenderOutput::kColor ? ImageFormat::kRGBA16F : ImageFormat::kRGBA32F);
+  const ShaderAPITextureHandle_t color = impl_->color;
+  api.SetRenderTarget(color, 0, impl_->depth);
   api.SetViewport(0, 0, camera.width, camera.height);
   const float clear[4] = {0, 0, 0, output == RenderOutput::kColor ? 1.0f : 0.0f};
   api.ClearBuffers(true, true, clear, 1.0f);
@@ -213,8 +229,6 @@ RenderedView Renderer::Render(const Camera& camera, std::optional<ParallaxMode> 
   if (trace) out.trace = api.TakeTrace();
   api.EnableTrace(false);
   api.SetRenderTarget(INVALID_SHADERAPI_TEXTURE_HANDLE, 0, INVALID_SHADERAPI_TEXTURE_HANDLE);
-  api.DeleteTexture(color);
-  api.DeleteTexture(depth);
   return out;
 }
 

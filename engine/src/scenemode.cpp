@@ -45,10 +45,19 @@ std::string Apply(const VpdData& v, ParallaxMode mode, CubemapParallaxParams& pa
   return {};
 }
 
+// Sets the sample's data; true when it changed. Materials re-snapshot only after a change, so
+// rendering frame after frame in one mode costs no snapshot (the renderer forces a mode per frame).
+bool Set(const LoadedCubemap& c, const CubemapParallaxParams& params) {
+  if (c.cubemap->GetParallaxParams() == params) return false;
+  c.cubemap->SetParallaxParams(params);
+  return true;
+}
+
 }  // namespace
 
 std::vector<std::string> Scene::ForceMode(ParallaxMode mode) {
   std::vector<std::string> kept;
+  bool changed = false;
   for (const LoadedCubemap& c : Compiled().cubemaps) {
     CubemapParallaxParams params = ParallaxParamsFromVpd(c.vpd);
     const std::string why = Apply(c.vpd, mode, params);
@@ -56,15 +65,16 @@ std::vector<std::string> Scene::ForceMode(ParallaxMode mode) {
       kept.push_back(c.vpd.name + ": keeps " + std::string(ParallaxModeName(c.vpd.mode)) + " (" + why + ")");
       params = ParallaxParamsFromVpd(c.vpd);
     }
-    c.cubemap->SetParallaxParams(params);
+    changed = Set(c, params) || changed;
   }
-  CubemapsChanged();
+  if (changed) CubemapsChanged();
   return kept;
 }
 
 void Scene::RestoreModes() {
-  for (const LoadedCubemap& c : Compiled().cubemaps) c.cubemap->SetParallaxParams(ParallaxParamsFromVpd(c.vpd));
-  CubemapsChanged();
+  bool changed = false;
+  for (const LoadedCubemap& c : Compiled().cubemaps) changed = Set(c, ParallaxParamsFromVpd(c.vpd)) || changed;
+  if (changed) CubemapsChanged();
 }
 
 }  // namespace p9

@@ -57,6 +57,8 @@ struct CubemapParallaxParams {
   float influence_radius = 0.0f;  // kSphere, centred on `origin`
   ObbMatrix influence_obb{glm::vec4(1, 0, 0, 0), glm::vec4(0, 1, 0, 0), glm::vec4(0, 0, 1, 0)};  // kObb: world -> unit box
   bool require_inside = false;  // apply only to points inside the priority volume
+
+  friend bool operator==(const CubemapParallaxParams&, const CubemapParallaxParams&) = default;
 };
 
 class ICubemapTexture {
