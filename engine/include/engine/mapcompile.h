@@ -26,8 +26,9 @@
 namespace p9 {
 
 // The compile's output format: bumped whenever what the compile writes changes (2: concave samples
-// carry their convex hull's row), so render caches built by an older compile are rebuilt.
-inline constexpr int kCompiledMapVersion = 2;
+// carry their convex hull's row; 3: VPDs carry their rows' plane/triangle counts), so render caches
+// built by an older compile are rebuilt.
+inline constexpr int kCompiledMapVersion = 3;
 
 struct CompileOptions {
   std::vector<std::filesystem::path> games;  // where materials/ are found (Source's -game)
