@@ -12,6 +12,7 @@
 
 #include "engine/renderer.h"
 #include "shadercompile/validator.h"
+#include "textformat.h"
 
 namespace p9 {
 namespace {
@@ -21,12 +22,6 @@ std::string ReadText(const std::filesystem::path& path) {
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
-}
-
-std::string Fixed(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
 }
 
 FrameTimes Median(std::vector<double> ms) {

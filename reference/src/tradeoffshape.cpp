@@ -2,25 +2,16 @@
 // every `parallax9 tradeoff` run says whether they held on this machine (the tests check the
 // accuracy claims; frame time is measured here only, never asserted by a test).
 #include <algorithm>
-#include <cstdio>
 #include <set>
 
 #include "reference/tradeoff.h"
+#include "textformat.h"
 
 namespace p9 {
 namespace {
 
-std::string Db(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.2f dB", v);
-  return text;
-}
-
-std::string Ratio(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.2fx", v);
-  return text;
-}
+std::string Db(double v) { return Fixed(v, 2) + " dB"; }
+std::string Ratio(double v) { return Fixed(v, 2) + "x"; }
 
 struct View {
   std::string scene, view;
