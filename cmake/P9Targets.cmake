@@ -2,7 +2,10 @@
 
 set(P9_WARNINGS -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wsign-conversion
     -Wnon-virtual-dtor -Woverloaded-virtual -Wcast-qual -Wformat=2 -Wimplicit-fallthrough
-    -Wmissing-declarations -Wduplicated-cond -Wlogical-op)
+    -Wmissing-declarations)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  list(APPEND P9_WARNINGS -Wduplicated-cond -Wlogical-op)  # GCC only (clang: the sanitizer build)
+endif()
 
 # p9_warnings(target): strict warnings on our own sources only (never on dependencies' headers,
 # which are included as SYSTEM by their imported targets).
@@ -11,7 +14,7 @@ function(p9_warnings target)
   if(P9_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
-  if(P9_SANITIZE)
+  if(P9_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     # GCC 12 reports false maybe-uninitialized warnings inside libstdc++ (std::function, regex)
     # when instrumented; the plain build keeps the warning.
     target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)

@@ -11,10 +11,6 @@ set(P9_FUZZED_LIBRARIES tier1 engine materialsystem texturepack shadercompile)
 foreach(lib ${P9_FUZZED_LIBRARIES})
   target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link)
 endforeach()
-# P9_WARNINGS has GCC-only entries (-Wduplicated-cond, -Wlogical-op); silence clang's note on them.
-foreach(lib ${P9_FUZZED_LIBRARIES} shaderapi)
-  target_compile_options(${lib} PRIVATE -Wno-unknown-warning-option)
-endforeach()
 
 add_custom_target(p9_fuzzers)
 
@@ -26,7 +22,6 @@ function(p9_fuzzer name)
   target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
   p9_warnings(fuzz_${name})
-  target_compile_options(fuzz_${name} PRIVATE -Wno-unknown-warning-option)
   add_dependencies(p9_fuzzers fuzz_${name})
 endfunction()
 
@@ -48,4 +43,3 @@ add_executable(p9_fuzz_make_seeds ${CMAKE_CURRENT_SOURCE_DIR}/make_seeds.cpp)
 target_link_libraries(p9_fuzz_make_seeds PRIVATE p9::materialsystem p9::texturepack)
 target_include_directories(p9_fuzz_make_seeds PRIVATE ${CMAKE_SOURCE_DIR}/tests/materialsystem)
 p9_warnings(p9_fuzz_make_seeds)
-target_compile_options(p9_fuzz_make_seeds PRIVATE -Wno-unknown-warning-option)

@@ -45,10 +45,11 @@ TEST_F(VmtTest, UnquotedShaderAndKeysWithMixedCaseNames) {
   ASSERT_EQ(m->files.size(), 1u);
 }
 
-TEST_F(VmtTest, SharedExportFileKeepsIndexSyntaxAndParsesProxies) {
-  const std::filesystem::path shared = std::filesystem::path(P9_TEST_SOURCE_DIR) / ".." / "shared" / "data" / "vmt" / "test_export.vmt";
-  ASSERT_TRUE(std::filesystem::exists(shared)) << shared;
-  std::filesystem::copy_file(shared, root / "test_export.vmt");
+// A VMT exported by a real tool (srctools' test data, kept in the repository with its licence).
+TEST_F(VmtTest, ExportedFileKeepsIndexSyntaxAndParsesProxies) {
+  const std::filesystem::path exported = std::filesystem::path(P9_TEST_SOURCE_DIR) / "tests" / "tier1" / "data" / "test_export.vmt";
+  ASSERT_TRUE(std::filesystem::exists(exported)) << exported;
+  std::filesystem::copy_file(exported, root / "test_export.vmt");
   const auto m = Load("test_export");
   ASSERT_TRUE(m) << diagnostics.ToString();
   EXPECT_EQ(m->shader, "LightmappedGeneric");

@@ -11,23 +11,20 @@ function(p9_scene map summary compile_summary)
   string(REPLACE "(" "\\(" summary_re "${summary}")
   string(REPLACE ")" "\\)" summary_re "${summary_re}")
   string(JOIN ".*" samples_re ${ARGN})
-  add_test(NAME scenes.compile.${map}
+  p9_cli_test(NAME scenes.compile.${map} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    CLEAN ${CMAKE_CURRENT_BINARY_DIR}/scenes_${map}
     COMMAND $<TARGET_FILE:parallax9> compile scenes/${map}.vmf --game scenes/game -o ${CMAKE_CURRENT_BINARY_DIR}/scenes_${map}
-    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  # Compile exits 0 after skipping bad solids (it prints "done with N errors"), so the output decides.
-  set_tests_properties(scenes.compile.${map} PROPERTIES
-    PASS_REGULAR_EXPRESSION "scenes/${map}\\.vmf: ${compile_summary}.*maps/${map}\\.json.*${samples_re}"
-    FAIL_REGULAR_EXPRESSION "error|warning|forced")
-  add_test(NAME scenes.inspect.${map}
+    # Compile exits 0 after skipping bad solids (it prints "done with N errors"), so the output decides too.
+    OUTPUT "scenes/${map}\\.vmf: ${compile_summary}.*maps/${map}\\.json.*${samples_re}"
+    NOT_OUTPUT "error|warning|forced"
+    FILES ${CMAKE_CURRENT_BINARY_DIR}/scenes_${map}/maps/${map}.json)
+  p9_cli_test(NAME scenes.inspect.${map} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
     COMMAND $<TARGET_FILE:parallax9> inspect scenes/${map}.vmf
-    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(scenes.inspect.${map} PROPERTIES
-    PASS_REGULAR_EXPRESSION "scenes/${map}\\.vmf: ${summary_re}, 0 errors, 0 warnings"
-    FAIL_REGULAR_EXPRESSION "error:|warning:|\\(forced\\)")
-  add_test(NAME scenes.materials.${map}
+    OUTPUT "scenes/${map}\\.vmf: ${summary_re}, 0 errors, 0 warnings"
+    NOT_OUTPUT "error:|warning:|\\(forced\\)")
+  p9_cli_test(NAME scenes.materials.${map} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
     COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_scene_files.sh $<TARGET_FILE:parallax9> scenes/game scenes/${map}.vmf
-    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(scenes.materials.${map} PROPERTIES PASS_REGULAR_EXPRESSION "^ok: " FAIL_REGULAR_EXPRESSION "error|missing|resolve")
+    OUTPUT "^ok: " NOT_OUTPUT "error|missing|resolve")
 endfunction()
 
 p9_scene(box_room "9 entities, 7 solids (7 compiled), 42 sides, 1 cubemap samples"
@@ -50,8 +47,7 @@ p9_scene(props_room "16 entities, 15 solids (15 compiled), 90 sides, 2 cubemap s
   "c-224_64_96: aabb" "c224_-64_96: aabb")
 
 # The props' models: every `usemtl` names an installed material with its texture.
-add_test(NAME scenes.materials.models
+p9_cli_test(NAME scenes.materials.models WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_scene_files.sh $<TARGET_FILE:parallax9> scenes/game
     scenes/game/models/parallax9/sphere.obj scenes/game/models/parallax9/box.obj scenes/game/models/parallax9/torus.obj
-  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(scenes.materials.models PROPERTIES PASS_REGULAR_EXPRESSION "^ok: 3 materials" FAIL_REGULAR_EXPRESSION "error|missing|resolve")
+  OUTPUT "^ok: 3 materials" NOT_OUTPUT "error|missing|resolve")

@@ -15,7 +15,10 @@ target_compile_definitions(shadercompile_tests PRIVATE
   P9_TEST_SHADER_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/shaders"
   P9_TEST_SHADER_INCLUDE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/shaders/include")
 
-# A combo that breaks its profile fails the build step (exit 1) with diagnostics.
-add_test(NAME shadercompile_rejects_broken_combo
-         COMMAND p9-shadercompile ${CMAKE_CURRENT_SOURCE_DIR}/shaders/broken/broken_ps20.glsl -o ${CMAKE_CURRENT_BINARY_DIR}/broken)
-set_tests_properties(shadercompile_rejects_broken_combo PROPERTIES WILL_FAIL TRUE)
+# A combo that breaks its profile fails the build step (exit 1) with compiler-style diagnostics
+# naming the file, and writes no archive.
+p9_cli_test(NAME shadercompile_rejects_broken_combo
+  CLEAN ${CMAKE_CURRENT_BINARY_DIR}/broken
+  COMMAND $<TARGET_FILE:p9-shadercompile> ${CMAKE_CURRENT_SOURCE_DIR}/shaders/broken/broken_ps20.glsl -o ${CMAKE_CURRENT_BINARY_DIR}/broken
+  EXIT 1 OUTPUT "broken_ps20\\.glsl:[0-9]+:[0-9]+: error P9[0-9]+"
+  ABSENT ${CMAKE_CURRENT_BINARY_DIR}/broken/broken_ps20.p9ca)

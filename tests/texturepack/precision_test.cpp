@@ -69,11 +69,22 @@ TEST(RowPrecisionError, GrowsWithDistanceFromTheOriginNotFromTheWorldOrigin) {
   std::printf("400-unit room, rgba32f, relative: near %.3g far %.3g world units\n", near.position, far.position);
 }
 
-TEST(RowPrecisionError, PrintsTheFiguresForTheDocs) {
+// The figures docs/texturepack.md quotes, asserted: the error scales with the room (it is relative
+// to the farthest plane), and half floats are 2^13 times coarser than floats (10 vs 23 mantissa bits).
+TEST(RowPrecisionError, ScalesWithTheRoomAndHalfIsCoarserByTheMantissa) {
+  double previous32 = 0, previous16 = 0;
   for (double extent : {64.0, 256.0, 1024.0, 4096.0, 16384.0}) {
+    SCOPED_TRACE(extent);
     const GeometryRowInput row = test::BoxTriangles({0.37, 0.11, 0.23}, glm::dvec3(-extent * 0.731), glm::dvec3(extent * 0.977));
-    std::printf("extent %6.0f: rgba32f %.3g, rgba16f %.3g\n", extent, RowPrecisionError(row, GeometryPrecision::kRGBA32F).position,
-                RowPrecisionError(row, GeometryPrecision::kRGBA16F).position);
+    const double e32 = RowPrecisionError(row, GeometryPrecision::kRGBA32F).position;
+    const double e16 = RowPrecisionError(row, GeometryPrecision::kRGBA16F).position;
+    EXPECT_GT(e32, previous32 * 3.0);  // 4x the extent: close to 4x the error (rounding steps vary)
+    EXPECT_GT(e16, previous16 * 3.0);
+    EXPECT_GT(e16 / e32, 8192.0 / 4.0);
+    EXPECT_LT(e16 / e32, 8192.0 * 4.0);
+    EXPECT_LT(e32, extent * 1e-6);  // float: a few ulps of the farthest plane
+    previous32 = e32;
+    previous16 = e16;
   }
 }
 
