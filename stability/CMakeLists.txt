@@ -4,18 +4,9 @@ file(GLOB P9_STABILITY_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src
 p9_library(stability TYPE STATIC SOURCES ${P9_STABILITY_SOURCES})
 target_link_libraries(stability
   PUBLIC p9::mathlib p9::texturepack
-  PRIVATE p9::shaderapi p9::shadercompile p9::testscene p9::stdshaders_headers nlohmann_json::nlohmann_json)
+  PRIVATE p9::shaderapi p9::shadercompile p9::stdshaders_headers nlohmann_json::nlohmann_json)
 # The shader sources are compiled in-process from the source tree (as tests/parallax does).
 target_compile_definitions(stability PRIVATE
   P9_STABILITY_STDSHADERS_GLSL_DIR="${CMAKE_SOURCE_DIR}/stdshaders/shaders"
   P9_STABILITY_TEXTUREPACK_GLSL_DIR="${P9_TEXTUREPACK_GLSL_INCLUDE_DIR}")
 
-# tools/ links the libraries it knows by name; the `parallax9 stability` command
-# (tools/src/cmd_stability.cpp) needs this one too. tools/ is added after this folder, so the
-# link is made once the top-level directory has been processed.
-function(p9_link_stability_into_tool)
-  if(TARGET parallax9)
-    target_link_libraries(parallax9 PRIVATE p9::stability)
-  endif()
-endfunction()
-cmake_language(DEFER DIRECTORY ${CMAKE_SOURCE_DIR} CALL p9_link_stability_into_tool)

@@ -5,7 +5,9 @@
 #include <benchmark/benchmark.h>
 
 #include "shaderapi/commandbuffer.h"
+#include "shaderapi/fullscreenquad.h"
 #include "shaderapi/ishaderapi.h"
+#include "shadercompile/shaderloader.h"
 #include "testscene/testscene.h"
 
 namespace p9 {
@@ -22,9 +24,9 @@ void main() { o = texture(BaseTexture, v_texcoord) * g_Tint + texture(EnvCubemap
 
 struct Setup {
   std::unique_ptr<IShaderAPI> api = CreateShaderAPIOSMesa();
-  ShaderHandle vs = testscene::CreateShaderFromGlsl(*api, "bench_vs", ShaderStage::kVertex, testscene::TransformVertexShaderGlsl());
-  ShaderHandle ps = testscene::CreateShaderFromGlsl(*api, "bench_ps", ShaderStage::kPixel, kPs);
-  MeshHandle quad = testscene::CreateFullscreenQuad(*api);
+  ShaderHandle vs = CreateShaderFromGlsl(*api, "bench_vs", ShaderStage::kVertex, testscene::TransformVertexShaderGlsl());
+  ShaderHandle ps = CreateShaderFromGlsl(*api, "bench_ps", ShaderStage::kPixel, kPs);
+  MeshHandle quad = CreateFullscreenQuad(*api);
   ShaderAPITextureHandle_t base = api->CreateTexture({"base", TextureType::k2D, ImageFormat::kRGBA8, 256, 256, 1, false});
   ShaderAPITextureHandle_t cube = api->CreateTexture({"cube", TextureType::kCube, ImageFormat::kRGBA8, 32, 32, 1, false});
 

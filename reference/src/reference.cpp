@@ -119,6 +119,11 @@ ReflectionError CompareReflection(const Image& raster, const Image& reference, c
   return e;
 }
 
+std::array<float, 3> ErrorHeatColour(float error, float full_scale) {
+  const float v = std::clamp(error / full_scale, 0.0f, 1.0f) * 3.0f;  // 0..1 red, 1..2 yellow, 2..3 white
+  return {std::min(v, 1.0f), std::clamp(v - 1.0f, 0.0f, 1.0f), std::clamp(v - 2.0f, 0.0f, 1.0f)};
+}
+
 Image ErrorHeatMap(const Image& raster, const Image& reference, const Image& mask, float full_scale) {
   Image out(raster.width, raster.height);
   for (int y = 0; y < raster.height; ++y) {
@@ -126,15 +131,13 @@ Image ErrorHeatMap(const Image& raster, const Image& reference, const Image& mas
       float* o = out.At(x, y);
       o[3] = 1.0f;
       if (mask.At(x, y)[0] < 0.5f) {
-        o[0] = o[1] = o[2] = 0.08f;
+        o[0] = o[1] = o[2] = kErrorHeatNotReflective;
         continue;
       }
       float d = 0;
       for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(raster.At(x, y)[c] - reference.At(x, y)[c]));
-      const float v = std::clamp(d / full_scale, 0.0f, 1.0f) * 3.0f;  // 0..1 red, 1..2 yellow, 2..3 white
-      o[0] = std::min(v, 1.0f);
-      o[1] = std::clamp(v - 1.0f, 0.0f, 1.0f);
-      o[2] = std::clamp(v - 2.0f, 0.0f, 1.0f);
+      const std::array<float, 3> colour = ErrorHeatColour(d, full_scale);
+      std::copy(colour.begin(), colour.end(), o);
     }
   }
   return out;

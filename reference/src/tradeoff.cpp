@@ -280,38 +280,55 @@ std::string TradeoffSvg(const TradeoffReport& report) {
   return svg.str();
 }
 
-Image ContactSheet(const TradeoffReport& report) {
-  int tile_w = 0, tile_h = 0;
-  std::size_t columns = 1;
+ContactSheetLayout TradeoffSheetLayout(const TradeoffReport& report) {
+  ContactSheetLayout layout;
+  layout.text_px = 14;
+  std::vector<ParallaxMode> modes;  // every mode measured in some view, in enum order
+  for (const TradeoffView& v : report.views)
+    for (const auto& [mode, image] : v.reflections)
+      if (std::find(modes.begin(), modes.end(), mode) == modes.end()) modes.push_back(mode);
+  std::sort(modes.begin(), modes.end());
+  layout.columns = 1 + static_cast<int>(modes.size());
+  layout.title = "parallax9 tradeoff: the reflection term of each correction mode against the ray-traced reference (shaded from " +
+                 std::to_string(report.reference_size) + "-texel cubemaps at every size)";
+  layout.column_headers.push_back("reference (ray traced)");
+  for (ParallaxMode m : modes) layout.column_headers.emplace_back(ParallaxModeName(m));
   for (const TradeoffView& v : report.views) {
-    tile_w = std::max(tile_w, v.reference.width);
-    tile_h = std::max(tile_h, v.reference.height);
-    columns = std::max(columns, 1 + v.reflections.size());
-  }
-  const int gap = 4;
-  const int cols = static_cast<int>(columns);
-  const int rows = 2 * static_cast<int>(report.views.size());
-  Image sheet(std::max(1, cols * (tile_w + gap)), std::max(1, rows * (tile_h + gap)));
-  for (std::size_t i = 0; i < sheet.pixels.size(); i += 4) sheet.pixels[i] = sheet.pixels[i + 1] = sheet.pixels[i + 2] = 1.0f, sheet.pixels[i + 3] = 1.0f;
-  auto blit = [&](const Image& tile, int col, int row) {
-    for (int y = 0; y < tile.height; ++y)
-      for (int x = 0; x < tile.width; ++x) {
-        float* o = sheet.At(col * (tile_w + gap) + x, row * (tile_h + gap) + y);
-        const float* p = tile.At(x, y);
-        o[0] = p[0], o[1] = p[1], o[2] = p[2], o[3] = 1.0f;
+    const std::string where = v.scene + "\n" + v.view + "\ncubemap " + std::to_string(v.cubemap_size);
+    layout.row_headers.push_back(where + "\n\nreflection");
+    layout.row_headers.push_back(where + "\n\nerror");
+    std::vector<SheetPanel> top{{v.reference, {"ray-traced reference"}}}, bottom{{v.mask, {"reflective pixels (white)"}}};
+    for (ParallaxMode m : modes) {
+      const std::string name(ParallaxModeName(m));
+      const auto it = std::find_if(v.reflections.begin(), v.reflections.end(), [&](const auto& r) { return r.first == m; });
+      const TradeoffResult* r = FindResult(report, v.scene, v.view, m, v.cubemap_size);
+      if (it == v.reflections.end() || r == nullptr) {
+        // RunTradeoff's note "<scene>: <mode> not applicable (<why>)" says why, when there is one.
+        std::string why = "not measured in this view";
+        const std::string prefix = v.scene + ": " + name + " not applicable (";
+        for (const std::string& s : report.skipped)
+          if (s.rfind(prefix, 0) == 0 && s.back() == ')') why = s.substr(prefix.size(), s.size() - prefix.size() - 1);
+        top.push_back({Image(), {name + ": not applicable", why}});
+        bottom.push_back({Image(), {name + ": no error to show"}});
+        continue;
       }
-  };
-  for (std::size_t v = 0; v < report.views.size(); ++v) {
-    const TradeoffView& view = report.views[v];
-    const int row = 2 * static_cast<int>(v);
-    blit(view.reference, 0, row);
-    blit(view.mask, 0, row + 1);
-    for (std::size_t m = 0; m < view.reflections.size(); ++m) {
-      blit(view.reflections[m].second, static_cast<int>(m) + 1, row);
-      blit(ErrorHeatMap(view.reflections[m].second, view.reference, view.mask), static_cast<int>(m) + 1, row + 1);
+      const std::string time = r->frame_ms.median > 0 ? "median " + Fixed(r->frame_ms.median, 2) + " ms" : "frame time not measured";
+      top.push_back({it->second, {"PSNR " + Fixed(r->error.psnr_db, 2) + " dB", time}});
+      bottom.push_back({ErrorHeatMap(it->second, v.reference, v.mask),
+                        {"RMSE " + Fixed(r->error.rmse, 4), "max error " + Fixed(r->error.max_error, 3)}});
     }
+    for (auto* row : {&top, &bottom})
+      for (SheetPanel& p : *row) layout.panels.push_back(std::move(p));
   }
-  return sheet;
+  SheetKey& key = layout.key;
+  key.title = "Error colour scale: the largest channel of |mode - reference| per reflective pixel (linear RGB)";
+  for (int i = 0; i <= 6; ++i) key.ramp.push_back(ErrorHeatColour(kErrorHeatFullScale * static_cast<float>(i) / 6.0f));
+  key.ramp_ticks = {"0", Fixed(kErrorHeatFullScale / 3.0, 3), Fixed(kErrorHeatFullScale * 2.0 / 3.0, 3),
+                    Fixed(kErrorHeatFullScale, 2) + " and more"};
+  key.swatches.push_back({{kErrorHeatNotReflective, kErrorHeatNotReflective, kErrorHeatNotReflective}, "reflects no cubemap (not measured)"});
+  key.lines = {"PSNR and RMSE over the reflective pixels (peak 1; higher PSNR is better). Frame time: median Renderer::Render on "
+               "llvmpipe (draw and readback)."};
+  return layout;
 }
 
 }  // namespace p9

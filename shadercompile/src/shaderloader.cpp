@@ -1,6 +1,9 @@
 #include "shadercompile/shaderloader.h"
 
+#include <stdexcept>
 #include <vector>
+
+#include "shadercompile/glsl.h"
 
 namespace p9 {
 namespace {
@@ -42,6 +45,18 @@ ShaderDesc ShaderDescFromCache(ComboCache& cache, const std::string& name, Shade
                                std::vector<ShaderDiagnostic>* diagnostics) {
   return BuildDesc(name, stage, cache.header(), static_index,
                    [&](std::int64_t dynamic) { return cache.Get(static_index, dynamic, diagnostics); });
+}
+
+ShaderHandle CreateShaderFromGlsl(IShaderAPI& api, const std::string& name, ShaderStage stage, const std::string& glsl) {
+  GlslCompileOptions options;
+  options.file_name = name + (stage == ShaderStage::kVertex ? ".vert" : ".frag");
+  GlslCompileResult result = CompileGlslToSpirv(glsl, stage, options);
+  if (!result.ok) throw std::runtime_error("shader " + options.file_name + " does not compile:\n" + result.diagnostics);
+  ShaderDesc desc;
+  desc.name = name;
+  desc.stage = stage;
+  desc.dynamic_combos.push_back(std::move(result.spirv));
+  return api.CreateShader(desc);
 }
 
 }  // namespace p9

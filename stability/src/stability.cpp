@@ -18,11 +18,12 @@
 #include <glm/mat3x3.hpp>
 
 #include "mathlib/parallax.h"
+#include "shaderapi/fullscreenquad.h"
 #include "shaderapi/ishaderapi.h"
 #include "shadercompile/glsl.h"
+#include "shadercompile/shaderloader.h"
 #include "stdshaders/envmapparallax.h"
 #include "shader.h"
-#include "testscene/testscene.h"
 #include "texturepack/fetch.h"
 #include "texturepack/pack.h"
 
@@ -674,8 +675,8 @@ class Device {
   Device() {
     api_ = CreateShaderAPIOSMesa();
     api_->SetErrorHandler([this](std::string_view message) { errors_.emplace_back(message); });
-    vs_ = testscene::CreateShaderFromGlsl(*api_, "stability_vs", ShaderStage::kVertex, kStabilityVs);
-    quad_ = testscene::CreateFullscreenQuad(*api_);
+    vs_ = CreateShaderFromGlsl(*api_, "stability_vs", ShaderStage::kVertex, kStabilityVs);
+    quad_ = CreateFullscreenQuad(*api_);
     for (int mode = 0; mode < kModeCount; ++mode) {
       GlslCompileOptions options;
       options.file_name = "stability_mode" + std::to_string(mode) + ".frag";

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "bitmap/imageio.h"
 #include "engine/brush.h"
 #include "engine/cubemaps.h"
 #include "engine/mapcompile.h"
@@ -25,7 +26,6 @@
 #include "materialsystem/imaterialsystem.h"
 #include "materialsystem/itexture.h"
 #include "shaderapi/ishaderapi.h"
-#include "testscene/imageio.h"
 #include "tier1/keyvalues.h"
 #include "tier1/keyvalues2.h"
 #include "vtf_writer.h"

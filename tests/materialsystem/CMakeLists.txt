@@ -4,10 +4,10 @@ p9_test(materialsystem_tests
 # imagefiles_test.cpp checks the cube conversions, which are private to the library.
 target_include_directories(materialsystem_tests PRIVATE ${CMAKE_SOURCE_DIR}/materialsystem/src)
 
-# Device sampling of uploaded textures; GLSL shaders come from testscene (glslang).
+# Device sampling of uploaded textures; GLSL shaders are compiled by shadercompile (glslang).
 p9_test(materialsystem_render_tests
   SOURCES render_test.cpp
-  LIBS p9::materialsystem p9::testscene)
+  LIBS p9::materialsystem p9::shadercompile)
 
 # VMT reading (files on disk, no device).
 p9_test(materialsystem_vmt_tests
@@ -19,7 +19,7 @@ target_include_directories(materialsystem_vmt_tests PRIVATE ${CMAKE_SOURCE_DIR}/
 add_subdirectory(shaderlib)
 p9_test(materialsystem_material_tests
   SOURCES material_test.cpp
-  LIBS p9::materialsystem p9::testscene)
+  LIBS p9::materialsystem p9::bitmap)
 add_dependencies(materialsystem_material_tests p9_test_shaders)
 target_compile_definitions(materialsystem_material_tests PRIVATE
   P9_TEST_SHADER_LIBRARY="$<TARGET_FILE:p9_test_shaders>")

@@ -6,11 +6,11 @@
 #include <cstring>
 #include <fstream>
 
+#include "bitmap/imageio.h"
 #include "materialsystem/imaterialsystem.h"
 #include "ms_fixture.h"
+#include "shaderapi/fullscreenquad.h"
 #include "shaderapi/instancecommands.h"
-#include "testscene/imageio.h"
-#include "testscene/testscene.h"
 
 namespace p9 {
 namespace {
@@ -29,7 +29,7 @@ class MaterialTest : public MaterialSystemTest {
       }
     ASSERT_EQ(WriteImageFile(File("test/orange.png"), red), "");
     target = materials->CreateNamedRenderTargetTextureEx("_rt_test", 8, 8, RT_SIZE_NO_CHANGE, ImageFormat::kRGBA32F);
-    quad = testscene::CreateFullscreenQuad(*api);
+    quad = CreateFullscreenQuad(*api);
   }
   void Vmt(const std::string& relative, const std::string& text) { std::ofstream(File(relative), std::ios::binary) << text; }
   // Draws the full-target quad with `material` and returns the centre pixel.

@@ -1,7 +1,8 @@
 // What FindTexture uploads is what the device samples: VTF orientation, DXT blocks decoded by GL,
 // and VTF cube faces landing on the D3D faces (rt = +X ... dn = -Z).
 #include "ms_fixture.h"
-#include "testscene/testscene.h"
+#include "shaderapi/fullscreenquad.h"
+#include "shadercompile/shaderloader.h"
 
 namespace p9 {
 namespace {
@@ -16,9 +17,9 @@ void main() { gl_Position = vec4(in_position, 1.0); v_texcoord = in_texcoord0; }
 class RenderTest : public MaterialSystemTest {
  protected:
   Image Render(const std::string& ps_glsl, ShaderAPITextureHandle_t texture, int size) {
-    const auto ps = testscene::CreateShaderFromGlsl(*api, "ps", ShaderStage::kPixel, ps_glsl);
-    const auto vs = testscene::CreateShaderFromGlsl(*api, "vs", ShaderStage::kVertex, kPassThroughVs);
-    const auto quad = testscene::CreateFullscreenQuad(*api);
+    const auto ps = CreateShaderFromGlsl(*api, "ps", ShaderStage::kPixel, ps_glsl);
+    const auto vs = CreateShaderFromGlsl(*api, "vs", ShaderStage::kVertex, kPassThroughVs);
+    const auto quad = CreateFullscreenQuad(*api);
     ITexture* target = materials->CreateNamedRenderTargetTextureEx("_rt_test", size, size, RT_SIZE_NO_CHANGE, ImageFormat::kRGBA32F,
                                                                    MATERIAL_RT_DEPTH_NONE);
     api->SetRenderTarget(target->GetTextureHandle(), 0, INVALID_SHADERAPI_TEXTURE_HANDLE);

@@ -6,7 +6,7 @@ p9_test(parallax_tests SOURCES reference_test.cpp LIBS p9::mathlib)
 # of the shader tree and of texturepack's geometry_texel.inc.
 p9_test(parallax_render_tests
   SOURCES render_test.cpp validate_test.cpp
-  LIBS p9::mathlib p9::texturepack p9::testscene p9::shadercompile)
+  LIBS p9::mathlib p9::texturepack p9::shaderapi p9::shadercompile)
 target_compile_definitions(parallax_render_tests PRIVATE
   P9_STDSHADERS_GLSL_DIR="${CMAKE_SOURCE_DIR}/stdshaders/shaders"
   P9_TEXTUREPACK_GLSL_DIR="${P9_TEXTUREPACK_GLSL_INCLUDE_DIR}")

@@ -17,7 +17,8 @@
 
 #include "mathlib/parallax.h"
 #include "parallax_glsl.h"
-#include "testscene/testscene.h"
+#include "shaderapi/fullscreenquad.h"
+#include "shadercompile/shaderloader.h"
 #include "texturepack/fetch.h"
 #include "texturepack/pack.h"
 
@@ -142,8 +143,8 @@ class ParallaxRender : public ::testing::Test {
   void SetUp() override {
     api = CreateShaderAPIOSMesa();
     api->SetErrorHandler([this](std::string_view message) { device_errors.emplace_back(message); });
-    vs = testscene::CreateShaderFromGlsl(*api, "parallax_vs", ShaderStage::kVertex, kVs);
-    quad = testscene::CreateFullscreenQuad(*api);
+    vs = CreateShaderFromGlsl(*api, "parallax_vs", ShaderStage::kVertex, kVs);
+    quad = CreateFullscreenQuad(*api);
     for (int mode = 0; mode < 6; ++mode)
       ps[mode] = test::CreateParallaxShader(*api, std::string("parallax_") + kModeNames[mode], ShaderStage::kPixel, kPs,
                                             {{"MODE", std::to_string(mode)}, {"P9_MAX_PLANES", "8"}, {"P9_MAX_TRIANGLES", "16"}});

@@ -1,8 +1,9 @@
-# The ray-traced reflection reference (Embree, the CPU cube sampler) on analytic cases, and the
-# speed/accuracy trade's expected shape on the bundled scenes.
+# The ray-traced reflection reference (Embree, the CPU cube sampler) on analytic cases, the
+# speed/accuracy trade's expected shape on the bundled scenes, and its labelled contact sheet
+# against tests/golden/sheets/.
 p9_test(reference_tests
-  SOURCES reference_fixture.h sampler_test.cpp reference_test.cpp tradeoff_test.cpp
-  LIBS p9::tradeoff p9::reference p9::mathlib p9::testscene)
+  SOURCES reference_fixture.h sampler_test.cpp reference_test.cpp tradeoff_test.cpp sheet_golden_test.cpp
+  LIBS p9::tradeoff p9::reference p9::mathlib p9::bitmap)
 add_dependencies(reference_tests stdshaders)
 
 # The command end to end on one small case: exit 0 and the four outputs (report.json checked by

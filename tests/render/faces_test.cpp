@@ -1,8 +1,8 @@
 // Cube faces come out oriented: a texel of the built cubemap, found for a direction by the D3D9/GL
 // face table (implemented again here, independently of buildcubemaps), shows what a plain camera
 // looking in that direction sees at its image centre.
+#include "bitmap/imageio.h"
 #include "render_fixture.h"
-#include "testscene/imageio.h"
 
 namespace p9 {
 namespace {

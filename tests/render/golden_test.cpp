@@ -5,8 +5,8 @@
 // P9_UPDATE_GOLDEN=1 (scripts/rebaseline) rewrites the goldens instead.
 #include <algorithm>
 
+#include "bitmap/imageio.h"
 #include "render_fixture.h"
-#include "testscene/imageio.h"
 
 namespace p9 {
 namespace {
@@ -34,8 +34,8 @@ void CheckGolden(const std::string& name, const Image& rendered) {
   const double allowed = kFailingFraction * image.width * image.height;
   if (diff.size_mismatch || diff.failing_pixels > allowed) {
     const auto out = test::BinaryDir() / "test-output" / "golden" / "render";
-    WriteImageFile((out / (name + ".actual.png")).string(), image);
-    WriteImageFile((out / (name + ".diff.png")).string(), DifferenceImage(image, expected));
+    EXPECT_EQ(WriteImageFile((out / (name + ".actual.png")).string(), image), "");
+    EXPECT_EQ(WriteImageFile((out / (name + ".diff.png")).string(), DifferenceImage(image, expected)), "");
     ADD_FAILURE() << name << ": " << diff.failing_pixels << " pixels differ by more than " << kTolerance << " (max " << diff.max_error
                   << "); actual and diff written to " << out;
   }

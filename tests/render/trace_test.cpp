@@ -3,8 +3,8 @@
 // parallax data; queued playback gives the same image and trace.
 #include <set>
 
+#include "bitmap/imageio.h"
 #include "render_fixture.h"
-#include "testscene/imageio.h"
 
 namespace p9 {
 namespace {

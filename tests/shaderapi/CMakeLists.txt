@@ -5,4 +5,4 @@ target_include_directories(shaderapi_unit_tests PRIVATE ${CMAKE_SOURCE_DIR}/shad
 
 p9_test(shaderapi_gl_tests
   SOURCES device_test.cpp conventions_test.cpp trace_test.cpp golden_test.cpp queued_gl_test.cpp archive_draw_test.cpp
-  LIBS p9::shaderapi p9::shadercompile p9::testscene nlohmann_json::nlohmann_json)
+  LIBS p9::shaderapi p9::shadercompile p9::testscene p9::bitmap nlohmann_json::nlohmann_json)

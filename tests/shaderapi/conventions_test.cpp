@@ -51,7 +51,7 @@ void main() { gl_Position = vec4(in_position.xy, 0.25, 1.0); }
   const ShaderHandle ps = Ps("#version 450\nlayout(location = 0) out vec4 o;\nvoid main() { o = vec4(1); }\n");
   const auto color = api->CreateTexture({"rt", TextureType::k2D, ImageFormat::kRGBA8, 4, 4, 1, true});
   const auto depth = api->CreateTexture({"depth", TextureType::k2D, ImageFormat::kDepth24, 4, 4, 1, true});
-  const MeshHandle mesh = testscene::CreateFullscreenQuad(*api);
+  const MeshHandle mesh = CreateFullscreenQuad(*api);
   auto draw_with = [&](CompareFunc func) {
     const float clear[4] = {0, 0, 0, 0};
     api->SetRenderTarget(color, 0, depth);

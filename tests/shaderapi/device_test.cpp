@@ -105,7 +105,7 @@ void main() { float s = 0.0; for (int i = 0; i < kPlanes; ++i) s += 0.125; o = v
 }
 
 TEST_F(GlTest, DrawWithoutShadersOrWithABadMeshIsSkippedWithAMessage) {
-  const MeshHandle mesh = testscene::CreateFullscreenQuad(*api);
+  const MeshHandle mesh = CreateFullscreenQuad(*api);
   api->Draw(mesh);
   ASSERT_EQ(errors.size(), 1u);
   EXPECT_NE(errors[0].find("no vertex or pixel shader"), std::string::npos);

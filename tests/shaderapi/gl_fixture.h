@@ -7,7 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "shaderapi/fullscreenquad.h"
 #include "shaderapi/ishaderapi.h"
+#include "shadercompile/shaderloader.h"
 #include "testscene/testscene.h"
 
 namespace p9 {
@@ -19,14 +21,14 @@ class GlTest : public ::testing::Test {
     api->SetErrorHandler([this](std::string_view message) { errors.emplace_back(message); });
   }
 
-  ShaderHandle Vs(const std::string& glsl) { return testscene::CreateShaderFromGlsl(*api, "test_vs", ShaderStage::kVertex, glsl); }
-  ShaderHandle Ps(const std::string& glsl) { return testscene::CreateShaderFromGlsl(*api, "test_ps", ShaderStage::kPixel, glsl); }
+  ShaderHandle Vs(const std::string& glsl) { return CreateShaderFromGlsl(*api, "test_vs", ShaderStage::kVertex, glsl); }
+  ShaderHandle Ps(const std::string& glsl) { return CreateShaderFromGlsl(*api, "test_ps", ShaderStage::kPixel, glsl); }
 
   // Renders a full-target quad with `ps` (and the pass-through vertex shader) into a fresh
   // size x size target of `format`, and reads it back.
   Image RenderQuad(ShaderHandle ps, ImageFormat format = ImageFormat::kRGBA8, int size = 4) {
     if (quad == kInvalidHandle) {
-      quad = testscene::CreateFullscreenQuad(*api);
+      quad = CreateFullscreenQuad(*api);
       passthrough = Vs(kPassThroughVs);
     }
     const auto target = api->CreateTexture({"test_rt", TextureType::k2D, format, size, size, 1, true});

@@ -4,8 +4,8 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "bitmap/imageio.h"
 #include "gl_fixture.h"
-#include "testscene/imageio.h"
 
 namespace p9 {
 namespace {
@@ -38,8 +38,8 @@ TEST_F(GlTest, TestSceneMatchesGoldenImages) {
     const ImageDifference diff = CompareImages(rendered.image, expected, kTolerance);
     if (diff.size_mismatch || diff.failing_pixels > 0) {
       const auto actual_path = OutputDir() / (rendered.name + ".actual.png");
-      WriteImageFile(actual_path.string(), rendered.image);
-      WriteImageFile((OutputDir() / (rendered.name + ".diff.png")).string(), DifferenceImage(rendered.image, expected));
+      EXPECT_EQ(WriteImageFile(actual_path.string(), rendered.image), "");
+      EXPECT_EQ(WriteImageFile((OutputDir() / (rendered.name + ".diff.png")).string(), DifferenceImage(rendered.image, expected)), "");
       ADD_FAILURE() << rendered.name << ": " << diff.failing_pixels << " pixels differ by more than " << kTolerance
                     << " (max " << diff.max_error << "); actual and diff written next to " << actual_path;
     }

@@ -3,8 +3,9 @@
 #include <gtest/gtest.h>
 
 #include "shaderapi/commandbuffer.h"
+#include "shaderapi/fullscreenquad.h"
 #include "shaderapi/queuedshaderapi.h"
-#include "testscene/testscene.h"
+#include "shadercompile/shaderloader.h"
 
 namespace p9 {
 namespace {
@@ -38,9 +39,9 @@ struct Result {
 // reusing ONE InstanceContext object that is overwritten after every draw.
 Result DrawInstances(IShaderAPI& api) {
   api.SetErrorHandler([](std::string_view) {});
-  const ShaderHandle vs = testscene::CreateShaderFromGlsl(api, "instances_vs", ShaderStage::kVertex, kVs);
-  const ShaderHandle ps = testscene::CreateShaderFromGlsl(api, "instances_ps", ShaderStage::kPixel, kPs);
-  const MeshHandle quad = testscene::CreateFullscreenQuad(api);
+  const ShaderHandle vs = CreateShaderFromGlsl(api, "instances_vs", ShaderStage::kVertex, kVs);
+  const ShaderHandle ps = CreateShaderFromGlsl(api, "instances_ps", ShaderStage::kPixel, kPs);
+  const MeshHandle quad = CreateFullscreenQuad(api);
   std::vector<ShaderAPITextureHandle_t> cubes;
   for (int c = 0; c < 4; ++c) {
     cubes.push_back(api.CreateTexture({"cube" + std::to_string(c), TextureType::kCube, ImageFormat::kRGBA8, 1, 1, 1, false}));

@@ -5,8 +5,8 @@ p9_test(texturepack_tests
 # materialsystem's headers only, to static_assert the header modes against p9::ParallaxMode.
 target_include_directories(texturepack_tests PRIVATE $<TARGET_PROPERTY:materialsystem,INTERFACE_INCLUDE_DIRECTORIES>)
 
-# Device tests: the GLSL fetch through geometry_texel.inc against the CPU mirror (testscene
+# Device tests: the GLSL fetch through geometry_texel.inc against the CPU mirror (shadercompile
 # compiles the GLSL).
 p9_test(texturepack_render_tests
   SOURCES render_test.cpp
-  LIBS p9::texturepack p9::testscene)
+  LIBS p9::texturepack p9::shaderapi p9::shadercompile)

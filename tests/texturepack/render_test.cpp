@@ -6,8 +6,9 @@
 #include <memory>
 #include <string>
 
+#include "shaderapi/fullscreenquad.h"
 #include "shaderapi/ishaderapi.h"
-#include "testscene/testscene.h"
+#include "shadercompile/shaderloader.h"
 #include "texturepack/fetch.h"
 #include "texturepack/glsl.h"
 #include "tp_helpers.h"
@@ -76,8 +77,8 @@ class GeometryRender : public ::testing::Test {
     pixels.pixels = texture.texels;
     api->UploadTexture(geometry, 0, 0, pixels);
     const auto target = api->CreateTexture({"rt", TextureType::k2D, ImageFormat::kRGBA32F, target_width, texture.rows, 1, true});
-    const auto ps = testscene::CreateShaderFromGlsl(*api, "geometry_ps", ShaderStage::kPixel, InlineGeometryGlslInclude(ps_glsl));
-    const auto vs = testscene::CreateShaderFromGlsl(*api, "geometry_vs", ShaderStage::kVertex, kPassThroughVs);
+    const auto ps = CreateShaderFromGlsl(*api, "geometry_ps", ShaderStage::kPixel, InlineGeometryGlslInclude(ps_glsl));
+    const auto vs = CreateShaderFromGlsl(*api, "geometry_vs", ShaderStage::kVertex, kPassThroughVs);
     api->SetRenderTarget(target, 0, INVALID_SHADERAPI_TEXTURE_HANDLE);
     const float clear[4] = {0, 0, 0, 0};
     api->ClearBuffers(true, false, clear, 1.0f);
@@ -95,7 +96,7 @@ class GeometryRender : public ::testing::Test {
     api->SetPixelShaderConstant(0, size, 1);
     api->SetVertexShader(vs);
     api->SetPixelShader(ps);
-    api->Draw(testscene::CreateFullscreenQuad(*api));
+    api->Draw(CreateFullscreenQuad(*api));
     return api->ReadRenderTarget(target, 0);
   }
 

@@ -1,15 +1,16 @@
 // `parallax9 demo [--scene MAP.vmf] [--game DIR]... [--camera-entity NAME] [--size WxH] --out DIR`:
 // the main job on the default scene — one picture per correction mode the scene allows, side by
-// side in a contact sheet — plus the shader API's test scene with `--testscene`.
+// side in a labelled contact sheet (each panel names its mode; the auto panel lists which mode
+// each cubemap sample uses).
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
 
+#include "bitmap/contactsheet.h"
+#include "bitmap/imageio.h"
 #include "command.h"
 #include "error_style.h"
 #include "engine/renderer.h"
-#include "testscene/imageio.h"
-#include "testscene/testscene.h"
 
 namespace p9::tools {
 namespace {
@@ -20,37 +21,31 @@ struct DemoArgs {
   std::string camera_entity = "view_main";
   int width = 640, height = 480;
   std::string out = "out";
-  bool testscene = false;
 };
 
-// Images side by side in rows of `columns`, clamped to 0..1 (a PNG shows 0..1).
-Image ContactSheet(const std::vector<Image>& images, int columns) {
-  if (images.empty()) return {};
-  const int w = images[0].width, h = images[0].height;
-  const int rows = (static_cast<int>(images.size()) + columns - 1) / columns;
-  Image sheet(w * std::min(columns, static_cast<int>(images.size())), h * rows);
-  for (std::size_t i = 0; i < images.size(); ++i)
-    for (int y = 0; y < h; ++y)
-      for (int x = 0; x < w; ++x) {
-        const float* p = images[i].At(x, y);
-        float* q = sheet.At(static_cast<int>(i) % columns * w + x, static_cast<int>(i) / columns * h + y);
-        for (int c = 0; c < 4; ++c) q[c] = std::clamp(p[c], 0.0f, 1.0f);
-      }
-  return sheet;
+// The auto panel's caption: each sample's own mode, as the compile chose it (or its key forced it).
+std::vector<std::string> AutoCaption(const LoadedMap& map) {
+  std::vector<std::string> lines{"auto: each cubemap sample's own mode"};
+  constexpr std::size_t kListed = 6;
+  for (std::size_t i = 0; i < map.cubemaps.size() && i < kListed; ++i) {
+    const VpdData& v = map.cubemaps[i].vpd;
+    std::string line = v.name + ": " + std::string(ParallaxModeName(v.mode));
+    if (!v.auto_mode) line += " (forced by its key)";
+    else if (!v.volume_name.empty()) line += " (volume " + v.volume_name + ")";
+    lines.push_back(std::move(line));
+  }
+  if (map.cubemaps.size() > kListed) lines.push_back("and " + std::to_string(map.cubemaps.size() - kListed) + " more samples");
+  if (map.cubemaps.empty()) lines.push_back("(the map has no env_cubemap)");
+  return lines;
 }
 
-int RunTestScene(const std::filesystem::path& out_dir) {
-  auto api = CreateShaderAPIOSMesa();
-  for (const auto& rendered : testscene::RenderTestScene(*api, 256)) {
-    if (rendered.hdr) continue;
-    const std::string png = (out_dir / "testscene" / (rendered.name + ".png")).string();
-    if (const std::string e = WriteImageFile(png, rendered.image); !e.empty()) {
-      CommandError("demo", e);
-      return kExitUsage;
-    }
-    std::printf("  %s\n", png.c_str());
-  }
-  return api->ErrorCount() == 0 ? kExitOk : kExitFailed;
+std::vector<std::string> ForcedCaption(ParallaxMode mode, const std::vector<std::string>& kept) {
+  const std::string name(ParallaxModeName(mode));
+  if (mode == ParallaxMode::kNone) return {"none: no parallax correction"};
+  if (kept.empty()) return {name + ": forced on every sample"};
+  std::vector<std::string> lines{name + ": forced where the data allows"};
+  lines.insert(lines.end(), kept.begin(), kept.end());
+  return lines;
 }
 
 int RunDemo(const DemoArgs& a) {
@@ -59,7 +54,11 @@ int RunDemo(const DemoArgs& a) {
     CommandError("demo", problem);
     return kExitUsage;
   }
-  if (a.testscene) return RunTestScene(out_dir);
+  // The sheet's labels need the font: say so before minutes of rendering, not after.
+  if (const std::string problem = LabelFontProblem(LabelFontPath()); !problem.empty()) {
+    CommandError("demo", problem);
+    return kExitUsage;
+  }
   if (const std::string problem = InputProblem(a.scene, false); !problem.empty()) {
     std::fprintf(stderr, "%s: error: cannot read the map (%s)\n", a.scene.c_str(), problem.c_str());
     return kExitFailed;
@@ -82,8 +81,12 @@ int RunDemo(const DemoArgs& a) {
   camera->width = a.width;
   camera->height = a.height;
   const std::string stem = std::filesystem::path(a.scene).stem().string();
-  std::vector<Image> images;
-  std::vector<std::string> written;
+  ContactSheetLayout layout;
+  layout.columns = 3;
+  layout.text_px = std::clamp(a.width / 32, 12, 20);
+  layout.title = stem + " from " + a.camera_entity + " (" + std::to_string(a.width) + "x" + std::to_string(a.height) +
+                 "): the same view with each parallax correction mode";
+  std::vector<std::string> written, not_applicable;
   const std::optional<ParallaxMode> modes[] = {std::nullopt, ParallaxMode::kNone, ParallaxMode::kSphere, ParallaxMode::kAabb,
                                                ParallaxMode::kObb, ParallaxMode::kConvex, ParallaxMode::kConcave};
   for (const auto& mode : modes) {
@@ -92,6 +95,7 @@ int RunDemo(const DemoArgs& a) {
     const std::string name = mode ? std::string(ParallaxModeName(*mode)) : "auto";
     if (mode && kept.size() == renderer->GetScene().Compiled().cubemaps.size() && *mode != ParallaxMode::kNone) {
       std::printf("parallax9 demo: %s does not apply to %s (%s)\n", name.c_str(), stem.c_str(), kept.front().c_str());
+      not_applicable.push_back(name);
       continue;
     }
     const std::string path = (out_dir / (stem + "_" + name + ".png")).string();
@@ -100,16 +104,32 @@ int RunDemo(const DemoArgs& a) {
       return kExitUsage;
     }
     written.push_back(path);
-    images.push_back(std::move(view.image));
+    layout.panels.push_back({std::move(view.image), mode ? ForcedCaption(*mode, kept) : AutoCaption(renderer->GetScene().Compiled())});
   }
+  SheetKey& key = layout.key;
+  key.title = "Key";
+  key.lines = {"auto: the mode the compile gave each sample: the cheapest exact one for its parallax volume, unless its keys force one.",
+               "none: the cubemap looked up without correction.",
+               "Other panels: that mode forced on every sample whose data allows it."};
+  if (!not_applicable.empty()) {
+    std::string list;
+    for (const std::string& m : not_applicable) list += (list.empty() ? "" : ", ") + m;
+    key.lines.push_back("Not shown: " + list + " (not applicable to " + stem + ").");
+  }
+  key.lines.push_back("Linear colour, clamped to 0..1.");
   const std::string sheet = (out_dir / (stem + "_modes.png")).string();
-  if (const std::string e = WriteImageFile(sheet, ContactSheet(images, 3)); !e.empty()) {
+  const ContactSheet drawn = RenderContactSheet(layout);
+  if (!drawn.error.empty()) {
+    CommandError("demo", sheet + ": " + drawn.error);
+    return kExitUsage;
+  }
+  if (const std::string e = WriteImageFile(sheet, drawn.image); !e.empty()) {
     CommandError("demo", e);
     return kExitUsage;
   }
   std::printf("parallax9 demo: %s from %s, one image per mode (auto = each sample's own):\n", stem.c_str(), a.camera_entity.c_str());
   for (const std::string& p : written) std::printf("  %s\n", p.c_str());
-  std::printf("  %s  (all of them side by side)\n", sheet.c_str());
+  std::printf("  %s  (all of them side by side, labelled)\n", sheet.c_str());
   return kExitOk;
 }
 
@@ -122,7 +142,6 @@ const bool registered = RegisterCommand({[](CLI::App& app) {
   sub->add_option("--width", a->width, "Image width")->check(CLI::Range(8, 4096))->capture_default_str();
   sub->add_option("--height", a->height, "Image height")->check(CLI::Range(8, 4096))->capture_default_str();
   sub->add_option("--out", a->out, "Output folder")->capture_default_str();
-  sub->add_flag("--testscene", a->testscene, "Render the shader API's built-in test scene instead (OUT/testscene/)");
   return std::function<int()>([a] { return RunDemo(*a); });
 }});
 

@@ -6,11 +6,11 @@
 #include <fstream>
 #include <sstream>
 
+#include "bitmap/imageio.h"
 #include "command.h"
 #include "error_style.h"
 #include "engine/renderer.h"
 #include "render_trace.h"
-#include "testscene/imageio.h"
 #include "tier1/atomicfile.h"
 
 namespace p9::tools {

@@ -1,15 +1,17 @@
 // `parallax9 tradeoff [MAP.vmf|OUTDIR]... [--game DIR]... [--camera-entity NAME]... [--cubemap-sizes
 // 16,32,64,128] [--size WxH] [--frames N] --out DIR`: every applicable correction mode at every
 // cubemap size on each view — frame time on llvmpipe, error against the ray-traced reference, the
-// validator's slot estimate — written as DIR/report.json, report.md, contact_sheet.png and
-// error_vs_cost.svg (all replaced together). Without a map it runs on the bundled scenes.
+// validator's slot estimate — written as DIR/report.json, report.md, contact_sheet.png (labelled,
+// bitmap/contactsheet.h) and error_vs_cost.svg (all replaced together). Without a map it runs on
+// the bundled scenes.
 #include <cstdio>
 #include <sstream>
 
+#include "bitmap/contactsheet.h"
+#include "bitmap/imageio.h"
 #include "command.h"
 #include "error_style.h"
 #include "reference/tradeoff.h"
-#include "testscene/imageio.h"
 #include "tier1/atomicfile.h"
 
 namespace p9::tools {
@@ -61,6 +63,11 @@ int RunTradeoffCommand(const TradeoffArgs& a, const std::string& command_line) {
     CommandError("tradeoff", problem);
     return kExitUsage;
   }
+  // So is a missing font for the contact sheet's labels.
+  if (const std::string problem = LabelFontProblem(LabelFontPath()); !problem.empty()) {
+    CommandError("tradeoff", problem);
+    return kExitUsage;
+  }
   if (a.inputs.empty()) {
     options.inputs = BundledScenes();
     options.games = {BundledGame()};
@@ -89,14 +96,8 @@ int RunTradeoffCommand(const TradeoffArgs& a, const std::string& command_line) {
   if (error.empty()) error = files.Stage(out / "report.md", TradeoffMarkdown(report, command_line, "contact_sheet.png", "error_vs_cost.svg"));
   if (error.empty()) error = files.Stage(out / "error_vs_cost.svg", TradeoffSvg(report));
   if (error.empty()) {
-    // WriteImageFile is atomic on its own; writing to the staged path makes it part of the commit.
-    const std::filesystem::path staged = files.StagePath(out / "contact_sheet.png");
-    std::filesystem::path staged_png = staged;
-    staged_png += ".png";
-    error = WriteImageFile(staged_png.string(), ContactSheet(report));
-    std::error_code ec;
-    if (error.empty()) std::filesystem::rename(staged_png, staged, ec);
-    if (error.empty() && ec) error = "cannot write " + staged.string() + ": " + ec.message();
+    const ContactSheet sheet = RenderContactSheet(TradeoffSheetLayout(report));
+    error = sheet.error.empty() ? StageImageFile(files, out / "contact_sheet.png", sheet.image) : "contact_sheet.png: " + sheet.error;
   }
   if (error.empty()) error = files.Commit();
   if (!error.empty()) {

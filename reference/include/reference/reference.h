@@ -108,8 +108,14 @@ struct ReflectionError {
 };
 ReflectionError CompareReflection(const Image& raster, const Image& reference, const Image& mask);
 
-// |raster - reference| over the mask as a heat map (black 0 -> red -> yellow -> white at
-// `full_scale`), non-reflective pixels dark grey.
-Image ErrorHeatMap(const Image& raster, const Image& reference, const Image& mask, float full_scale = 0.25f);
+// The heat map's scale: an error (largest channel of |raster - reference|) of 0 is black, rising
+// linearly through red (full_scale / 3) and yellow (2 full_scale / 3) to white at full_scale and
+// above. Pixels that reflect nothing are kErrorHeatNotReflective.
+inline constexpr float kErrorHeatFullScale = 0.25f;
+inline constexpr float kErrorHeatNotReflective = 0.08f;  // grey level
+std::array<float, 3> ErrorHeatColour(float error, float full_scale = kErrorHeatFullScale);
+
+// |raster - reference| over the mask as a heat map (ErrorHeatColour), non-reflective pixels dark grey.
+Image ErrorHeatMap(const Image& raster, const Image& reference, const Image& mask, float full_scale = kErrorHeatFullScale);
 
 }  // namespace p9

@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bitmap/contactsheet.h"
 #include "reference/reference.h"
 #include "tier1/diagnostic.h"
 
@@ -103,7 +104,11 @@ std::string TradeoffMarkdown(const TradeoffReport& report, const std::string& co
                              const std::string& plot_name);
 // Error (RMSE) against cost (median frame time, or slots when untimed), one colour per mode.
 std::string TradeoffSvg(const TradeoffReport& report);
-// Per view: a row of the reference and each mode's reflection, and below it each mode's error heat map.
-Image ContactSheet(const TradeoffReport& report);
+// The labelled contact sheet (bitmap's RenderContactSheet draws it): per view a row of the
+// reference and each mode's reflection (PSNR and median frame time under each), and below it the
+// reflective mask and each mode's error heat map (RMSE and max error); a column per mode measured
+// in any view (a mode a view could not use is a "not applicable" cell saying why), row headers with
+// scene, view and cubemap size, and a key with the heat map's colour scale.
+ContactSheetLayout TradeoffSheetLayout(const TradeoffReport& report);
 
 }  // namespace p9

@@ -1,8 +1,7 @@
 #include "testscene/testscene.h"
 
-#include <stdexcept>
-
-#include "shadercompile/glsl.h"
+#include "shaderapi/fullscreenquad.h"
+#include "shadercompile/shaderloader.h"
 
 namespace p9::testscene {
 namespace {
@@ -122,26 +121,6 @@ std::array<float, 4> FloatTargetValue(int x, int y, int size) {
   const float u = (static_cast<float>(x) + 0.5f) / static_cast<float>(size);
   const float v = (static_cast<float>(y) + 0.5f) / static_cast<float>(size);
   return {u * 2000.0f - 1000.0f, -v * 0.001f, 65536.0f + u, 1.0f / 3.0f};
-}
-
-ShaderHandle CreateShaderFromGlsl(IShaderAPI& api, const std::string& name, ShaderStage stage, const std::string& glsl) {
-  GlslCompileOptions options;
-  options.file_name = name + (stage == ShaderStage::kVertex ? ".vert" : ".frag");
-  GlslCompileResult result = CompileGlslToSpirv(glsl, stage, options);
-  if (!result.ok) throw std::runtime_error("test scene shader " + options.file_name + " does not compile:\n" + result.diagnostics);
-  ShaderDesc desc;
-  desc.name = name;
-  desc.stage = stage;
-  desc.dynamic_combos.push_back(std::move(result.spirv));
-  return api.CreateShader(desc);
-}
-
-MeshHandle CreateFullscreenQuad(IShaderAPI& api) {
-  MeshDesc desc;
-  desc.format = VERTEX_POSITION | VERTEX_TEXCOORD_SIZE(0, 2);
-  desc.vertices = {-1, 1, 0.5f, 0, 0, 1, 1, 0.5f, 1, 0, 1, -1, 0.5f, 1, 1, -1, -1, 0.5f, 0, 1};
-  desc.indices = {0, 1, 2, 0, 2, 3};  // clockwise on screen
-  return api.CreateMesh(desc);
 }
 
 std::vector<RenderedImage> RenderTestScene(IShaderAPI& api, int size) {

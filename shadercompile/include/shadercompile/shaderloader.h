@@ -1,4 +1,4 @@
-// Combo archives and on-demand combo compilation, turned into shaderapi shaders.
+// Combo archives, on-demand combo compilation and single GLSL sources, turned into shaderapi shaders.
 //
 // Source's shader DLL picks a static combo at shadow time and a dynamic combo at draw time, both
 // looked up in the shader's .vcs file. Here a static combo becomes one ShaderDesc whose modules
@@ -25,5 +25,10 @@ ShaderDesc ShaderDescFromArchive(const ComboArchive& archive, std::int64_t stati
 // `diagnostics`.
 ShaderDesc ShaderDescFromCache(ComboCache& cache, const std::string& name, ShaderStage stage, std::int64_t static_index,
                                std::vector<ShaderDiagnostic>* diagnostics = nullptr);
+
+// One GLSL source (no combos) compiled through glslang and created on `api` as a shader with one
+// dynamic combo, for shaders that live in code rather than in a shader library (the stability
+// harness, tests). Throws std::runtime_error with glslang's diagnostics when it does not compile.
+ShaderHandle CreateShaderFromGlsl(IShaderAPI& api, const std::string& name, ShaderStage stage, const std::string& glsl);
 
 }  // namespace p9

@@ -1,5 +1,6 @@
-// The shader API's built-in test scene: a handful of draws that exercise each convention a
-// reflection shader depends on, rendered headlessly and compared with golden images.
+// The shader API's built-in test scene (test support: linked by the shaderapi tests and benchmarks,
+// never by the tool): a handful of draws that exercise each convention a reflection shader depends
+// on, rendered headlessly and compared with golden images (tests/golden/testscene/).
 //
 //   solid     constant colour from pixel register c0
 //   textured  a 4x4 quadrant texture (top-left red, top-right green, bottom-left blue,
@@ -34,13 +35,6 @@ std::array<float, 4> FloatTargetValue(int x, int y, int size);
 
 // GLSL of the scene's vertex shader: position through the row matrix in c0..c3, texcoord0 out.
 const char* TransformVertexShaderGlsl();
-
-// Compiles GLSL through shadercompile and creates the shader; throws std::runtime_error with the
-// diagnostics when it does not compile.
-ShaderHandle CreateShaderFromGlsl(IShaderAPI& api, const std::string& name, ShaderStage stage, const std::string& glsl);
-
-// A full-target quad: position (xyz) + texcoord0 (uv), uv (0,0) at the top-left, clockwise.
-MeshHandle CreateFullscreenQuad(IShaderAPI& api);
 
 // Renders every part of the scene into size x size targets.
 std::vector<RenderedImage> RenderTestScene(IShaderAPI& api, int size = 128);

@@ -1,4 +1,4 @@
-#include "testscene/imageio.h"
+#include "bitmap/imageio.h"
 
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
@@ -6,9 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
-#include <unistd.h>
 
 namespace p9 {
 namespace {
@@ -28,20 +26,19 @@ std::string Extension(const std::string& path) {
 
 }  // namespace
 
-std::string WriteImageFile(const std::string& path, const Image& image) {
-  const std::string ext = Extension(path);
-  if (ext != ".png" && ext != ".exr") return path + ": unsupported image extension '" + ext + "' (use .png or .exr)";
-  if (image.width <= 0 || image.height <= 0) return path + ": refusing to write an empty image";
-  std::error_code ec;
-  const auto parent = std::filesystem::path(path).parent_path();
-  if (!parent.empty()) std::filesystem::create_directories(parent, ec);
-  // Same folder, so the rename is atomic; the extension stays last so OpenImageIO picks the format.
-  const std::string temp = (parent / ("." + std::filesystem::path(path).stem().string() + ".tmp" +
-                                      std::to_string(::getpid()) + ext)).string();
+std::string StageImageFile(StagedFiles& files, const std::filesystem::path& path, const Image& image) {
+  const std::string ext = Extension(path.string());
+  if (ext != ".png" && ext != ".exr") return path.string() + ": unsupported image extension '" + ext + "' (use .png or .exr)";
+  if (image.width <= 0 || image.height <= 0) return path.string() + ": refusing to write an empty image";
+  if (image.pixels.size() != static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 4)
+    return path.string() + ": image of " + std::to_string(image.width) + "x" + std::to_string(image.height) + " has " +
+           std::to_string(image.pixels.size()) + " floats, not 4 per pixel";
+  // The temporary keeps the extension, so OpenImageIO picks the format from it.
+  const std::string temp = files.StagePath(path).string();
   OIIO::ImageSpec spec(image.width, image.height, 4, ext == ".png" ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::HALF);
   if (ext == ".exr") spec.attribute("compression", "zip");
   auto out = OIIO::ImageOutput::create(temp);
-  if (!out || !out->open(temp, spec)) return path + ": cannot open for writing: " + OIIO::geterror();
+  if (!out || !out->open(temp, spec)) return path.string() + ": cannot open for writing: " + OIIO::geterror();
   bool ok = true;
   if (ext == ".png") {
     std::vector<unsigned char> bytes(image.pixels.size());
@@ -53,15 +50,18 @@ std::string WriteImageFile(const std::string& path, const Image& image) {
   }
   ok = out->close() && ok;
   if (!ok) {
+    // Removed now, so a Commit after this failure fails too instead of installing a partial image.
+    std::error_code ec;
     std::filesystem::remove(temp, ec);
-    return path + ": write failed: " + out->geterror();
-  }
-  std::filesystem::rename(temp, path, ec);
-  if (ec) {
-    std::filesystem::remove(temp, ec);
-    return path + ": cannot replace: " + ec.message();
+    return path.string() + ": write failed: " + out->geterror();
   }
   return {};
+}
+
+std::string WriteImageFile(const std::string& path, const Image& image) {
+  StagedFiles files;
+  if (std::string error = StageImageFile(files, path, image); !error.empty()) return error;
+  return files.Commit();
 }
 
 std::string ReadImageFile(const std::string& path, Image& image) {

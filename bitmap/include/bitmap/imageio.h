@@ -1,0 +1,39 @@
+// Image files for shaderapi images (OpenImageIO). Writes go through tier1's StagedFiles: the file
+// is written to a temporary beside its target and renamed over it (after a flush) at Commit, so a
+// failed or interrupted write never leaves a half-written image.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "shaderapi/image.h"
+#include "tier1/atomicfile.h"
+
+namespace p9 {
+
+// Writes PNG (8-bit, values clamped to 0..1, no transfer curve applied) or EXR (half float) by
+// the extension of `path`, to files.StagePath(path): the image replaces `path` when `files` is
+// committed, together with whatever else is staged there. Returns an empty string on success,
+// else an error naming `path`.
+[[nodiscard]] std::string StageImageFile(StagedFiles& files, const std::filesystem::path& path, const Image& image);
+
+// StageImageFile and Commit for one image. Empty string on success, else an error naming the path.
+[[nodiscard]] std::string WriteImageFile(const std::string& path, const Image& image);
+
+// Reads any format OpenImageIO reads into RGBA floats (missing channels: 0, alpha 1).
+[[nodiscard]] std::string ReadImageFile(const std::string& path, Image& image);
+
+struct ImageDifference {
+  double max_error = 0;   // largest per-channel absolute difference
+  double rms_error = 0;
+  int failing_pixels = 0;  // pixels with any channel over the tolerance
+  bool size_mismatch = false;
+};
+
+// Per-channel comparison through OpenImageIO's ImageBufAlgo::compare.
+ImageDifference CompareImages(const Image& actual, const Image& expected, float tolerance);
+
+// |actual - expected| scaled by `gain`, for diff images.
+Image DifferenceImage(const Image& actual, const Image& expected, float gain = 8.0f);
+
+}  // namespace p9
