@@ -221,6 +221,10 @@ const LoadedMap& Scene::Compiled() const { return impl_->compiled; }
 
 void Scene::Draw(const MaterialViewState& view, std::vector<SceneDraw>* draws, bool skip_props) {
   IMaterialSystem& materials = impl_->materials;
+  // A view starts with the registers of a new device, so neither its image nor its trace depends
+  // on what an earlier view (a buildcubemaps face, another frame) left in a register its draws
+  // declare but do not write (docs/trace-schema.md).
+  impl_->api.ResetRegisters();
   materials.SetViewState(view);
   auto draw = [&](const Batch& b, const InstanceContext& instance) {
     materials.Bind(b.material);

@@ -1,8 +1,9 @@
 // The per-draw trace of CShaderAPIOSMesa: every register the draw's modules declare, with its
 // value at draw time, and every texture bound to a sampler they declare.
-#include <nlohmann/json.hpp>
+#include <cstdio>
 
 #include "osmesa_device.h"
+#include "shaderapi/tracejson.h"
 
 namespace p9 {
 namespace {
@@ -82,28 +83,31 @@ std::vector<DrawRecord> CShaderAPIOSMesa::TakeTrace() {
   return out;
 }
 
-std::string TraceToJson(const std::vector<DrawRecord>& trace) {
-  nlohmann::ordered_json draws = nlohmann::ordered_json::array();
-  for (const DrawRecord& d : trace) {
-    nlohmann::ordered_json constants = nlohmann::ordered_json::array();
-    for (const auto& c : d.constants)
-      constants.push_back({{"stage", c.stage}, {"kind", c.kind}, {"register", c.reg}, {"name", c.name}, {"value", c.value}});
-    nlohmann::ordered_json textures = nlohmann::ordered_json::array();
-    for (const auto& t : d.textures)
-      textures.push_back({{"stage", t.stage}, {"sampler", t.sampler}, {"name", t.name}, {"type", t.type}});
-    nlohmann::ordered_json spec = nlohmann::ordered_json::array();
-    for (const auto& c : d.ps_spec_constants) spec.push_back({{"id", c.id}, {"value", c.value}});
-    char hash[17];
-    std::snprintf(hash, sizeof(hash), "%016llx", static_cast<unsigned long long>(d.shadow_state_hash));
-    draws.push_back({{"draw", d.draw},
-                     {"vertex_shader", {{"name", d.vertex_shader}, {"static", d.vs_static}, {"dynamic", d.vs_dynamic}}},
-                     {"pixel_shader", {{"name", d.pixel_shader}, {"static", d.ps_static}, {"dynamic", d.ps_dynamic}, {"spec_constants", spec}}},
-                     {"shadow_state_hash", hash},
-                     {"primitives", d.primitive_count},
-                     {"constants", constants},
-                     {"textures", textures}});
-  }
-  return nlohmann::ordered_json{{"version", 1}, {"draws", draws}}.dump(2) + "\n";
+nlohmann::ordered_json DrawRecordJson(const DrawRecord& d) {
+  nlohmann::ordered_json constants = nlohmann::ordered_json::array();
+  for (const auto& c : d.constants)
+    constants.push_back({{"stage", c.stage}, {"kind", c.kind}, {"register", c.reg}, {"name", c.name}, {"value", c.value}});
+  nlohmann::ordered_json textures = nlohmann::ordered_json::array();
+  for (const auto& t : d.textures) textures.push_back({{"stage", t.stage}, {"sampler", t.sampler}, {"name", t.name}, {"type", t.type}});
+  nlohmann::ordered_json spec = nlohmann::ordered_json::array();
+  for (const auto& c : d.ps_spec_constants) spec.push_back({{"id", c.id}, {"value", c.value}});
+  char hash[17];
+  std::snprintf(hash, sizeof(hash), "%016llx", static_cast<unsigned long long>(d.shadow_state_hash));
+  return {{"draw", d.draw},
+          {"vertex_shader", {{"name", d.vertex_shader}, {"static", d.vs_static}, {"dynamic", d.vs_dynamic}}},
+          {"pixel_shader", {{"name", d.pixel_shader}, {"static", d.ps_static}, {"dynamic", d.ps_dynamic}, {"spec_constants", spec}}},
+          {"shadow_state_hash", hash},
+          {"primitives", d.primitive_count},
+          {"constants", constants},
+          {"textures", textures}};
 }
+
+nlohmann::ordered_json TraceJson(const std::vector<DrawRecord>& trace) {
+  nlohmann::ordered_json draws = nlohmann::ordered_json::array();
+  for (const DrawRecord& d : trace) draws.push_back(DrawRecordJson(d));
+  return {{"version", kTraceSchemaVersion}, {"draws", draws}};
+}
+
+std::string TraceToJson(const std::vector<DrawRecord>& trace) { return TraceJson(trace).dump(2) + "\n"; }
 
 }  // namespace p9

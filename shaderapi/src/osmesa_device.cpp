@@ -184,6 +184,12 @@ void CShaderAPIOSMesa::UploadConstants() {
   ps_intbool_.ClearDirty();
 }
 
+void CShaderAPIOSMesa::ResetRegisters() {
+  for (RegisterFile<float>* file : {&vs_float_, &ps_float_}) file->Reset();
+  for (RegisterFile<int>* file : {&vs_intbool_, &ps_intbool_}) file->Reset();  // the alpha-test slot is rewritten at the next draw
+  bound_textures_.fill(INVALID_SHADERAPI_TEXTURE_HANDLE);
+}
+
 // ---- command buffers --------------------------------------------------------------------------
 
 bool CShaderAPIOSMesa::ExecuteCommandBuffer(const CommandBuffer& buffer) {

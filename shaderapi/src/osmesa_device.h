@@ -92,6 +92,7 @@ class CShaderAPIOSMesa final : public IShaderAPI {
   void Draw(MeshHandle mesh, int first, int count) override;
   void Flush() override;
   Image ReadRenderTarget(ShaderAPITextureHandle_t texture, int face) override;
+  void ResetRegisters() override;
   void EnableTrace(bool enable) override;
   std::vector<DrawRecord> TakeTrace() override;
   void SetErrorHandler(ErrorHandler handler) override;

@@ -237,6 +237,7 @@ class QueuedShaderAPI final : public IShaderAPI {
   Image ReadRenderTarget(ShaderAPITextureHandle_t texture, int face) override {
     return queue_->Wait([=](IShaderAPI& d) { return d.ReadRenderTarget(texture, face); });
   }
+  void ResetRegisters() override { Enqueue([](IShaderAPI& d) { d.ResetRegisters(); }); }
   void EnableTrace(bool enable) override { Enqueue([=](IShaderAPI& d) { d.EnableTrace(enable); }); }
   std::vector<DrawRecord> TakeTrace() override {
     return queue_->Wait([](IShaderAPI& d) { return d.TakeTrace(); });

@@ -42,6 +42,13 @@ class RegisterFile {
   int DirtyBegin() const { return dirty_begin_; }
   int DirtyEnd() const { return dirty_end_; }
   void ClearDirty() { dirty_begin_ = Size(); dirty_end_ = 0; }
+  // Every register zero again, as when the file was made; the whole file is uploaded at the next
+  // draw.
+  void Reset() {
+    std::fill(values_.begin(), values_.end(), T{});
+    dirty_begin_ = 0;
+    dirty_end_ = Size();
+  }
   void MarkAllDirty() { dirty_begin_ = 0; dirty_end_ = Size(); }
 
  private:

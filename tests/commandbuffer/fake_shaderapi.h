@@ -173,6 +173,12 @@ class FakeShaderAPI final : public IShaderAPI {
     Log([&] { return "ReadRenderTarget(" + TextureName(texture) + ", " + std::to_string(face) + ")"; });
     return Image(1, 1);
   }
+  void ResetRegisters() override {
+    Log([&] { return std::string("ResetRegisters()"); });
+    for (RegisterFile* file : {&vs_float_, &ps_float_, &vs_int_, &ps_int_, &vs_bool_, &ps_bool_}) file->values.clear();
+    ps_textures_.clear();
+    vs_textures_.clear();
+  }
   void EnableTrace(bool enable) override {
     Log([&] { return std::string("EnableTrace(" + std::to_string(enable) + ")"); });
     trace_ = enable;

@@ -8,6 +8,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "engine/renderer.h"
 
@@ -26,7 +27,14 @@ inline std::filesystem::path BinaryDir() {
 inline constexpr int kTestCubemapSize = 32;
 inline constexpr int kTestWidth = 160, kTestHeight = 120;
 
-inline std::unique_ptr<Renderer> OpenScene(const std::string& scene, bool queued = false) {
+// kFresh empties the test's cache for the scene first, so the open compiles the map and builds its
+// cubemaps; kReuse keeps what an earlier OpenScene of the same test, scene and mode left there (up
+// to date, so nothing is rebuilt: a warm start).
+enum class Cache { kFresh, kReuse };
+
+// `progress`, when given, receives the renderer's progress lines ("building cubemaps", "up to date").
+inline std::unique_ptr<Renderer> OpenScene(const std::string& scene, bool queued = false, Cache cache = Cache::kFresh,
+                                           std::vector<std::string>* progress = nullptr) {
   RenderSetup setup;
   setup.input = SourceDir() / "scenes" / (scene + ".vmf");
   setup.games = {SourceDir() / "scenes" / "game"};
@@ -34,9 +42,10 @@ inline std::unique_ptr<Renderer> OpenScene(const std::string& scene, bool queued
   // (possibly running at the same time) left, and immediate and queued renderers start alike.
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
   setup.cache = BinaryDir() / "render_tests" / (std::string(info->test_suite_name()) + "." + info->name()) / (scene + (queued ? "_queued" : ""));
-  std::filesystem::remove_all(setup.cache);
+  if (cache == Cache::kFresh) std::filesystem::remove_all(setup.cache);
   setup.cubemap_size = kTestCubemapSize;
   setup.queued = queued;
+  if (progress != nullptr) setup.progress = [progress](const std::string& line) { progress->push_back(line); };
   Diagnostics d;
   auto renderer = Renderer::Open(setup, d);
   EXPECT_NE(renderer, nullptr) << d.ToString();

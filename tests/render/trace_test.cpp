@@ -1,9 +1,12 @@
 // Traces follow the data from the VMF to the constants: every reflective brush draw carries its
 // sample's origin and unit-box rows (Mapbase's c21..c24); every prop gets its own cubemap and
-// parallax data; queued playback gives the same image and trace.
+// parallax data; queued playback gives the same image and trace; so does a warm cache against a
+// cold one.
+#include <algorithm>
 #include <set>
 
 #include "bitmap/imageio.h"
+#include "engine/rendertrace.h"
 #include "render_fixture.h"
 
 namespace p9 {
@@ -97,6 +100,103 @@ TEST(SceneTrace, QueuedPlaybackGivesTheSameImageAndTrace) {
   }
   const ImageDifference diff = CompareImages(a.image, b.image, 1.0f / 255.0f);
   EXPECT_EQ(diff.failing_pixels, 0) << "max " << diff.max_error;
+}
+
+std::string Values(const std::array<float, 4>& v) {
+  return "(" + std::to_string(v[0]) + ", " + std::to_string(v[1]) + ", " + std::to_string(v[2]) + ", " + std::to_string(v[3]) + ")";
+}
+
+// What differs between two records of one draw, for a failure message ("" when they are equal).
+std::string Difference(const DrawRecord& a, const DrawRecord& b) {
+  std::string out;
+  if (a.constants.size() != b.constants.size()) out += " constants: " + std::to_string(a.constants.size()) + " vs " + std::to_string(b.constants.size());
+  for (std::size_t k = 0; k < std::min(a.constants.size(), b.constants.size()); ++k)
+    if (a.constants[k] != b.constants[k])
+      out += " " + a.constants[k].stage + " " + a.constants[k].kind + " " + std::to_string(a.constants[k].reg) + " " + a.constants[k].name + " " +
+             Values(a.constants[k].value) + " vs " + Values(b.constants[k].value) + ";";
+  for (std::size_t k = 0; k < std::min(a.textures.size(), b.textures.size()); ++k)
+    if (a.textures[k] != b.textures[k])
+      out += " sampler " + a.textures[k].stage + " " + std::to_string(a.textures[k].sampler) + " " + a.textures[k].name + " vs " + b.textures[k].name + ";";
+  if (out.empty() && a != b) out = " shaders, combos, shadow state or primitives";
+  return out;
+}
+
+bool Mentions(const std::vector<std::string>& lines, const std::string& what) {
+  for (const std::string& line : lines)
+    if (line.find(what) != std::string::npos) return true;
+  return false;
+}
+
+// "A trace is a function of the command": a view rendered by the process that compiled the map and
+// built its cubemaps (cold: the device has just drawn every cubemap face) and by one that found the
+// cache up to date (warm: the device has drawn nothing) gives the same trace and the same image. A
+// register or sampler a view's draws declare but the view never wrote must not show what the
+// cubemap draws left there.
+TEST(SceneTrace, ColdAndWarmCachesGiveTheSameTraceAndImage) {
+  for (const char* scene : {"box_room", "rotated_room", "hex_room", "l_room", "curved_corridor", "props_room"}) {
+    for (bool queued : {false, true}) {
+      const std::string what = std::string(scene) + (queued ? " queued" : " immediate");
+      std::vector<std::string> cold_progress, warm_progress;
+      RenderedView cold, warm;
+      if (auto renderer = test::OpenScene(scene, queued, test::Cache::kFresh, &cold_progress)) {
+        cold = renderer->Render(test::SceneCamera(*renderer, "view_main"), std::nullopt, true);
+      }
+      if (auto renderer = test::OpenScene(scene, queued, test::Cache::kReuse, &warm_progress)) {
+        warm = renderer->Render(test::SceneCamera(*renderer, "view_main"), std::nullopt, true);
+      }
+      ASSERT_TRUE(Mentions(cold_progress, "building cubemaps")) << what << ": the first open builds the cubemaps";
+      ASSERT_FALSE(Mentions(warm_progress, "building cubemaps")) << what << ": the second open finds the cache up to date";
+      ASSERT_FALSE(cold.trace.empty()) << what;
+      ASSERT_EQ(cold.trace.size(), warm.trace.size()) << what;
+      ASSERT_EQ(cold.draws.size(), warm.draws.size()) << what;
+      for (std::size_t i = 0; i < cold.trace.size(); ++i) {
+        EXPECT_TRUE(cold.trace[i] == warm.trace[i]) << what << ": draw " << i << " (" << cold.draws[i].material << "), cold vs warm:"
+                                                    << Difference(cold.trace[i], warm.trace[i]);
+        EXPECT_EQ(cold.draws[i].material, warm.draws[i].material) << what << ": draw " << i;
+      }
+      EXPECT_EQ(RenderTraceJson(cold).dump(1), RenderTraceJson(warm).dump(1)) << what << ": the --trace file";
+      const ImageDifference diff = CompareImages(cold.image, warm.image, 0.0f);
+      EXPECT_FALSE(diff.size_mismatch) << what;
+      EXPECT_EQ(diff.failing_pixels, 0) << what << ": max " << diff.max_error;
+    }
+  }
+}
+
+// One schema: each draw of the render trace is the shader API's record (DrawRecordJson) with the
+// engine's fields (material, shader, entity) added after "draw", and nothing else changed.
+TEST(SceneTrace, RenderTraceIsTheShaderApiTraceWithTheEngineFields) {
+  auto renderer = test::OpenScene("box_room");
+  ASSERT_NE(renderer, nullptr);
+  const RenderedView view = renderer->Render(test::SceneCamera(*renderer, "view_main"), std::nullopt, true);
+  const nlohmann::ordered_json trace = RenderTraceJson(view);
+  EXPECT_EQ(trace["version"], 2);
+  EXPECT_EQ(trace["version"], TraceJson(view.trace)["version"]);
+  ASSERT_EQ(trace["draws"].size(), view.trace.size());
+  ASSERT_FALSE(view.trace.empty());
+  bool floor = false;
+  for (std::size_t i = 0; i < view.trace.size(); ++i) {
+    nlohmann::ordered_json draw = trace["draws"][i];
+    std::vector<std::string> keys;
+    for (const auto& item : draw.items()) keys.push_back(item.key());
+    ASSERT_GE(keys.size(), 4u);
+    EXPECT_EQ(std::vector<std::string>(keys.begin(), keys.begin() + 4), (std::vector<std::string>{"draw", "material", "shader", "entity"}));
+    EXPECT_EQ(draw["draw"], i);
+    EXPECT_EQ(draw["material"], view.draws[i].material);
+    EXPECT_EQ(draw["shader"], view.draws[i].shader);
+    EXPECT_EQ(draw["entity"]["classname"], view.draws[i].entity.classname);
+    EXPECT_EQ(draw["entity"]["targetname"], view.draws[i].entity.targetname);
+    EXPECT_EQ(draw["entity"]["id"], view.draws[i].entity.id);
+    for (const char* engine_field : {"material", "shader", "entity"}) draw.erase(engine_field);
+    EXPECT_EQ(draw, DrawRecordJson(view.trace[i])) << "draw " << i << ": the rest is the shader API's record, field for field";
+    if (view.draws[i].material == "maps/box_room/parallax9/floor_mirror_-128_64_64") {
+      floor = true;
+      bool origin = false;
+      for (const auto& c : draw["constants"])
+        if (c["stage"] == "ps" && c["register"] == 21) origin = c["name"] == "g_EnvmapOrigin" && c["value"] == nlohmann::ordered_json::array({-128, 64, 64, 1});
+      EXPECT_TRUE(origin) << "the mirror floor's c21 is its sample's origin";
+    }
+  }
+  EXPECT_TRUE(floor);
 }
 
 }  // namespace

@@ -10,7 +10,7 @@
 #include "command.h"
 #include "error_style.h"
 #include "engine/renderer.h"
-#include "render_trace.h"
+#include "engine/rendertrace.h"
 #include "tier1/atomicfile.h"
 
 namespace p9::tools {

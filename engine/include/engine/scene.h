@@ -51,7 +51,8 @@ class Scene {
   const VmfMap& Map() const;
   const LoadedMap& Compiled() const;
   // Draws the world and the props from `view` into the bound render target; appends one entry per
-  // device draw to `draws` when given. `skip_props` leaves props out.
+  // device draw to `draws` when given. `skip_props` leaves props out. The device's registers are
+  // reset first (IShaderAPI::ResetRegisters): each view starts as on a new device.
   void Draw(const MaterialViewState& view, std::vector<SceneDraw>* draws = nullptr, bool skip_props = false);
   // Forces every sample to `mode` where its data allows it (none always; sphere, aabb and obb from
   // the volume's bounds or box; convex and concave only where the compile packed that geometry).

@@ -146,6 +146,13 @@ class IShaderAPI : public IShaderDynamicAPI {
   // Reads a colour render target (face of a cubemap) back as RGBA floats, top row first.
   virtual Image ReadRenderTarget(ShaderAPITextureHandle_t texture, int face = 0) = 0;
 
+  // Returns the registers to what a new device has: every float, int and bool constant of both
+  // stages zero and no texture on any sampler (s#, vertex samplers). Between two resets the
+  // registers persist across draws, as on D3D9. The engine resets when a view starts, so what a
+  // view's draws read, and what its trace shows, never depends on an earlier view
+  // (docs/trace-schema.md, "Registers a view did not write").
+  virtual void ResetRegisters() = 0;
+
   // Per-draw trace (off by default). See docs/trace-schema.md.
   virtual void EnableTrace(bool enable) = 0;
   virtual std::vector<DrawRecord> TakeTrace() = 0;

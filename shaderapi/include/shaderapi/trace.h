@@ -45,7 +45,12 @@ struct DrawRecord {
   friend bool operator==(const DrawRecord&, const DrawRecord&) = default;
 };
 
-// JSON export of a trace: {"draws": [ ... ]} as documented in docs/trace-schema.md.
+// The trace schema's version (docs/trace-schema.md): 2 since the render trace is the shader API's
+// per-draw record with the engine's fields added.
+inline constexpr int kTraceSchemaVersion = 2;
+
+// JSON export of a trace: {"version": 2, "draws": [ ... ]} as documented in docs/trace-schema.md
+// (TraceJson in shaderapi/tracejson.h, dumped with an indent of 2).
 std::string TraceToJson(const std::vector<DrawRecord>& trace);
 
 }  // namespace p9
