@@ -24,7 +24,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 
   KeyValues kv;
   Diagnostics diagnostics;
-  kv.LoadFromBuffer("fuzz.txt", files[0], &diagnostics, options);
+  const bool loaded = kv.LoadFromBuffer("fuzz.txt", files[0], &diagnostics, options);
+  P9_FUZZ_CHECK(loaded == !diagnostics.HasErrors());  // true exactly when no error was reported
   for (const Diagnostic& d : diagnostics.All()) {
     P9_FUZZ_CHECK(!d.message.empty());
     P9_FUZZ_CHECK(d.where.line >= 0 && d.where.column >= 0);

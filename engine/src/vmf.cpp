@@ -280,7 +280,9 @@ std::string_view VmfEntity::GetOr(std::string_view key, std::string_view fallbac
 
 std::optional<VmfMap> LoadVmfFromBuffer(const std::string& name, std::string_view text, Diagnostics& diagnostics) {
   KeyValues root;
-  root.LoadFromBuffer(name, text, &diagnostics);  // syntax errors are reported; read what parsed
+  // Syntax errors are in `diagnostics` already, and a map with some is still read as far as it
+  // parsed (every later problem is reported too), so the result is not needed here.
+  static_cast<void>(root.LoadFromBuffer(name, text, &diagnostics));
   VmfMap map;
   map.file = name;
   Context context{map.file, diagnostics};

@@ -327,7 +327,7 @@ TEST(Limits, DeeplyNestedKeyValuesAreCutAtTheDepthLimit) {
   for (int i = 0; i < depth; ++i) text += "}\n";
   KeyValues kv;
   Diagnostics d;
-  kv.LoadFromBuffer("deep.txt", text, &d);
+  EXPECT_FALSE(kv.LoadFromBuffer("deep.txt", text, &d));
   EXPECT_TRUE(d.HasErrors());
   EXPECT_TRUE(Mentions(d, "deep.txt:257:")) << d.ToString().substr(0, 400);
 }
@@ -346,7 +346,7 @@ TEST(Limits, DeeplyNestedDmxElementsAreCutAtTheDepthLimit) {
   for (int i = 0; i < 100000; ++i) text += "\"child\" \"DmElement\"\n{\n";
   DmxDocument doc;
   Diagnostics d;
-  doc.LoadFromBuffer("deep.dmx", text, &d);
+  EXPECT_FALSE(doc.LoadFromBuffer("deep.dmx", text, &d));
   EXPECT_TRUE(d.HasErrors());
 }
 
@@ -366,14 +366,14 @@ TEST(Limits, HugeKeyValuesFilesLoad) {
 TEST(Limits, OverlongTokensAndHugeGarbageAreReported) {
   KeyValues kv;
   Diagnostics d;
-  kv.LoadFromBuffer("long.txt", "\"key\" \"" + std::string(1 << 20, 'x') + "\"\n", &d);
+  EXPECT_FALSE(kv.LoadFromBuffer("long.txt", "\"key\" \"" + std::string(1 << 20, 'x') + "\"\n", &d));
   EXPECT_TRUE(Mentions(d, "long.txt:1:")) << d.ToString().substr(0, 400);
 
   std::string garbage(8 << 20, '\0');
   for (std::size_t i = 0; i < garbage.size(); ++i) garbage[i] = static_cast<char>((i * 2654435761u) >> 13);
   Diagnostics g;
   KeyValues junk;
-  junk.LoadFromBuffer("garbage.txt", garbage, &g);
+  EXPECT_FALSE(junk.LoadFromBuffer("garbage.txt", garbage, &g));
   EXPECT_TRUE(g.HasErrors());
   EXPECT_LE(g.All().size(), 201u) << "the diagnostics list is capped";
 }

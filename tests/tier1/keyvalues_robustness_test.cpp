@@ -23,7 +23,8 @@ std::string RandomBytes(std::size_t size, std::uint32_t seed, std::string_view a
 void ExpectOnlyDiagnostics(std::string_view text) {
   KeyValues kv;
   Diagnostics diagnostics;
-  kv.LoadFromBuffer("fuzz.txt", text, &diagnostics);
+  const bool loaded = kv.LoadFromBuffer("fuzz.txt", text, &diagnostics);
+  EXPECT_EQ(loaded, !diagnostics.HasErrors()) << "true exactly when nothing was reported";
   for (const Diagnostic& d : diagnostics.All()) {
     EXPECT_EQ(d.where.file, "fuzz.txt");
     EXPECT_GE(d.where.line, 1);
@@ -32,7 +33,7 @@ void ExpectOnlyDiagnostics(std::string_view text) {
   (void)kv.SaveToString();  // whatever was built can be written
   DmxDocument dmx;
   Diagnostics dmx_diagnostics;
-  dmx.LoadFromBuffer("fuzz.dmx", text, &dmx_diagnostics);
+  EXPECT_FALSE(dmx.LoadFromBuffer("fuzz.dmx", text, &dmx_diagnostics));
   EXPECT_TRUE(dmx_diagnostics.HasErrors());  // no header, at least
   (void)dmx.SaveToString();
 }
@@ -83,7 +84,7 @@ TEST(KeyValuesRobustness, UnclosedDeepNestingEndsWithFewErrors) {
   for (int i = 0; i < 50000; ++i) text += "k {\n";
   KeyValues kv;
   Diagnostics diagnostics;
-  kv.LoadFromBuffer("open.txt", text, &diagnostics);
+  EXPECT_FALSE(kv.LoadFromBuffer("open.txt", text, &diagnostics));
   EXPECT_TRUE(diagnostics.HasErrors());
   // The depth cap, the skipped block left open, and the innermost built block left open.
   EXPECT_EQ(diagnostics.All().size(), 3u) << diagnostics.ToString();
@@ -92,7 +93,7 @@ TEST(KeyValuesRobustness, UnclosedDeepNestingEndsWithFewErrors) {
 TEST(KeyValuesRobustness, ManyStrayClosingBracesAreCapped) {
   KeyValues kv;
   Diagnostics diagnostics;
-  kv.LoadFromBuffer("braces.txt", std::string(100000, '}'), &diagnostics);
+  EXPECT_FALSE(kv.LoadFromBuffer("braces.txt", std::string(100000, '}'), &diagnostics));
   EXPECT_EQ(diagnostics.ErrorCount(), 100000u);
   EXPECT_EQ(diagnostics.All().size(), 201u);
   EXPECT_NE(diagnostics.All().back().message.find("too many errors"), std::string::npos);

@@ -10,7 +10,7 @@ namespace p9 {
 
 // Parses one value of `type` from the text between its quotes. On failure returns false and
 // sets `expected` to what the text should have looked like.
-bool ParseDmValue(DmAttributeType type, std::string_view text, DmValue& out, std::string& expected);
+[[nodiscard]] bool ParseDmValue(DmAttributeType type, std::string_view text, DmValue& out, std::string& expected);
 
 // The text the writer puts between the quotes. Floats use the shortest form that reads back
 // to the same float, so a write/read cycle is exact.

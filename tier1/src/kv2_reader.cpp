@@ -251,7 +251,8 @@ void Kv2Reader::ResolveReferences() {
   }
   // Elements without an "id" attribute get fresh ids, as Source gives them.
   for (const auto& element : document_.Elements()) {
-    if (element->GetId().starts_with('\x01')) document_.SetElementId(element.get(), {});
+    // An empty id asks for a fresh one, which NextId makes unused, so this cannot be refused.
+    if (element->GetId().starts_with('\x01')) static_cast<void>(document_.SetElementId(element.get(), {}));
   }
   for (const PendingRef& ref : pending_) {
     DmElement* target = document_.FindElement(ref.id);

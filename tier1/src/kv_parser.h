@@ -18,7 +18,7 @@ void ParseKeyValuesText(KeyValues& root, std::string_view text, const std::strin
                         const KeyValuesOptions& options, Diagnostics& diagnostics, IncludeStack& stack);
 
 // Reads and parses one file into `root` (BOM handling, include stack); false if unreadable.
-bool LoadKeyValuesFile(KeyValues& root, const std::filesystem::path& path, const KeyValuesOptions& options,
-                       Diagnostics& diagnostics, IncludeStack& stack);
+[[nodiscard]] bool LoadKeyValuesFile(KeyValues& root, const std::filesystem::path& path, const KeyValuesOptions& options,
+                                     Diagnostics& diagnostics, IncludeStack& stack);
 
 }  // namespace p9

@@ -68,10 +68,10 @@ void Lexer::SkipSpaceAndComments() {
   }
 }
 
-bool Lexer::Append(Token& token, char c, bool& reported) {
+void Lexer::Append(Token& token, char c, bool& reported) {
   if (token.text.size() < config_.token_limit) {
     token.text += c;
-    return true;
+    return;
   }
   if (!reported) {
     reported = true;
@@ -79,7 +79,6 @@ bool Lexer::Append(Token& token, char c, bool& reported) {
                                          " bytes (Source's 4096-byte token buffer); it is cut there: " +
                                          QuoteForMessage(token.text));
   }
-  return false;
 }
 
 void Lexer::ReadQuoted(Token& token) {
@@ -154,12 +153,6 @@ Token Lexer::Next() {
     ReadBare(token);
   }
   return token;
-}
-
-std::string_view Lexer::RestOfLine() {
-  const std::size_t start = pos_;
-  while (!AtEnd() && Peek() != '\n' && Peek() != '\r') Advance();
-  return text_.substr(start, pos_ - start);
 }
 
 }  // namespace p9

@@ -36,8 +36,6 @@ class Lexer {
   Token Next();
   const std::string& File() const { return file_; }
   SourceLocation Where(const Token& token) const { return {file_, token.line, token.column}; }
-  // Everything from the current position to the end of the current line (KeyValues2 header).
-  std::string_view RestOfLine();
 
  private:
   bool AtEnd() const { return pos_ >= text_.size(); }
@@ -46,7 +44,9 @@ class Lexer {
   void SkipSpaceAndComments();
   void ReadQuoted(Token& token);
   void ReadBare(Token& token);
-  bool Append(Token& token, char c, bool& reported);
+  // Appends `c` unless the token is at the limit; the first byte past it is reported (once per
+  // token, `reported`) and every one past it is dropped.
+  void Append(Token& token, char c, bool& reported);
   bool EndsBare(char c) const;
 
   std::string_view text_;

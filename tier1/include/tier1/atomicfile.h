@@ -13,7 +13,7 @@ namespace p9 {
 
 // Returns an empty string on success, otherwise a message naming the path and the reason. Creates
 // missing parent folders.
-std::string WriteFileAtomically(const std::filesystem::path& path, std::string_view bytes);
+[[nodiscard]] std::string WriteFileAtomically(const std::filesystem::path& path, std::string_view bytes);
 
 // The commit journal's file name, in the folder that is the common parent of a commit's targets.
 inline constexpr std::string_view kCommitJournalName = ".p9-commit";
@@ -40,7 +40,7 @@ class StagedFiles {
   StagedFiles& operator=(const StagedFiles&) = delete;
 
   // Writes and flushes (fsync) `bytes` to a temporary for `path`. Empty string or the error.
-  std::string Stage(const std::filesystem::path& path, std::string_view bytes);
+  [[nodiscard]] std::string Stage(const std::filesystem::path& path, std::string_view bytes);
   // A temporary path for `path`, for writers that create the file themselves (an image library);
   // whatever is written there is flushed and renamed over `path` at Commit(). The temporary keeps
   // the target's extension. Creates the parent folders.
@@ -52,7 +52,7 @@ class StagedFiles {
   // temporaries stay staged until the destructor); a rename that fails after it leaves the journal
   // and the remaining temporaries on disk, so the next Commit or RecoverInterruptedCommit in that
   // folder finishes the set.
-  std::string Commit();
+  [[nodiscard]] std::string Commit();
   std::size_t Count() const { return staged_.size(); }
 
  private:
@@ -71,6 +71,6 @@ class StagedFiles {
 // header, count or checksum, a path outside `dir`, a temporary that is not its target's) is an
 // error naming the journal and nothing it lists is renamed; the journal is left for a person to
 // look at. Readers of a folder written with StagedFiles call this before reading it.
-std::string RecoverInterruptedCommit(const std::filesystem::path& dir);
+[[nodiscard]] std::string RecoverInterruptedCommit(const std::filesystem::path& dir);
 
 }  // namespace p9

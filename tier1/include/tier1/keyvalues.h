@@ -54,20 +54,19 @@ class KeyValues {
 
   // ---- loading: replace this node's subkeys with the root keys of the text --------------
   // Returns true when no error was reported. Diagnostics may be null.
-  bool LoadFromBuffer(std::string_view resource_name, std::string_view text,
-                      Diagnostics* diagnostics = nullptr, const KeyValuesOptions& options = {});
-  bool LoadFromFile(const std::filesystem::path& path, Diagnostics* diagnostics = nullptr,
-                    const KeyValuesOptions& options = {});
+  [[nodiscard]] bool LoadFromBuffer(std::string_view resource_name, std::string_view text,
+                                    Diagnostics* diagnostics = nullptr, const KeyValuesOptions& options = {});
+  [[nodiscard]] bool LoadFromFile(const std::filesystem::path& path, Diagnostics* diagnostics = nullptr,
+                                  const KeyValuesOptions& options = {});
 
   // ---- writing: this node's subkeys as root keys, so Save∘Load round-trips -----------------
   std::string SaveToString(const KeyValuesWriteOptions& options = {}) const;
-  bool SaveToFile(const std::filesystem::path& path, const KeyValuesWriteOptions& options = {}) const;
+  [[nodiscard]] bool SaveToFile(const std::filesystem::path& path, const KeyValuesWriteOptions& options = {}) const;
   // This node itself (name and block or value), as Source's RecursiveSaveToFile writes it.
   std::string WriteNode(const KeyValuesWriteOptions& options = {}) const;
 
   // ---- name and value ---------------------------------------------------------------------
   const std::string& GetName() const { return name_; }
-  void SetName(std::string_view name) { name_ = name; }
   // A node is a block when it was written with braces or has subkeys; else it holds a value.
   bool IsBlock() const { return is_block_ || !children_.empty(); }
   const std::string& GetValue() const { return value_; }
@@ -101,7 +100,6 @@ class KeyValues {
   KeyValues* GetNextTrueSubKey() const;
   KeyValues* GetFirstValue() const;  // values only
   KeyValues* GetNextValue() const;
-  KeyValues* GetParent() const { return parent_; }
 
   KeyValues* AddSubKey(std::unique_ptr<KeyValues> key);
   KeyValues* CreateNewKey(std::string_view name);  // appends an empty block named `name`
@@ -157,6 +155,6 @@ bool KeyNameEquals(std::string_view a, std::string_view b);
 
 // Evaluates a conditional such as "[$WIN32]", "[!$X360]" or "[$WIN32 && !$OSX]" against the
 // true symbols. Returns nullopt when the expression is malformed.
-std::optional<bool> EvaluateConditional(std::string_view text, const std::vector<std::string>& symbols);
+[[nodiscard]] std::optional<bool> EvaluateConditional(std::string_view text, const std::vector<std::string>& symbols);
 
 }  // namespace p9

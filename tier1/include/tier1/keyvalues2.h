@@ -42,7 +42,7 @@ struct DmTypeName {
   bool is_array;
 };
 // Parses a type name as written in a file; nullopt for anything else (an inline element type).
-std::optional<DmTypeName> ParseDmAttributeType(std::string_view name);
+[[nodiscard]] std::optional<DmTypeName> ParseDmAttributeType(std::string_view name);
 
 class DmElement;
 struct DmColor {
@@ -112,20 +112,20 @@ class DmxDocument {
 
   // Creates an element owned by the document. An empty id gets a fresh deterministic one.
   // Returns null when the id is already taken.
-  DmElement* CreateElement(std::string_view type, std::string_view name = {}, std::string_view id = {});
+  [[nodiscard]] DmElement* CreateElement(std::string_view type, std::string_view name = {}, std::string_view id = {});
   DmElement* FindElement(std::string_view id) const;
   // Gives an element of this document a new id (empty: a fresh one). False if the id is taken.
-  bool SetElementId(DmElement* element, std::string_view id);
+  [[nodiscard]] bool SetElementId(DmElement* element, std::string_view id);
   const std::vector<std::unique_ptr<DmElement>>& Elements() const { return elements_; }
   // Top-level elements in file order; the writer starts from these.
   const std::vector<DmElement*>& Roots() const { return roots_; }
   void AddRoot(DmElement* element) { roots_.push_back(element); }
   void Clear();
 
-  bool LoadFromBuffer(std::string_view resource_name, std::string_view text, Diagnostics* diagnostics = nullptr);
-  bool LoadFromFile(const std::filesystem::path& path, Diagnostics* diagnostics = nullptr);
+  [[nodiscard]] bool LoadFromBuffer(std::string_view resource_name, std::string_view text, Diagnostics* diagnostics = nullptr);
+  [[nodiscard]] bool LoadFromFile(const std::filesystem::path& path, Diagnostics* diagnostics = nullptr);
   std::string SaveToString() const;
-  bool SaveToFile(const std::filesystem::path& path) const;
+  [[nodiscard]] bool SaveToFile(const std::filesystem::path& path) const;
 
   // Same header, roots, elements (matched by id) and attribute values, in order.
   bool Equals(const DmxDocument& other) const;
