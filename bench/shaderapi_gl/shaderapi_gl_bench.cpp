@@ -62,8 +62,10 @@ void BM_DrawCallCpu(benchmark::State& state) {
     s.api->SetVertexShaderConstant(0, rows, 4);
     origin[0] += 1.0f;
     s.api->SetPixelShaderConstant(21, origin, 1);
-    s.api->ExecuteCommandBuffer(static_builder.Buffer());
-    s.api->ExecuteInstanceCommandBuffer(instance_builder.Buffer(), instance);
+    if (!s.api->ExecuteCommandBuffer(static_builder.Buffer()) || !s.api->ExecuteInstanceCommandBuffer(instance_builder.Buffer(), instance)) {
+      state.SkipWithError("a command buffer failed");
+      break;
+    }
     s.api->Draw(s.quad, 0, 3);
   }
   s.api->Flush();

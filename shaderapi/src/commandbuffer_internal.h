@@ -46,9 +46,9 @@ bool IsRegisterArray(OperandType type);
 RegisterArray RegisterArrayOf(OperandType type);
 
 // Range check of a scalar operand; empty when valid, else what is wrong with `bits`.
-std::string CheckScalar(const OperandSpec& spec, std::uint32_t bits);
+[[nodiscard]] std::string CheckScalar(const OperandSpec& spec, std::uint32_t bits);
 // Range check of a register array's first/count; empty when valid.
-std::string CheckRegisterRange(OperandType type, std::int64_t first, std::int64_t count);
+[[nodiscard]] std::string CheckRegisterRange(OperandType type, std::int64_t first, std::int64_t count);
 
 struct DecodedCommand {
   std::uint32_t opcode = 0;
@@ -60,7 +60,7 @@ struct DecodedCommand {
 
 // Decodes and checks the command at `offset` of `buffer` (targets included). Returns "" or an
 // error naming the opcode, the byte offset and the bad value.
-std::string DecodeCommand(const CommandBuffer& buffer, std::size_t offset, DecodedCommand& out);
+[[nodiscard]] std::string DecodeCommand(const CommandBuffer& buffer, std::size_t offset, DecodedCommand& out);
 
 // "name=value" for operand i, as the disassembler prints it.
 std::string FormatOperand(const OperandSpec& spec, const CommandOperands& operands, std::size_t i);

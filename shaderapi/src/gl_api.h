@@ -15,6 +15,6 @@ struct GlApi {
 };
 
 // Loads every entry point; returns the name of the first missing one, or an empty string.
-std::string LoadGlApi(GlApi& api);
+[[nodiscard]] std::string LoadGlApi(GlApi& api);
 
 }  // namespace p9::gl

@@ -172,7 +172,8 @@ void CShaderAPIOSMesa::UploadConstants() {
   // The alpha-test state rides in the pixel int/bool block after b15 (docs: "Alpha test").
   const int alpha[4] = {shadow_.alpha_test ? 1 : 0, static_cast<int>(shadow_.alpha_func), shadow_.alpha_ref, 0};
   const int* current = ps_intbool_.Register(kIntConstants + kBoolConstants);
-  if (std::memcmp(alpha, current, sizeof(alpha)) != 0) ps_intbool_.Write(kIntConstants + kBoolConstants, alpha, 1);
+  if (std::memcmp(alpha, current, sizeof(alpha)) != 0)
+    if (auto e = ps_intbool_.Write(kIntConstants + kBoolConstants, alpha, 1); !e.empty()) Error("alpha-test state: " + e);  // a fixed slot: never
 
   UploadRing(vs_float_ring_, kVertexFloatBlockBinding, vs_float_.Data(), vs_float_.Dirty());
   UploadRing(ps_float_ring_, kPixelFloatBlockBinding, ps_float_.Data(), ps_float_.Dirty());

@@ -70,18 +70,18 @@ class CShaderAPIOSMesa final : public IShaderAPI {
   void BindVertexTexture(VertexTextureSampler_t stage, ShaderAPITextureHandle_t texture) override;
   void SetVertexShaderIndex(int index) override;
   void SetPixelShaderIndex(int index) override;
-  bool ExecuteCommandBuffer(const CommandBuffer& buffer) override;
-  bool ExecuteInstanceCommandBuffer(const CommandBuffer& buffer, const InstanceContext& instance) override;
+  [[nodiscard]] bool ExecuteCommandBuffer(const CommandBuffer& buffer) override;
+  [[nodiscard]] bool ExecuteInstanceCommandBuffer(const CommandBuffer& buffer, const InstanceContext& instance) override;
   void ReportError(std::string_view message) override;
 
   // IShaderAPI
-  ShaderAPITextureHandle_t CreateTexture(const TextureDesc& desc) override;
+  [[nodiscard]] ShaderAPITextureHandle_t CreateTexture(const TextureDesc& desc) override;
   void UploadTexture(ShaderAPITextureHandle_t texture, int face, int mip, const Image& image) override;
   void UploadCompressedTexture(ShaderAPITextureHandle_t texture, int face, int mip, std::uint32_t gl_internal_format,
                                std::span<const std::byte> blocks, int width, int height) override;
   void DeleteTexture(ShaderAPITextureHandle_t texture) override;
-  ShaderHandle CreateShader(const ShaderDesc& desc) override;
-  MeshHandle CreateMesh(const MeshDesc& desc) override;
+  [[nodiscard]] ShaderHandle CreateShader(const ShaderDesc& desc) override;
+  [[nodiscard]] MeshHandle CreateMesh(const MeshDesc& desc) override;
   void SetShadowState(const ShadowState& state) override;
   void SetSamplerState(Sampler_t stage, const SamplerState& state) override;
   void SetVertexShader(ShaderHandle shader) override;
@@ -91,7 +91,7 @@ class CShaderAPIOSMesa final : public IShaderAPI {
   void ClearBuffers(bool color, bool depth, const float rgba[4], float z) override;
   void Draw(MeshHandle mesh, int first, int count) override;
   void Flush() override;
-  Image ReadRenderTarget(ShaderAPITextureHandle_t texture, int face) override;
+  [[nodiscard]] Image ReadRenderTarget(ShaderAPITextureHandle_t texture, int face) override;
   void ResetRegisters() override;
   void EnableTrace(bool enable) override;
   std::vector<DrawRecord> TakeTrace() override;
@@ -107,10 +107,10 @@ class CShaderAPIOSMesa final : public IShaderAPI {
   void ApplyShadowState();
   void ApplySamplers();
   GLuint ProgramFor(GlShader& vs, int vs_index, GlShader& ps, int ps_index);
-  GlModule* ModuleFor(GlShader& shader, int index);
+  [[nodiscard]] GlModule* ModuleFor(GlShader& shader, int index);
   GLuint FramebufferFor(ShaderAPITextureHandle_t color, int face, ShaderAPITextureHandle_t depth);
-  GlTexture* FindTexture(ShaderAPITextureHandle_t texture, const char* what);
-  bool DrawPreconditions(MeshHandle mesh);
+  [[nodiscard]] GlTexture* FindTexture(ShaderAPITextureHandle_t texture, const char* what);
+  [[nodiscard]] bool DrawPreconditions(MeshHandle mesh);
   void RecordDraw(const GlShader& vs, const GlShader& ps, std::uint32_t primitives);
   void Error(const std::string& message) { ReportError(message); }
 

@@ -179,19 +179,22 @@ class QueuedShaderAPI final : public IShaderAPI {
   }
   void SetVertexShaderIndex(int index) override { Enqueue([=](IShaderAPI& d) { d.SetVertexShaderIndex(index); }); }
   void SetPixelShaderIndex(int index) override { Enqueue([=](IShaderAPI& d) { d.SetPixelShaderIndex(index); }); }
-  bool ExecuteCommandBuffer(const CommandBuffer& buffer) override {
-    Enqueue([buffer](IShaderAPI& d) { d.ExecuteCommandBuffer(buffer); });
+  [[nodiscard]] bool ExecuteCommandBuffer(const CommandBuffer& buffer) override {
+    // The device reports a malformed buffer through the error handler (on the render thread) and
+    // skips the next draw itself; the caller was already told "recorded", so nothing reads it here.
+    Enqueue([buffer](IShaderAPI& d) { static_cast<void>(d.ExecuteCommandBuffer(buffer)); });
     return true;
   }
-  bool ExecuteInstanceCommandBuffer(const CommandBuffer& buffer, const InstanceContext& instance) override {
-    Enqueue([buffer, instance](IShaderAPI& d) { d.ExecuteInstanceCommandBuffer(buffer, instance); });
+  [[nodiscard]] bool ExecuteInstanceCommandBuffer(const CommandBuffer& buffer, const InstanceContext& instance) override {
+    // As ExecuteCommandBuffer: failures are reported and handled by the device on playback.
+    Enqueue([buffer, instance](IShaderAPI& d) { static_cast<void>(d.ExecuteInstanceCommandBuffer(buffer, instance)); });
     return true;
   }
   void ReportError(std::string_view message) override {
     Enqueue([m = std::string(message)](IShaderAPI& d) { d.ReportError(m); });
   }
 
-  ShaderAPITextureHandle_t CreateTexture(const TextureDesc& desc) override {
+  [[nodiscard]] ShaderAPITextureHandle_t CreateTexture(const TextureDesc& desc) override {
     return queue_->Wait([desc](IShaderAPI& d) { return d.CreateTexture(desc); });
   }
   void UploadTexture(ShaderAPITextureHandle_t texture, int face, int mip, const Image& image) override {
@@ -204,10 +207,10 @@ class QueuedShaderAPI final : public IShaderAPI {
     });
   }
   void DeleteTexture(ShaderAPITextureHandle_t texture) override { Enqueue([=](IShaderAPI& d) { d.DeleteTexture(texture); }); }
-  ShaderHandle CreateShader(const ShaderDesc& desc) override {
+  [[nodiscard]] ShaderHandle CreateShader(const ShaderDesc& desc) override {
     return queue_->Wait([desc](IShaderAPI& d) { return d.CreateShader(desc); });
   }
-  MeshHandle CreateMesh(const MeshDesc& desc) override {
+  [[nodiscard]] MeshHandle CreateMesh(const MeshDesc& desc) override {
     return queue_->Wait([desc](IShaderAPI& d) { return d.CreateMesh(desc); });
   }
 
@@ -234,7 +237,7 @@ class QueuedShaderAPI final : public IShaderAPI {
     Enqueue([](IShaderAPI& d) { d.Flush(); });
     queue_->WaitIdle();
   }
-  Image ReadRenderTarget(ShaderAPITextureHandle_t texture, int face) override {
+  [[nodiscard]] Image ReadRenderTarget(ShaderAPITextureHandle_t texture, int face) override {
     return queue_->Wait([=](IShaderAPI& d) { return d.ReadRenderTarget(texture, face); });
   }
   void ResetRegisters() override { Enqueue([](IShaderAPI& d) { d.ResetRegisters(); }); }

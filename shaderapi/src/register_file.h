@@ -25,7 +25,7 @@ class RegisterFile {
 
   // Writes `count` registers of 4 components from `first`. Returns an error message (and writes
   // nothing) when any part of [first, first + count) is outside the file.
-  std::string Write(int first, const T* data, int count, int components = 4) {
+  [[nodiscard]] std::string Write(int first, const T* data, int count, int components = 4) {
     if (count <= 0 || first < 0 || first > Size() - count || data == nullptr) return RangeError(first, count, Size());
     for (int r = 0; r < count; ++r) {
       T* dst = &values_[static_cast<std::size_t>(first + r) * 4];
@@ -49,7 +49,6 @@ class RegisterFile {
     dirty_begin_ = 0;
     dirty_end_ = Size();
   }
-  void MarkAllDirty() { dirty_begin_ = 0; dirty_end_ = Size(); }
 
  private:
   std::vector<T> values_;

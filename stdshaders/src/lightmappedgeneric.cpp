@@ -77,7 +77,9 @@ class LightmappedGenericShader final : public IShader {
       data.static_commands.End();
       data.m_bMaterialVarsChanged = false;
     }
-    api.ExecuteCommandBuffer(data.static_commands.Buffer());
+    // A malformed buffer is reported by the device, which then skips the next draw: this pass's,
+    // which the shader still issues so the skip lands on it. Nothing is left for the shader to do.
+    static_cast<void>(api.ExecuteCommandBuffer(data.static_commands.Buffer()));
     SetCommonPixelConstants(params, api, context);
     api.SetVertexShaderIndex(0);
     api.SetPixelShaderIndex(0);
@@ -86,7 +88,7 @@ class LightmappedGenericShader final : public IShader {
       lighting.SetPixelShaderAmbientLightCube(5);
       lighting.SetPixelShaderLocalLighting(11);
       lighting.End();
-      api.ExecuteInstanceCommandBuffer(lighting.Buffer(), *context.instance);
+      static_cast<void>(api.ExecuteInstanceCommandBuffer(lighting.Buffer(), *context.instance));  // as above
     }
   }
 };

@@ -53,7 +53,9 @@ class VertexLitGenericShader final : public IShader {
       commands.Emit(EnvCubemapParallaxOpcode(), {std::int32_t{kEnvmapParallaxFirstRegister}});
     }
     commands.End();
-    api.ExecuteInstanceCommandBuffer(commands.Buffer(), *context.instance);
+    // A malformed buffer is reported by the device, which then skips the next draw: this pass's,
+    // which the shader still issues so the skip lands on it. Nothing is left for the shader to do.
+    static_cast<void>(api.ExecuteInstanceCommandBuffer(commands.Buffer(), *context.instance));
   }
 };
 

@@ -84,8 +84,8 @@ std::vector<DrawRecord> DrawScene(IShaderAPI& api) {
   for (int i = 0; i < kInstances; ++i) {
     SetInstance(instance, i, cubemaps);
     per_draw[0] = static_cast<float>(i);
-    api.ExecuteCommandBuffer(pass.Buffer());
-    api.ExecuteInstanceCommandBuffer(per_instance.Buffer(), instance);
+    EXPECT_TRUE(api.ExecuteCommandBuffer(pass.Buffer()));
+    EXPECT_TRUE(api.ExecuteInstanceCommandBuffer(per_instance.Buffer(), instance));
     api.SetPixelShaderConstant(40, per_draw, 1);
     api.Draw(mesh);
     // What a careless caller does next: reuse the objects for the next instance at once.

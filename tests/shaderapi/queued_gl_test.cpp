@@ -75,7 +75,7 @@ Result DrawInstances(IShaderAPI& api) {
     instance.model_to_world = {1, 0, 0, x, 0, 1, 0, y, 0, 0, 1, 0};
     instance.env_cubemap = cubes[static_cast<std::size_t>(i % 4)];
     instance.ambient_cube[0] = {static_cast<float>(i) / kInstances, 0.5f, 0.0f};
-    api.ExecuteInstanceCommandBuffer(instance_buffer, instance);
+    EXPECT_TRUE(api.ExecuteInstanceCommandBuffer(instance_buffer, instance));
     api.Draw(quad);
     instance.env_cubemap = INVALID_SHADERAPI_TEXTURE_HANDLE;  // the caller reuses its object at once
     instance.ambient_cube[0] = {9, 9, 9};

@@ -133,7 +133,7 @@ class CommandBuffer {
   // Reads a T at the next multiple of alignof(T) from `offset` and advances it; false (and
   // `offset` unchanged) when the value would run past the end.
   template <typename T>
-  bool Read(std::size_t& offset, T& value) const {
+  [[nodiscard]] bool Read(std::size_t& offset, T& value) const {
     static_assert(std::is_trivially_copyable_v<T>);
     const std::size_t at = AlignUp(offset, alignof(T));
     if (at > bytes_.size() || bytes_.size() - at < sizeof(T)) return false;
@@ -256,10 +256,10 @@ class CommandOperands {
 // reporting through api.ReportError when the buffer is malformed (unknown opcode, operands past
 // the end, out-of-range operands, bad JUMP/JSR target, JSR overflow, runaway execution) or of
 // the wrong kind.
-bool RunCommandBuffer(const CommandBuffer& buffer, IShaderDynamicAPI& api);
+[[nodiscard]] bool RunCommandBuffer(const CommandBuffer& buffer, IShaderDynamicAPI& api);
 // Plays a CBICMD_* buffer against `instance` (Source: the per-instance buffer the mesh runs for
 // each model instance). Same checks; a registered handler that reports an error also fails it.
-bool RunInstanceCommandBuffer(const CommandBuffer& buffer, const InstanceContext& instance, IShaderDynamicAPI& api);
+[[nodiscard]] bool RunInstanceCommandBuffer(const CommandBuffer& buffer, const InstanceContext& instance, IShaderDynamicAPI& api);
 
 // One line per command ("0012: CBCMD_SET_PSHINDEX index=3"), then each target's listing
 // indented. A malformed command prints "<error: ...>" and ends the listing. For test failure

@@ -8,6 +8,6 @@ namespace p9 {
 
 // Position (xyz, z = 0.5) + texcoord0 (uv), uv (0,0) at the top-left of the target, two triangles
 // clockwise on screen (D3D9's front face).
-MeshHandle CreateFullscreenQuad(IShaderAPI& api);
+[[nodiscard]] MeshHandle CreateFullscreenQuad(IShaderAPI& api);
 
 }  // namespace p9

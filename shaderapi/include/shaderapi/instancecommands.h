@@ -40,8 +40,8 @@ struct InstanceCommandRegistration {
 // the same layout returns the same opcode and replaces the handler (so a reloaded library's
 // handler is the live one); with a different layout it is refused. Names of built-in commands
 // are refused. A library whose handler is registered must stay loaded while buffers may run.
-InstanceCommandRegistration RegisterInstanceCommand(std::string name, std::vector<OperandSpec> operands,
-                                                    InstanceCommandHandler handler);
+[[nodiscard]] InstanceCommandRegistration RegisterInstanceCommand(std::string name, std::vector<OperandSpec> operands,
+                                                                  InstanceCommandHandler handler);
 
 // The opcode of a built-in or registered command, by name.
 std::optional<std::uint32_t> FindInstanceCommand(std::string_view name);

@@ -56,10 +56,10 @@ class IShaderDynamicAPI {
 
   // Source: ExecuteCommandBuffer(uint8 *pCmdBuffer). Plays a CBCMD_* stream against this API.
   // A malformed stream is reported, stops, and makes the next Draw be skipped; returns false then.
-  virtual bool ExecuteCommandBuffer(const CommandBuffer& buffer) = 0;
+  [[nodiscard]] virtual bool ExecuteCommandBuffer(const CommandBuffer& buffer) = 0;
   // Plays a CBICMD_* stream against `instance` (Source: the per-instance command buffer run by
   // the mesh for each model instance). Same error behaviour as ExecuteCommandBuffer.
-  virtual bool ExecuteInstanceCommandBuffer(const CommandBuffer& buffer, const InstanceContext& instance) = 0;
+  [[nodiscard]] virtual bool ExecuteInstanceCommandBuffer(const CommandBuffer& buffer, const InstanceContext& instance) = 0;
 
   // Reports an error through the installed handler (used by command handlers and executors).
   virtual void ReportError(std::string_view message) = 0;
@@ -113,7 +113,7 @@ struct DeviceStats {
 class IShaderAPI : public IShaderDynamicAPI {
  public:
   // Resources. Creation failures are reported and return 0 (the invalid handle).
-  virtual ShaderAPITextureHandle_t CreateTexture(const TextureDesc& desc) = 0;
+  [[nodiscard]] virtual ShaderAPITextureHandle_t CreateTexture(const TextureDesc& desc) = 0;
   // Uploads one face/mip from RGBA float pixels (converted to the texture's format). Row 0 is the
   // image's top row (D3D9 texture origin).
   virtual void UploadTexture(ShaderAPITextureHandle_t texture, int face, int mip, const Image& image) = 0;
@@ -121,8 +121,8 @@ class IShaderAPI : public IShaderDynamicAPI {
   virtual void UploadCompressedTexture(ShaderAPITextureHandle_t texture, int face, int mip, std::uint32_t gl_internal_format,
                                        std::span<const std::byte> blocks, int width, int height) = 0;
   virtual void DeleteTexture(ShaderAPITextureHandle_t texture) = 0;
-  virtual ShaderHandle CreateShader(const ShaderDesc& desc) = 0;
-  virtual MeshHandle CreateMesh(const MeshDesc& desc) = 0;
+  [[nodiscard]] virtual ShaderHandle CreateShader(const ShaderDesc& desc) = 0;
+  [[nodiscard]] virtual MeshHandle CreateMesh(const MeshDesc& desc) = 0;
 
   // Shadow state (Source's IShaderShadow, applied at draw time with redundant-state filtering).
   virtual void SetShadowState(const ShadowState& state) = 0;
@@ -144,7 +144,7 @@ class IShaderAPI : public IShaderDynamicAPI {
   virtual void Flush() = 0;
 
   // Reads a colour render target (face of a cubemap) back as RGBA floats, top row first.
-  virtual Image ReadRenderTarget(ShaderAPITextureHandle_t texture, int face = 0) = 0;
+  [[nodiscard]] virtual Image ReadRenderTarget(ShaderAPITextureHandle_t texture, int face = 0) = 0;
 
   // Returns the registers to what a new device has: every float, int and bool constant of both
   // stages zero and no texture on any sampler (s#, vertex samplers). Between two resets the

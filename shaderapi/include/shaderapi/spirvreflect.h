@@ -43,6 +43,6 @@ struct ShaderReflection {
 };
 
 // Parses `words` with SPIRV-Tools. On malformed SPIR-V returns false and sets `error`.
-bool ReflectSpirv(std::span<const std::uint32_t> words, ShaderReflection& out, std::string& error);
+[[nodiscard]] bool ReflectSpirv(std::span<const std::uint32_t> words, ShaderReflection& out, std::string& error);
 
 }  // namespace p9

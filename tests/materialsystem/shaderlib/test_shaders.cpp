@@ -59,7 +59,8 @@ class TestTintShader final : public IShader {
         CInstanceCommandBufferBuilder builder;
         builder.Emit(g_instance_tint_opcode, {std::int32_t{1}});
         builder.End();
-        dynamic->ExecuteInstanceCommandBuffer(builder.Buffer(), *context.instance);
+        // A failure is reported by the device, which skips this pass's draw (the next one).
+        static_cast<void>(dynamic->ExecuteInstanceCommandBuffer(builder.Buffer(), *context.instance));
       } else {
         const float white[4] = {1, 1, 1, 1};
         dynamic->SetPixelShaderConstant(1, white, 1);
