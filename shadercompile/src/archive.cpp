@@ -5,6 +5,8 @@
 #include <fstream>
 #include <iterator>
 
+#include "tier1/atomicfile.h"
+
 namespace p9 {
 namespace {
 
@@ -116,21 +118,12 @@ std::vector<std::uint8_t> ComboArchive::Serialize() const {
 
 bool ComboArchive::WriteFile(const std::string& path, std::string* error) const {
   const std::vector<std::uint8_t> bytes = Serialize();
-  // Write beside and rename, so a failed or parallel build never leaves a half-written archive.
-  const std::string temp = path + ".tmp";
-  {
-    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-    if (!out) {
-      if (error) *error = "cannot write " + temp;
-      return false;
-    }
-  }
-  if (std::rename(temp.c_str(), path.c_str()) != 0) {
-    if (error) *error = "cannot rename " + temp + " to " + path;
-    return false;
-  }
-  return true;
+  // tier1's one atomic writer: a temporary of its own (named per process), fsync, rename, so a
+  // failed or parallel build never leaves a half-written archive or shares a temporary.
+  const std::string message =
+      WriteFileAtomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+  if (!message.empty() && error) *error = message;
+  return message.empty();
 }
 
 std::optional<ComboArchive> ComboArchive::Parse(std::span<const std::uint8_t> bytes, std::string* error) {

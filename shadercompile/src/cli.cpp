@@ -10,6 +10,7 @@
 
 #include "shadercompile/compiler.h"
 #include "shadercompile/validator.h"
+#include "tier1/atomicfile.h"
 
 namespace p9 {
 namespace {
@@ -65,6 +66,14 @@ nlohmann::json ToJson(const ValidationResult& r, Profile profile) {
   return j;
 }
 
+// Makes `dir` (and its parents): "" or "'DIR': the reason".
+std::string CreateFolder(const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (!ec && !std::filesystem::is_directory(dir, ec)) ec = std::make_error_code(std::errc::not_a_directory);
+  return ec ? "'" + dir + "': " + ec.message() : "";
+}
+
 std::vector<std::string> ShaderFiles(const std::vector<std::string>& inputs, std::ostream& err, bool& ok) {
   std::vector<std::string> files;
   for (const std::string& input : inputs) {
@@ -103,11 +112,12 @@ int CompileOne(const std::string& file, const ShaderCompileCommand& command, std
   const std::filesystem::path archive = std::filesystem::path(command.output_dir) / (result.shader_name + ".p9ca");
   const std::string header_dir = command.header_dir.empty() ? command.output_dir : command.header_dir;
   const std::filesystem::path header = std::filesystem::path(header_dir) / (result.shader_name + ".inc");
-  std::error_code ec;
-  std::filesystem::create_directories(header_dir, ec);
+  if (const std::string problem = CreateFolder(header_dir); !problem.empty())
+    return err << "shadercompile: error: cannot create the header folder " << problem << "\n", kUsage;
   std::string error;
   if (!result.archive.WriteFile(archive.string(), &error)) return err << "shadercompile: error: " << error << "\n", kUsage;
-  std::ofstream(header, std::ios::trunc) << GenerateIndexHeader(result.shader_name, result.header);
+  if (error = WriteFileAtomically(header, GenerateIndexHeader(result.shader_name, result.header)); !error.empty())
+    return err << "shadercompile: error: cannot write the index header: " << error << "\n", kUsage;
   out << file << ": " << ProfileName(result.profile) << ", " << result.combos_compiled << " combos compiled, "
       << result.combos_skipped << " skipped -> " << archive.string() << "\n";
   return kFits;
@@ -152,20 +162,19 @@ int RunShaderCompile(const ShaderCompileCommand& command, std::ostream& out, std
     return err << "shadercompile: error: unknown profile '" << command.profile << "'\n", kUsage;
   bool inputs_ok = true;
   const std::vector<std::string> files = ShaderFiles(command.inputs, err, inputs_ok);
-  std::error_code ec;
-  std::filesystem::create_directories(command.output_dir, ec);
-  if (ec) return err << "shadercompile: error: cannot create " << command.output_dir << "\n", kUsage;
+  if (const std::string problem = CreateFolder(command.output_dir); !problem.empty())
+    return err << "shadercompile: error: cannot create the output folder " << problem << "\n", kUsage;
   int status = inputs_ok ? kFits : kUsage;
   std::vector<std::string> included;
   for (const std::string& file : files) status = std::max(status, CompileOne(file, command, profile, out, err, included));
   if (status == kFits && !command.depfile.empty()) {
     std::sort(included.begin(), included.end());
     included.erase(std::unique(included.begin(), included.end()), included.end());
-    std::ofstream dep(command.depfile, std::ios::trunc);
-    dep << command.output_dir << ":";
-    for (const std::string& file : files) dep << " " << file;
-    for (const std::string& file : included) dep << " " << file;
-    dep << "\n";
+    std::string dep = command.output_dir + ":";
+    for (const std::string& file : files) dep += " " + file;
+    for (const std::string& file : included) dep += " " + file;
+    if (const std::string error = WriteFileAtomically(command.depfile, dep + "\n"); !error.empty())
+      return err << "shadercompile: error: cannot write the depfile: " << error << "\n", kUsage;
   }
   return status;
 }

@@ -29,8 +29,8 @@ struct ParsedShader {
 // #include line) looks for NAME next to the including file, then in `include_dirs` in order;
 // `#include <NAME>` only in `include_dirs`. Diagnostics inside an included file name that file
 // (the directory joined with NAME) and its own line numbers.
-ParsedShader ParseGlsl(const std::string& source, ShaderStage stage, const std::string& file_name,
-                       const std::vector<std::pair<std::string, std::string>>& defines, bool appendix_a, bool for_spirv,
-                       const std::vector<std::string>& include_dirs = {});
+[[nodiscard]] ParsedShader ParseGlsl(const std::string& source, ShaderStage stage, const std::string& file_name,
+                                     const std::vector<std::pair<std::string, std::string>>& defines, bool appendix_a, bool for_spirv,
+                                     const std::vector<std::string>& include_dirs = {});
 
 }  // namespace p9

@@ -1,8 +1,12 @@
 // Combo archives: round trip, the archive the build produced, on-demand compilation.
 #include <gtest/gtest.h>
 
+#include <sys/resource.h>
+
+#include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 #include "shadercompile/archive.h"
@@ -77,6 +81,41 @@ TEST(ComboArchive, CompileWriteReadMatches) {
     EXPECT_EQ(std::vector<std::uint32_t>(words.begin(), words.end()), entry.spirv);
   }
   std::filesystem::remove(path);
+}
+
+// WriteFile goes through tier1's atomic writer: a temporary of its own per write (a fixed
+// `<archive>.tmp`, another build's or a killed one's, is in nobody's way), and a write that fails
+// part-way (past the file-size limit, RLIMIT_FSIZE, which stops root too) names the file and leaves
+// the earlier archive as it was, with no temporary beside it.
+TEST(ComboArchive, WriteFileIsAtomicAndReportsAFailedWrite) {
+  const auto dir = std::filesystem::temp_directory_path() / "p9_archive_write_test";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir / "tinted_ps30.p9ca.tmp");  // what a parallel build's temporary was named
+  const std::string path = (dir / "tinted_ps30.p9ca").string();
+  ComboArchive small("tinted_ps30", Profile::kPs30, {});
+  small.Add(0, {0x07230203u, 1});
+  std::string error;
+  ASSERT_TRUE(small.WriteFile(path, &error)) << error;
+  const std::vector<std::uint8_t> old = small.Serialize();
+
+  const ShaderCompileResult result = CompileShaderCombos(ReadSource("tinted_ps30.glsl"), "tinted_ps30.glsl", {});
+  ASSERT_TRUE(result.ok);
+  rlimit saved{};
+  ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &saved), 0);
+  rlimit limited = saved;
+  limited.rlim_cur = static_cast<rlim_t>(result.archive.Serialize().size() / 2);
+  const auto previous = std::signal(SIGXFSZ, SIG_IGN);  // a write past the limit fails with EFBIG instead
+  ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &limited), 0);
+  const bool written = result.archive.WriteFile(path, &error);
+  ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &saved), 0);
+  std::signal(SIGXFSZ, previous);
+
+  EXPECT_FALSE(written);
+  EXPECT_EQ(error.rfind(path + ": ", 0), 0u) << error;
+  std::ifstream in(path, std::ios::binary);
+  EXPECT_EQ(std::vector<std::uint8_t>((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()), old);
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), std::filesystem::directory_iterator()), 2) << "the archive and the old .tmp folder only";
+  std::filesystem::remove_all(dir);
 }
 
 TEST(ComboArchive, BrokenComboFailsWithItsCombo) {

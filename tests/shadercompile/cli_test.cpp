@@ -68,5 +68,50 @@ TEST(ShaderCompileCommand, WritesArchiveAndHeaderOrFails) {
   std::filesystem::remove_all(dir);
 }
 
+// Outputs that cannot be written are errors naming the path and the reason, exit 2: a header folder
+// that cannot be made (below a regular file), an index header that cannot replace what is there (a
+// folder of its name), a depfile below a regular file.
+TEST(ShaderCompileCommand, OutputsThatCannotBeWrittenAreErrorsNamingThem) {
+  const auto dir = std::filesystem::temp_directory_path() / "p9_cli_shadercompile_outputs";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "afile") << "a file where a folder is needed\n";
+  const auto run = [&](const ShaderCompileCommand& command, std::string& messages) {
+    std::ostringstream out, err;
+    const int status = RunShaderCompile(command, out, err);
+    messages = err.str();
+    return status;
+  };
+  ShaderCompileCommand command;
+  command.inputs = {Shader("tinted_ps30.glsl")};
+  command.output_dir = (dir / "out").string();
+  std::string err;
+
+  command.header_dir = (dir / "afile" / "inc").string();
+  EXPECT_EQ(run(command, err), 2);
+  EXPECT_NE(err.find("shadercompile: error: cannot create the header folder '" + command.header_dir + "': Not a directory"), std::string::npos) << err;
+
+  command.header_dir = (dir / "inc").string();
+  std::filesystem::create_directories(dir / "inc" / "tinted_ps30.inc" / "x");  // a non-empty folder where the header goes
+  EXPECT_EQ(run(command, err), 2);
+  EXPECT_NE(err.find("shadercompile: error: cannot write the index header: " + (dir / "inc" / "tinted_ps30.inc").string() + ": "),
+            std::string::npos) << err;
+  std::filesystem::remove_all(dir / "inc");
+
+  command.depfile = (dir / "afile" / "shaders.d").string();
+  EXPECT_EQ(run(command, err), 2);
+  EXPECT_NE(err.find("shadercompile: error: cannot write the depfile: " + command.depfile + ": "), std::string::npos) << err;
+  EXPECT_NE(err.find("Not a directory"), std::string::npos) << err;
+
+  command.depfile = (dir / "shaders.d").string();
+  EXPECT_EQ(run(command, err), 0) << err;
+  std::ifstream dep(command.depfile);
+  std::string line;
+  std::getline(dep, line);
+  EXPECT_EQ(line.rfind(command.output_dir + ": " + Shader("tinted_ps30.glsl"), 0), 0u) << line;
+  EXPECT_TRUE(std::filesystem::exists(dir / "inc" / "tinted_ps30.inc"));
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace p9

@@ -3,7 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
 #include <ostream>
+#include <regex>
 #include <set>
 #include <string>
 #include <utility>
@@ -300,6 +305,35 @@ TEST(Validator, ReportsRegisterUsage) {
   EXPECT_EQ(result.usage.samplers, 1);
   EXPECT_EQ(result.usage.inputs, 1);
   EXPECT_EQ(result.usage.outputs, 1);
+}
+
+// docs/validator.md's rule table lists every rule (AllRules) once, with its fxc counterpart, and no
+// rule that does not exist.
+TEST(Validator, EveryRuleIsDocumentedWithItsFxcCode) {
+  const char* source_dir = std::getenv("P9_SOURCE_DIR");
+  std::ifstream in(std::filesystem::path(source_dir ? source_dir : P9_TEST_SOURCE_DIR) / "docs" / "validator.md");
+  ASSERT_TRUE(in) << "docs/validator.md";
+  std::map<std::string, std::string> documented;  // code -> fxc column
+  const std::regex row(R"(^\| (P9[0-9]{3}) \| *([A-Z0-9]*) *\|)");
+  for (std::string line; std::getline(in, line);) {
+    std::smatch m;
+    if (std::regex_search(line, m, row)) {
+      EXPECT_TRUE(documented.emplace(m[1], m[2]).second) << m[1] << " is listed twice";
+    }
+  }
+  const std::vector<Rule> rules = AllRules();
+  ASSERT_FALSE(rules.empty());
+  for (const Rule rule : rules) {
+    const RuleInfo& info = GetRuleInfo(rule);
+    const auto it = documented.find(std::string(info.code));
+    if (it == documented.end()) {
+      ADD_FAILURE() << info.code << " (" << info.title << ") is not in docs/validator.md's rule table";
+      continue;
+    }
+    EXPECT_EQ(it->second, info.fxc) << info.code << "'s fxc code";
+    documented.erase(it);
+  }
+  for (const auto& [code, fxc] : documented) ADD_FAILURE() << "docs/validator.md lists " << code << ", which is no rule";
 }
 
 }  // namespace

@@ -29,10 +29,10 @@ class ComboArchive {
 
   void Add(std::int64_t combo_index, std::vector<std::uint32_t> spirv);
   std::vector<std::uint8_t> Serialize() const;
-  bool WriteFile(const std::string& path, std::string* error) const;
+  [[nodiscard]] bool WriteFile(const std::string& path, std::string* error) const;
 
-  static std::optional<ComboArchive> Parse(std::span<const std::uint8_t> bytes, std::string* error);
-  static std::optional<ComboArchive> ReadFile(const std::string& path, std::string* error);
+  [[nodiscard]] static std::optional<ComboArchive> Parse(std::span<const std::uint8_t> bytes, std::string* error);
+  [[nodiscard]] static std::optional<ComboArchive> ReadFile(const std::string& path, std::string* error);
 
   // SPIR-V of the combo with these indices (what <shader>_Static_Index / _Dynamic_Index::GetIndex
   // return); empty when the combo was skipped or is out of range.

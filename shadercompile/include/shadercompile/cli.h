@@ -31,7 +31,7 @@ struct ShaderCompileCommand {
   std::vector<std::string> include_dirs;  // -I DIR: `#include` search directories, in order
 };
 
-int RunValidate(const ValidateCommand& command, std::ostream& out, std::ostream& err);
-int RunShaderCompile(const ShaderCompileCommand& command, std::ostream& out, std::ostream& err);
+[[nodiscard]] int RunValidate(const ValidateCommand& command, std::ostream& out, std::ostream& err);
+[[nodiscard]] int RunShaderCompile(const ShaderCompileCommand& command, std::ostream& out, std::ostream& err);
 
 }  // namespace p9

@@ -44,7 +44,7 @@ class SkipExpr {
 
 // Parses `expr` (operators $NAME, integers, ! * / + - < > <= >= == != && || and parentheses).
 // Returns nullopt and sets `error` on a syntax error.
-std::optional<SkipExpr> ParseSkipExpr(const std::string& expr, int line, std::string* error);
+[[nodiscard]] std::optional<SkipExpr> ParseSkipExpr(const std::string& expr, int line, std::string* error);
 
 struct ComboHeader {
   std::vector<ComboVar> statics;   // declaration order

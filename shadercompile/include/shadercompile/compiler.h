@@ -38,11 +38,11 @@ struct ShaderCompileResult {
 // The profile of a shader: `explicit_profile`, else its `// PROFILE:` line, else a Source-style
 // name suffix (`_ps20b`, `_ps30`, `_vs20`, `_vs30`, `_ps20`), else the extension (.vert/.frag
 // give vs_3_0 / ps_3_0).
-std::optional<Profile> ResolveProfile(const std::string& source, const std::string& path,
-                                      std::optional<Profile> explicit_profile);
+[[nodiscard]] std::optional<Profile> ResolveProfile(const std::string& source, const std::string& path,
+                                                    std::optional<Profile> explicit_profile);
 
-ShaderCompileResult CompileShaderCombos(const std::string& source, const std::string& path,
-                                        const ShaderCompileOptions& options);
+[[nodiscard]] ShaderCompileResult CompileShaderCombos(const std::string& source, const std::string& path,
+                                                      const ShaderCompileOptions& options);
 
 // Compiles combos on first use and keeps them, so a scene pays only for the combos it draws.
 class ComboCache {

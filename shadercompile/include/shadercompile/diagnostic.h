@@ -48,6 +48,7 @@ struct RuleInfo {
 };
 
 const RuleInfo& GetRuleInfo(Rule rule);
+// Every rule, in code order (docs/validator.md's rule table lists each; a test checks that it does).
 std::vector<Rule> AllRules();
 
 // Not `Diagnostic`: tier1 owns p9::Diagnostic, and two classes of one name in one namespace break

@@ -30,7 +30,7 @@ struct GlslCompileResult {
 };
 
 // Compiles one GLSL 4.50 shader of `stage` for OpenGL SPIR-V (GL_ARB_gl_spirv semantics). Thread-safe.
-GlslCompileResult CompileGlslToSpirv(const std::string& source, ShaderStage stage, const GlslCompileOptions& options = {});
+[[nodiscard]] GlslCompileResult CompileGlslToSpirv(const std::string& source, ShaderStage stage, const GlslCompileOptions& options = {});
 
 }  // namespace p9
 
@@ -42,6 +42,6 @@ namespace p9 {
 
 // Links an already parsed shader (OpenGL SPIR-V environment) and emits its module; empty on
 // failure, with glslang's messages appended to `log`.
-std::vector<std::uint32_t> GenerateSpirv(glslang::TShader& shader, ShaderStage stage, bool optimize, std::string* log);
+[[nodiscard]] std::vector<std::uint32_t> GenerateSpirv(glslang::TShader& shader, ShaderStage stage, bool optimize, std::string* log);
 
 }  // namespace p9

@@ -31,7 +31,7 @@ struct ProfileLimits {
 };
 
 const ProfileLimits& GetProfileLimits(Profile profile);
-std::optional<Profile> ParseProfile(std::string_view name);  // "ps_2_b", also "ps20b"
+[[nodiscard]] std::optional<Profile> ParseProfile(std::string_view name);  // "ps_2_b", also "ps20b"
 std::string_view ProfileName(Profile profile);
 
 }  // namespace p9

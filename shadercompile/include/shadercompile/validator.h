@@ -63,7 +63,7 @@ struct ValidationResult {
 };
 
 // Validates one GLSL source of the profile's stage. Thread-safe.
-ValidationResult ValidateShader(const std::string& source, const ValidateOptions& options);
+[[nodiscard]] ValidationResult ValidateShader(const std::string& source, const ValidateOptions& options);
 
 // A human summary of the estimate against the profile, e.g. "arithmetic 40/64 (margin 24) ...".
 std::string DescribeEstimate(const SlotEstimate& estimate, Profile profile);
