@@ -173,7 +173,7 @@ std::string WriteCompiledMap(const CompiledMap& map, const std::filesystem::path
   }
   const auto geometry_path = out_dir / "cubemaps" / "geometry.exr";
   if (map.geometry.rows > 0) {
-    if (std::string error = WriteGeometryExr(staged.StagePath(geometry_path).string(), map.geometry); !error.empty()) return error;
+    if (std::string error = WriteGeometryExr(staged, geometry_path.string(), map.geometry); !error.empty()) return error;
     note(geometry_path);
   }
   for (const PatchedMaterial& m : map.materials) {

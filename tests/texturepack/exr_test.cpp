@@ -2,6 +2,9 @@
 // files that are not geometry textures.
 #include <gtest/gtest.h>
 
+#include <sys/resource.h>
+
+#include <csignal>
 #include <fstream>
 #include <functional>
 
@@ -163,12 +166,40 @@ TEST(GeometryExrErrors, NonExrAndTruncatedFilesAreErrorsNotCrashes) {
 
 TEST(GeometryExrErrors, WriteFailuresAreReportedAndLeaveNoTemporaryFile) {
   const auto dir = test::OutputDir();
-  const std::string path = (dir / "no" / "such" / "dir" / "geometry.exr").string();
+  std::ofstream(dir / "afile") << "a file where a folder is needed\n";
+  const std::string path = (dir / "afile" / "dir" / "geometry.exr").string();
   const std::string error = WriteGeometryExr(path, Sample(GeometryPrecision::kRGBA32F));
   EXPECT_EQ(error.rfind(path + ": cannot write geometry texture: ", 0), 0u) << error;
   GeometryTexture empty;
   EXPECT_EQ(WriteGeometryExr((dir / "empty.exr").string(), empty), (dir / "empty.exr").string() + ": texture is 0 x 0 with 0 values; not written");
-  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), std::filesystem::directory_iterator()), 0);
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), std::filesystem::directory_iterator()), 1) << "only afile";
+}
+
+// A write that fails part-way (here: past the process's file-size limit, RLIMIT_FSIZE, which stops
+// root too, unlike folder permissions) reports the file and leaves the earlier file as it was, with
+// no temporary beside it.
+TEST(GeometryExrErrors, AWriteThatFailsPartWayLeavesTheEarlierFile) {
+  const auto dir = test::OutputDir();
+  const std::string path = (dir / "geometry.exr").string();
+  const GeometryTexture old = Sample(GeometryPrecision::kRGBA16F);
+  ASSERT_EQ(WriteGeometryExr(path, old), "");
+  const auto old_size = std::filesystem::file_size(path);
+
+  rlimit saved{};
+  ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &saved), 0);
+  rlimit limited = saved;
+  limited.rlim_cur = static_cast<rlim_t>(old_size / 2);  // the new, larger (float) file cannot be written
+  const auto previous = std::signal(SIGXFSZ, SIG_IGN);   // a write past the limit fails with EFBIG instead
+  ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &limited), 0);
+  const std::string error = WriteGeometryExr(path, Sample(GeometryPrecision::kRGBA32F));
+  ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &saved), 0);
+  std::signal(SIGXFSZ, previous);
+
+  EXPECT_EQ(error.rfind(path + ": cannot write geometry texture: ", 0), 0u) << error;
+  const GeometryReadResult read = ReadGeometryExr(path);
+  ASSERT_TRUE(read.ok()) << read.error;
+  ExpectBitEqual(old, *read.texture);
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), std::filesystem::directory_iterator()), 1) << "no temporary left";
 }
 
 }  // namespace

@@ -1,15 +1,14 @@
 #include "texturepack/exr.h"
 
-#include <atomic>
+#include <cerrno>
 #include <cmath>
+#include <cstring>
 #include <exception>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <system_error>
 #include <vector>
-
-#include <unistd.h>
 
 #include <Imath/half.h>
 #include <OpenEXR/ImfChannelList.h>
@@ -18,9 +17,11 @@
 #include <OpenEXR/ImfInputFile.h>
 #include <OpenEXR/ImfIntAttribute.h>
 #include <OpenEXR/ImfOutputFile.h>
+#include <OpenEXR/ImfStdIO.h>
 #include <OpenEXR/ImfStringAttribute.h>
 
 #include "text.h"
+#include "tier1/atomicfile.h"
 
 namespace p9 {
 namespace {
@@ -60,11 +61,6 @@ Imf::FrameBuffer MakeFrameBuffer(PixelBuffer& buffer, Imf::PixelType type, int w
   Imf::FrameBuffer frame;
   for (int c = 0; c < 4; ++c) frame.insert(kChannels[c], Imf::Slice(type, base + static_cast<std::size_t>(c) * buffer.ValueSize(), x_stride, y_stride));
   return frame;
-}
-
-std::string TemporaryPath(const std::string& path) {
-  static std::atomic<unsigned> counter{0};
-  return Cat(path, ".tmp-", static_cast<long>(::getpid()), "-", counter.fetch_add(1));
 }
 
 // The value of an int attribute, or an error naming it.
@@ -204,9 +200,18 @@ GeometryReadResult ReadLayoutAndPixels(const std::string& path) {
 }  // namespace
 
 std::string WriteGeometryExr(const std::string& path, const GeometryTexture& texture) {
+  // tier1's one atomic writer: Commit flushes the staged temporary (fsync, with its folder) and
+  // renames it over `path`; on any failure the destructor removes it.
+  StagedFiles staged;
+  if (std::string error = WriteGeometryExr(staged, path, texture); !error.empty()) return error;
+  if (std::string error = staged.Commit(); !error.empty()) return Cat(path, ": cannot write geometry texture: ", error);
+  return {};
+}
+
+std::string WriteGeometryExr(StagedFiles& staged, const std::string& path, const GeometryTexture& texture) {
   if (texture.width < 1 || texture.rows < 1 || texture.texels.size() != static_cast<std::size_t>(texture.width) * static_cast<std::size_t>(texture.rows) * 4)
     return Cat(path, ": texture is ", texture.width, " x ", texture.rows, " with ", texture.texels.size(), " values; not written");
-  const std::string temporary = TemporaryPath(path);
+  const std::string temporary = staged.StagePath(path).string();
   try {
     Imf::Header header(texture.width, texture.rows);
     header.compression() = Imf::ZIP_COMPRESSION;  // lossless, so the round trip is bit-exact
@@ -224,15 +229,19 @@ std::string WriteGeometryExr(const std::string& path, const GeometryTexture& tex
       buffer.halves.assign(texture.texels.begin(), texture.texels.end());
     else
       buffer.floats = texture.texels;
+    std::ofstream stream(temporary, std::ios::binary | std::ios::trunc);
+    if (!stream) return Cat(path, ": cannot write geometry texture: cannot create ", temporary);
     {
-      Imf::OutputFile file(temporary.c_str(), header);
+      Imf::StdOFStream out(stream, temporary.c_str());
+      Imf::OutputFile file(out, header);
       file.setFrameBuffer(MakeFrameBuffer(buffer, type, texture.width, header.dataWindow()));
       file.writePixels(texture.rows);
-    }  // closed (and flushed) before the rename
-    std::filesystem::rename(temporary, path);
+    }  // OutputFile's destructor writes the line-offset table and swallows a failure: the stream keeps it
+    errno = 0;
+    stream.close();
+    if (stream.fail())
+      return Cat(path, ": cannot write geometry texture: writing ", temporary, " failed", errno != 0 ? Cat(": ", std::strerror(errno)) : "");
   } catch (const std::exception& e) {
-    std::error_code ignored;
-    std::filesystem::remove(temporary, ignored);
     return Cat(path, ": cannot write geometry texture: ", e.what());
   }
   return {};

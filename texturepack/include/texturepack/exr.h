@@ -14,9 +14,16 @@
 
 namespace p9 {
 
-// Writes `texture` to `path` atomically (a temporary file in the same directory, then rename).
-// Returns an empty string on success, otherwise the error, naming the file.
-std::string WriteGeometryExr(const std::string& path, const GeometryTexture& texture);
+class StagedFiles;  // tier1/atomicfile.h
+
+// Writes `texture` to `path` atomically, through tier1's StagedFiles (a temporary file in the same
+// folder, flushed with fsync and renamed over `path`; missing parent folders are created). Returns
+// an empty string on success, otherwise the error, naming the file; on error `path` is unchanged.
+[[nodiscard]] std::string WriteGeometryExr(const std::string& path, const GeometryTexture& texture);
+// The same as one file of a set: written to a temporary `staged` makes for `path`, which the
+// caller's staged.Commit() flushes and renames with the rest (a compile's outputs). On error the
+// caller must not commit (the destructor removes the temporary).
+[[nodiscard]] std::string WriteGeometryExr(StagedFiles& staged, const std::string& path, const GeometryTexture& texture);
 
 struct GeometryReadResult {
   std::optional<GeometryTexture> texture;
@@ -27,10 +34,10 @@ struct GeometryReadResult {
 // Reads a file written by WriteGeometryExr. A file that is not EXR, an EXR without the layout
 // attributes or with other channels, more than 16384 texels in either dimension, and rows whose
 // headers do not fit are errors; never throws.
-GeometryReadResult ReadGeometryExr(const std::string& path);
+[[nodiscard]] GeometryReadResult ReadGeometryExr(const std::string& path);
 
 // Checks that every row header of `texture` is consistent (count fits the width, mode is convex or
 // concave, values finite); empty string when it is. Used by ReadGeometryExr.
-std::string ValidateGeometryTexture(const GeometryTexture& texture);
+[[nodiscard]] std::string ValidateGeometryTexture(const GeometryTexture& texture);
 
 }  // namespace p9

@@ -45,7 +45,7 @@ struct GeometryPackResult {
 // Packs one row per input. Planes are stored as (unit normal, d - dot(normal, origin)) and
 // vertices as (vertex - origin), computed in double and rounded once to the storage precision, so
 // a volume far from the world origin keeps the precision of one near it.
-GeometryPackResult PackGeometry(std::span<const GeometryRowInput> rows, const GeometryPackOptions& options = {});
+[[nodiscard]] GeometryPackResult PackGeometry(std::span<const GeometryRowInput> rows, const GeometryPackOptions& options = {});
 
 // The values a row stores before rounding to the storage precision (double): plane i as
 // (unit normal, distance from the origin), triangle vertices relative to the origin. Used by the
