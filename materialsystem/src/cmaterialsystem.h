@@ -28,7 +28,7 @@ class CMaterialSystem final : public IMaterialSystem, public IShaderInit {
     const std::string key = Lowercase(NormalizeTextureName(name));
     return textures_.contains(key) || textures_.contains(key + kParallaxSuffix);
   }
-  bool ReloadTexture(ITexture* texture) override;
+  [[nodiscard]] bool ReloadTexture(ITexture* texture) override;
   ITexture* CreateProceduralTexture(std::string_view name, std::string_view group, int width, int height, ImageFormat format,
                                     int flags) override;
   ITexture* CreateNamedRenderTargetTextureEx(std::string_view name, int width, int height, RenderTargetSizeMode_t size_mode,
@@ -46,11 +46,11 @@ class CMaterialSystem final : public IMaterialSystem, public IShaderInit {
   IMaterial* GetErrorMaterial() override;
   int UncacheUnusedMaterials() override;
   int MaterialCount() const override { return static_cast<int>(materials_.size()); }
-  bool LoadShaderLibrary(const std::string& name_or_path, std::string* error) override;
+  [[nodiscard]] bool LoadShaderLibrary(const std::string& name_or_path, std::string* error) override;
   IShader* FindShader(std::string_view name) const override { return shaders_.Find(name); }
   std::vector<std::string> ShaderNames() const override { return shaders_.ShaderNames(); }
   void Bind(IMaterial* material) override { bound_ = material; }
-  int DrawMesh(MeshHandle mesh, VertexFormat_t format, const InstanceContext* instance) override;
+  [[nodiscard]] int DrawMesh(MeshHandle mesh, VertexFormat_t format, const InstanceContext* instance) override;
   void SetViewState(const MaterialViewState& view) override { view_ = view; }
   int SnapshotCount(IMaterial* material) const override;
 
@@ -67,7 +67,7 @@ class CMaterialSystem final : public IMaterialSystem, public IShaderInit {
   ITexture* Existing(const std::string& key, std::string_view name, bool (ITexture::*same_kind)() const);
 
   std::unique_ptr<CMaterial> CreateMaterial(const std::string& name, std::string_view group, const VmtMaterial& vmt, bool is_error);
-  ShaderHandle ResolveProgram(IShader& shader, const ProgramRef& ref, ShaderStage stage, std::string& error);
+  [[nodiscard]] ShaderHandle ResolveProgram(IShader& shader, const ProgramRef& ref, ShaderStage stage, std::string& error);
   std::optional<std::filesystem::path> ResolveMaterialFile(std::string_view name) const;
 
   IShaderAPI& api_;

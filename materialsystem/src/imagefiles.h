@@ -15,9 +15,9 @@ struct ImageFile {
 };
 
 // Returns "" on success, else an error naming the path.
-std::string ReadImage(const std::string& path, ImageFile& out);
+[[nodiscard]] std::string ReadImage(const std::string& path, ImageFile& out);
 // PNG/TGA/JPEG written as 8 bits, HDR/EXR as float, by extension.
-std::string WriteImage(const std::string& path, const Image& image);
+[[nodiscard]] std::string WriteImage(const std::string& path, const Image& image);
 
 // D3DCUBEMAP_FACES order. Face directions follow the D3D9 / GL cube map face selection table
 // (GL 4.5 core, 8.13 "Cube Map Texture Selection"), with Source's world axes as the cube's axes.

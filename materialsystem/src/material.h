@@ -40,18 +40,18 @@ class CMaterial final : public IMaterial {
 
   // InitShaderParams + InitShaderInstance, once.
   void Initialize(IShaderInit& init);
-  // Snapshots if needed, then runs the dynamic step, which draws `mesh` once per pass. Returns
-  // false (after warning) when the material cannot be drawn.
-  int Draw(IShaderAPI& api, MeshHandle mesh, VertexFormat_t mesh_format, const InstanceContext* instance,
-           const std::array<float, 3>& eye_position, int output_mode, const ProgramResolver& resolve, const MaterialWarning& warn);
+  // Snapshots if needed, then runs the dynamic step, which draws `mesh` once per pass. Returns the
+  // passes drawn: 0 (after warning) when the material cannot be drawn.
+  [[nodiscard]] int Draw(IShaderAPI& api, MeshHandle mesh, VertexFormat_t mesh_format, const InstanceContext* instance,
+                         const std::array<float, 3>& eye_position, int output_mode, const ProgramResolver& resolve, const MaterialWarning& warn);
   int SnapshotCount() const { return snapshots_; }
 
  private:
   CMaterialVar* AddVar(const std::string& name);
   CMaterialVar* Lookup(std::string_view name) const;
   void OnVarChanged();
-  bool Snapshot(const ProgramResolver& resolve, const MaterialWarning& warn);
-  bool DrawPass(IShaderAPI& api, const PassSnapshot& pass, MeshHandle mesh, VertexFormat_t mesh_format, const MaterialWarning& warn);
+  [[nodiscard]] bool Snapshot(const ProgramResolver& resolve, const MaterialWarning& warn);
+  [[nodiscard]] bool DrawPass(IShaderAPI& api, const PassSnapshot& pass, MeshHandle mesh, VertexFormat_t mesh_format, const MaterialWarning& warn);
 
   std::string name_, group_, shader_name_;
   IShader* shader_;

@@ -61,6 +61,6 @@ class CMaterialVar final : public IMaterialVar {
 // Source's texture-transform text: "center cx cy scale sx sy rotate degrees translate tx ty"
 // (any subset, in that order of application: -center, scale, rotate, +center, translate).
 // False when the text is not one.
-bool ParseTextureTransform(std::string_view text, VarMatrix& out);
+[[nodiscard]] bool ParseTextureTransform(std::string_view text, VarMatrix& out);
 
 }  // namespace p9

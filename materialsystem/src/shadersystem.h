@@ -23,7 +23,7 @@ class ShaderSystem {
   // `name_or_path` is a file path, or a library name ("stdshaders") looked up as
   // libp9_<name>.so in P9_SHADER_PATH, then beside libp9_materialsystem.so. Loading a library
   // again is a no-op. On failure returns false and sets `error` (never throws).
-  bool Load(const std::string& name_or_path, std::string& error);
+  [[nodiscard]] bool Load(const std::string& name_or_path, std::string& error);
 
   // By name, case-insensitively, with Mapbase/SDK "SDK_" prefixes dropped; null if none.
   IShader* Find(std::string_view name) const;

@@ -67,7 +67,7 @@ class CShaderShadow final : public IShaderShadow {
   const std::vector<int>& BadSamplers() const { return bad_samplers_; }
 
  private:
-  bool CheckSampler(Sampler_t sampler);
+  [[nodiscard]] bool CheckSampler(Sampler_t sampler);
   PassSnapshot current_;
   std::vector<PassSnapshot> passes_;
   std::vector<int> bad_samplers_;

@@ -56,7 +56,7 @@ class CTexture : public ITexture {
   bool IsError() const override { return kind_ == Kind::kError; }
   bool IsNormalMap() const override;
   bool IsProcedural() const override { return kind_ == Kind::kProcedural; }
-  bool SaveToFile(const char* file_name) override;
+  [[nodiscard]] bool SaveToFile(const char* file_name) override;
   void IncrementReferenceCount() override { ++references_; }
   void DecrementReferenceCount() override;
   int GetReferenceCount() const override { return references_; }

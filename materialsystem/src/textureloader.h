@@ -22,6 +22,6 @@ struct LoadResult {
 // up = +Z, dn = -Z (Source's world is Z-up; VTF cube faces use the same order).
 inline constexpr const char* kCubeFaceSuffixes[6] = {"rt", "lf", "bk", "ft", "up", "dn"};
 
-LoadResult LoadTexture(const std::vector<std::filesystem::path>& game_directories, const std::string& name, std::uint32_t flags);
+[[nodiscard]] LoadResult LoadTexture(const std::vector<std::filesystem::path>& game_directories, const std::string& name, std::uint32_t flags);
 
 }  // namespace p9

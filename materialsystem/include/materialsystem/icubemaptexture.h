@@ -23,7 +23,7 @@ enum class ParallaxMode : std::uint8_t { kNone, kSphere, kAabb, kObb, kConvex, k
 // "none", "sphere", "aabb", "obb", "convex", "concave" (the names maps, VPD files and traces use).
 std::string_view ParallaxModeName(ParallaxMode mode);
 // The mode named `name`, case-insensitively; nullopt for anything else (including "auto").
-std::optional<ParallaxMode> ParseParallaxMode(std::string_view name);
+[[nodiscard]] std::optional<ParallaxMode> ParseParallaxMode(std::string_view name);
 
 // Which volume, if any, gives the cubemap priority over its neighbours.
 enum class PriorityVolume : std::uint8_t { kNone, kSphere, kObb };

@@ -102,7 +102,7 @@ class IMaterialSystem {
   // Loads a file or error texture's file again (after a tool rewrote it, e.g. buildcubemaps):
   // same lookup as FindTexture, contents replaced in place so pointers and cubemap data stay.
   // False (with a warning) when it cannot be loaded; the texture is left as it was.
-  virtual bool ReloadTexture(ITexture* texture) = 0;
+  [[nodiscard]] virtual bool ReloadTexture(ITexture* texture) = 0;
 
   // Source: CreateProceduralTexture — black until a regenerator fills it on Download(). Asking
   // again for an existing procedural name returns the existing texture.
@@ -140,7 +140,7 @@ class IMaterialSystem {
   // ---- shader libraries (Source: the shader DLLs the shader system loads) ----------------------
   // Loads a shader library by path, or by name ("stdshaders" -> libp9_stdshaders.so in
   // P9_SHADER_PATH, then beside libp9_materialsystem.so). False with `error` set on failure.
-  virtual bool LoadShaderLibrary(const std::string& name_or_path, std::string* error = nullptr) = 0;
+  [[nodiscard]] virtual bool LoadShaderLibrary(const std::string& name_or_path, std::string* error = nullptr) = 0;
   virtual IShader* FindShader(std::string_view name) const = 0;
   virtual std::vector<std::string> ShaderNames() const = 0;
 
@@ -151,7 +151,7 @@ class IMaterialSystem {
   // then the shader's dynamic step, one device draw per pass. `instance` is the model instance
   // (null for world geometry: identity model matrix). Returns the number of device draws (passes)
   // issued; 0 when nothing was drawn (warned once per material).
-  virtual int DrawMesh(MeshHandle mesh, VertexFormat_t format, const InstanceContext* instance = nullptr) = 0;
+  [[nodiscard]] virtual int DrawMesh(MeshHandle mesh, VertexFormat_t format, const InstanceContext* instance = nullptr) = 0;
   // Shadow snapshots taken so far (tests: once per material, again after a var changes).
   virtual int SnapshotCount(IMaterial* material) const = 0;
 
@@ -163,7 +163,7 @@ class IMaterialSystem {
 
 // The shaders every library loaded so far through this function implements (loads
 // `name_or_path` as LoadShaderLibrary would; no device needed). False with `error` on failure.
-bool ListLibraryShaders(const std::string& name_or_path, std::vector<std::string>& names, std::string& error);
+[[nodiscard]] bool ListLibraryShaders(const std::string& name_or_path, std::vector<std::string>& names, std::string& error);
 
 // The material system on `api`, which must outlive it.
 std::unique_ptr<IMaterialSystem> CreateMaterialSystem(IShaderAPI& api);

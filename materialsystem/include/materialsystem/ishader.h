@@ -147,13 +147,13 @@ class IShaderDLL {
   virtual ~IShaderDLL() = default;
   // Source: IShaderDLLInternal::Connect. Registers per-instance commands (RegisterInstanceCommand);
   // false with `error` set refuses the library.
-  virtual bool Connect(const ShaderDLLConnectInfo& info, std::string& error) = 0;
+  [[nodiscard]] virtual bool Connect(const ShaderDLLConnectInfo& info, std::string& error) = 0;
   virtual int GetShaderCount() const = 0;
   virtual IShader* GetShader(int index) = 0;
   // The program a shadow step named, with every dynamic combo (see shadercompile's
   // ShaderDescFromArchive); false with `error` when the library has no such program.
-  virtual bool GetShaderProgram(const std::string& name, ShaderStage stage, int static_index, ShaderDesc& out,
-                                std::string& error) = 0;
+  [[nodiscard]] virtual bool GetShaderProgram(const std::string& name, ShaderStage stage, int static_index, ShaderDesc& out,
+                                              std::string& error) = 0;
 };
 
 // Bumped when IShader / IShaderDLL change; a library built against another version is refused.

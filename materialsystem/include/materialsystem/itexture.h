@@ -44,7 +44,7 @@ class ITexture {
   virtual bool IsVolumeTexture() const { return false; }
   // Writes face 0, mip 0 of frame 0 (PNG, TGA, JPEG, HDR or EXR by extension). Render targets
   // are read back from the device; DXT textures are decoded on the CPU. False for depth targets.
-  virtual bool SaveToFile(const char* file_name) = 0;
+  [[nodiscard]] virtual bool SaveToFile(const char* file_name) = 0;
   virtual void IncrementReferenceCount() = 0;
   // Source keeps unreferenced textures cached until the material system uncaches them
   // (IMaterialSystem::UncacheUnusedTextures), and so does parallax9.

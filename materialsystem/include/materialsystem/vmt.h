@@ -65,8 +65,8 @@ VmtFileResolver GameDirectoryResolver(std::vector<std::filesystem::path> game_di
 // Reads material `name`. Syntax errors, missing patch includes, patch cycles or chains deeper than
 // kMaxPatchDepth are reported to `diagnostics` (file:line:col where the text has one) and make
 // it return nullopt; a material that merely has odd blocks loads with notes.
-std::optional<VmtMaterial> LoadVmt(std::string_view name, const VmtFileResolver& resolve, Diagnostics& diagnostics,
-                                   const VmtHardware& hardware = {});
+[[nodiscard]] std::optional<VmtMaterial> LoadVmt(std::string_view name, const VmtFileResolver& resolve, Diagnostics& diagnostics,
+                                                 const VmtHardware& hardware = {});
 
 // "dev\\Foo.vmt", "materials/dev/foo" -> "dev/Foo": slashes forward, no leading slash, no
 // "materials/" prefix, no ".vmt" (case kept; lookups are case-insensitive).

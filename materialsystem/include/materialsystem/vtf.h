@@ -90,7 +90,7 @@ inline constexpr int kVtfMaxDimension = 16384;
 
 // Parses a whole file. Returns "" on success, else an error "NAME: what (value)" — every
 // malformed or truncated header or image is reported, never read past the end.
-std::string ParseVtf(std::span<const std::byte> data, const std::string& name, VtfFile& out);
-std::string ReadVtfFile(const std::string& path, VtfFile& out);
+[[nodiscard]] std::string ParseVtf(std::span<const std::byte> data, const std::string& name, VtfFile& out);
+[[nodiscard]] std::string ReadVtfFile(const std::string& path, VtfFile& out);
 
 }  // namespace p9

@@ -84,7 +84,7 @@ inline std::vector<std::byte> PackEnvmapParallaxData(const EnvmapParallaxData& d
 }
 
 // False when `bytes` is not one packed EnvmapParallaxData.
-inline bool UnpackEnvmapParallaxData(const std::vector<std::byte>& bytes, EnvmapParallaxData& d) {
+[[nodiscard]] inline bool UnpackEnvmapParallaxData(const std::vector<std::byte>& bytes, EnvmapParallaxData& d) {
   if (bytes.size() != sizeof d) return false;
   std::memcpy(&d, bytes.data(), sizeof d);
   return d.mode >= 0 && d.mode <= static_cast<int>(ParallaxMode::kConcave);
