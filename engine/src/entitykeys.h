@@ -13,20 +13,13 @@
 namespace p9::detail {
 
 // Three finite numbers separated by whitespace ("origin", "angles"), or nullopt.
-inline std::optional<glm::dvec3> ParseTripleKey(std::string_view text) {
+[[nodiscard]] inline std::optional<glm::dvec3> ParseTripleKey(std::string_view text) {
   std::istringstream in{std::string(text)};
   std::string x, y, z, extra;
   in >> x >> y >> z;
   const auto vx = ParseFiniteNumber(x), vy = ParseFiniteNumber(y), vz = ParseFiniteNumber(z);
   if (!vx || !vy || !vz || (in >> extra)) return std::nullopt;
   return glm::dvec3(*vx, *vy, *vz);
-}
-
-// "a b c" for messages, with up to 6 significant digits.
-inline std::string FormatTriple(const glm::dvec3& v) {
-  std::ostringstream out;
-  out << v.x << ' ' << v.y << ' ' << v.z;
-  return out.str();
 }
 
 }  // namespace p9::detail

@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <fstream>
 
 #include "engine/mapcompile.h"
@@ -114,6 +115,27 @@ CubemapParallaxParams ParallaxParamsFromVpd(const VpdData& vpd) {
   }
   p.require_inside = vpd.require_inside;
   return p;
+}
+
+std::optional<std::filesystem::path> CompiledMapSource(const std::filesystem::path& out_dir, Diagnostics& diagnostics) {
+  if (!RecoverCompileOutput(out_dir, diagnostics)) return std::nullopt;  // before reading its manifests
+  std::vector<std::filesystem::path> manifests;
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(out_dir / "maps", ec))
+    if (entry.path().extension() == ".json") manifests.push_back(entry.path());
+  if (manifests.empty()) {
+    diagnostics.Error({(out_dir / "maps").string(), 0, 0}, "no compiled map manifest (maps/<map>.json; run `parallax9 compile` first)");
+    return std::nullopt;
+  }
+  const std::filesystem::path& path = *std::min_element(manifests.begin(), manifests.end());
+  const std::optional<nlohmann::json> manifest = ReadJson(path, diagnostics);
+  if (!manifest) return std::nullopt;
+  const auto source = manifest->find("source");
+  if (source == manifest->end() || !source->is_string() || source->get_ref<const std::string&>().empty()) {
+    diagnostics.Error({path.string(), 0, 0}, "the manifest has no \"source\" naming the VMF it was compiled from");
+    return std::nullopt;
+  }
+  return std::filesystem::path(source->get<std::string>());
 }
 
 std::optional<LoadedMap> LoadCompiledMap(const std::filesystem::path& out_dir, std::string_view map_name, IMaterialSystem& materials,

@@ -4,11 +4,14 @@
 #include <sys/file.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
 #include "engine/buildcubemaps.h"
 #include "engine/mapcompile.h"
+#include "engine/mapload.h"
 #include "materialsystem/vmt.h"
 #include "shaderapi/queuedshaderapi.h"
 #include "tier1/atomicfile.h"
@@ -31,37 +34,42 @@ std::string ReadAll(const std::filesystem::path& path) {
   return s.str();
 }
 
-// The VMF a compile output was made from (the manifest's "source").
-std::optional<std::filesystem::path> SourceOf(const std::filesystem::path& out_dir, Diagnostics& diagnostics) {
-  if (!RecoverCompileOutput(out_dir, diagnostics)) return std::nullopt;  // before reading its manifests
-  std::error_code ec;
-  for (const auto& entry : std::filesystem::directory_iterator(out_dir / "maps", ec)) {
-    if (entry.path().extension() != ".json") continue;
-    const std::string text = ReadAll(entry.path());
-    const std::size_t at = text.find("\"source\": \"");
-    if (at == std::string::npos) continue;
-    const std::size_t start = at + 11, end = text.find('"', start);
-    return std::filesystem::path(text.substr(start, end - start));
-  }
-  diagnostics.Error({(out_dir / "maps").string(), 0, 0}, "no compiled map manifest naming its source VMF (run `parallax9 compile` first)");
-  return std::nullopt;
-}
-
-// An exclusive lock on the cache directory for the life of the object (flock(2)), so two
+// An exclusive lock on a cache directory (flock(2) on DIR/.lock) for the life of the object, so two
 // processes rendering the same map never build into, or read from, a half-written cache.
 class CacheLock {
  public:
-  explicit CacheLock(const std::filesystem::path& dir) {
-    std::error_code ec;
-    std::filesystem::create_directories(dir, ec);
-    fd_ = ::open((dir / ".lock").c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-    if (fd_ >= 0) ::flock(fd_, LOCK_EX);
-  }
+  CacheLock() = default;
   ~CacheLock() {
     if (fd_ >= 0) ::close(fd_);  // releases the lock
   }
   CacheLock(const CacheLock&) = delete;
   CacheLock& operator=(const CacheLock&) = delete;
+
+  // Makes `dir` and takes the lock, waiting for another holder. False when it cannot be taken,
+  // with an error naming the folder or the lock file and the reason (errno's text): rendering
+  // unlocked could read a cache another process is half-way through writing.
+  [[nodiscard]] bool Take(const std::filesystem::path& dir, Diagnostics& diagnostics) {
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (ec) {
+      diagnostics.Error({dir.string(), 0, 0}, "cannot create the cache folder: " + ec.message());
+      return false;
+    }
+    const std::filesystem::path path = dir / ".lock";
+    fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0) {
+      diagnostics.Error({path.string(), 0, 0}, std::string("cannot open the cache lock: ") + std::strerror(errno));
+      return false;
+    }
+    int locked = 0;
+    while ((locked = ::flock(fd_, LOCK_EX)) != 0 && errno == EINTR) {
+    }
+    if (locked != 0) {
+      diagnostics.Error({path.string(), 0, 0}, std::string("cannot lock the cache: ") + std::strerror(errno));
+      return false;
+    }
+    return true;
+  }
 
  private:
   int fd_ = -1;
@@ -128,7 +136,6 @@ Renderer::~Renderer() {
 }
 
 Scene& Renderer::GetScene() { return *impl_->scene; }
-const std::filesystem::path& Renderer::MapFile() const { return impl_->vmf; }
 const std::filesystem::path& Renderer::CompiledDir() const { return impl_->compiled; }
 
 std::unique_ptr<Renderer> Renderer::Open(const RenderSetup& setup, Diagnostics& diagnostics) {
@@ -138,10 +145,11 @@ std::unique_ptr<Renderer> Renderer::Open(const RenderSetup& setup, Diagnostics& 
   };
   bool build_cubemaps = false;
   std::string stamp;
-  const CacheLock lock(std::filesystem::is_directory(setup.input) ? setup.input : setup.cache);
+  CacheLock lock;
+  if (!lock.Take(std::filesystem::is_directory(setup.input) ? setup.input : setup.cache, diagnostics)) return nullptr;
   if (std::filesystem::is_directory(setup.input)) {
     impl->compiled = setup.input;
-    const auto source = SourceOf(setup.input, diagnostics);
+    const auto source = CompiledMapSource(setup.input, diagnostics);
     if (!source) return nullptr;
     impl->vmf = *source;
     // A compile output without cubemaps yet (`parallax9 compile` only): build them there.

@@ -246,12 +246,6 @@ std::vector<std::array<glm::vec3, 3>> Scene::Triangles() const {
   return out;
 }
 
-std::vector<int> Scene::PropCubemaps() const {
-  std::vector<int> out;
-  for (const PropDraw& p : impl_->props) out.push_back(p.cubemap);
-  return out;
-}
-
 void Scene::ReloadCubemaps(Diagnostics& diagnostics) {
   for (const LoadedCubemap& c : impl_->compiled.cubemaps)
     if (!impl_->materials.ReloadTexture(c.texture))

@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "engine/mapload.h"
+#include "engine/renderer.h"
 #include "map_builders.h"
 #include "materialsystem/vmt.h"
 
@@ -278,6 +279,67 @@ TEST(MapCompile, LoadReportsMissingAndMalformedFiles) {
   Diagnostics d5;
   EXPECT_FALSE(LoadCompiledMap(dir, "typed", *materials, d5));
   EXPECT_NE(d5.ToString().find("not a parallax9 compiled-map manifest"), std::string::npos) << d5.ToString();
+}
+
+// A compile output names the VMF it was made from in its manifest's "source", read as JSON (as
+// every manifest is): a path with a quote and a backslash, and a manifest written without spaces,
+// read back exactly; no manifest, one that is not a manifest, and one without a "source" string are
+// errors naming the folder or the file.
+TEST(MapCompile, SourceIsTheManifestsSourceReadAsJson) {
+  const auto dir = TestDir();
+  const auto game = RoomGame(dir);
+  Diagnostics d;
+  CompiledMap compiled = CompileMap(RoomMap(), {{game}}, d);
+  compiled.source = (dir / "a \"quoted\" \\ name.vmf").string();
+  const auto out = dir / "out";
+  ASSERT_EQ(WriteCompiledMap(compiled, out), "");
+  Diagnostics d1;
+  EXPECT_EQ(CompiledMapSource(out, d1), std::optional<std::filesystem::path>(compiled.source)) << d1.ToString();
+
+  const auto manifest = ManifestPath(out, "room");
+  WriteText(manifest, R"({"format":"parallax9-map","version":3,"map":"room","source":"/maps/room.vmf","samples":[],"faces":[]})");
+  Diagnostics d2;
+  EXPECT_EQ(CompiledMapSource(out, d2), std::optional<std::filesystem::path>("/maps/room.vmf")) << d2.ToString();
+
+  const auto expect_error = [](const std::filesystem::path& folder, const std::string& message) {
+    Diagnostics e;
+    EXPECT_EQ(CompiledMapSource(folder, e), std::nullopt);
+    EXPECT_NE(e.ToString().find(message), std::string::npos) << e.ToString();
+  };
+  expect_error(dir / "nothing", (dir / "nothing" / "maps").string() + ": error: no compiled map manifest");
+  WriteText(manifest, "\"source\": \"/maps/room.vmf\" is not JSON");
+  expect_error(out, manifest.string() + ": error: not a parallax9 compiled-map manifest");
+  WriteText(manifest, R"({"format":"parallax9-map","version":3,"map":"room"})");
+  expect_error(out, manifest.string() + ": error: the manifest has no \"source\"");
+  WriteText(manifest, R"({"format":"parallax9-map","version":3,"map":"room","source":7})");
+  expect_error(out, manifest.string() + ": error: the manifest has no \"source\"");
+}
+
+// Renderer::Open locks the cache (flock on CACHE/.lock) before it reads or writes anything there.
+// A lock it cannot take fails the render with an error naming the path and the reason, before any
+// compile: rendering unlocked could read a cache another process is half-way through writing.
+TEST(RenderCache, ALockThatCannotBeTakenFailsTheRenderNamingThePath) {
+  const auto dir = TestDir();
+  WriteText(dir / "afile", "a file where the cache folder should be\n");
+  RenderSetup setup;
+  setup.input = std::filesystem::path(P9_ENGINE_TEST_DATA) / "obb_room.vmf";
+  std::vector<std::string> progress;
+  setup.progress = [&](const std::string& line) { progress.push_back(line); };
+
+  setup.cache = dir / "afile" / "cache";  // below a regular file: the folder cannot be made
+  Diagnostics d1;
+  EXPECT_EQ(Renderer::Open(setup, d1), nullptr);
+  EXPECT_NE(d1.ToString().find(setup.cache.string() + ": error: cannot create the cache folder: Not a directory"), std::string::npos)
+      << d1.ToString();
+
+  setup.cache = dir / "cache";
+  std::filesystem::create_directories(setup.cache / ".lock");  // the lock file cannot be opened
+  Diagnostics d2;
+  EXPECT_EQ(Renderer::Open(setup, d2), nullptr);
+  EXPECT_NE(d2.ToString().find((setup.cache / ".lock").string() + ": error: cannot open the cache lock: Is a directory"), std::string::npos)
+      << d2.ToString();
+  EXPECT_TRUE(progress.empty()) << "compiled unlocked: " << progress.front();
+  EXPECT_FALSE(std::filesystem::exists(setup.cache / "maps"));
 }
 
 

@@ -38,8 +38,8 @@ struct CompiledBrush {
 // not close (a winding reaches the huge base winding) or that has no volume; a vertex outside
 // ±16384 (Source's map limit) or not finite. A displacement side whose winding is not a quad
 // (vbsp's displacements need exactly 4 corners) is reported and loses its displacement only.
-bool BuildBrush(const VmfSolid& solid, const BrushOwner& owner, const std::string& file, Diagnostics& diagnostics,
-                CompiledBrush& out);
+[[nodiscard]] bool BuildBrush(const VmfSolid& solid, const BrushOwner& owner, const std::string& file, Diagnostics& diagnostics,
+                              CompiledBrush& out);
 
 // Every solid of the world and of brush entities, in file order; bad ones left out (reported).
 std::vector<CompiledBrush> BuildMapBrushes(const VmfMap& map, Diagnostics& diagnostics);

@@ -30,6 +30,6 @@ std::array<glm::vec4, 4> CubeFaceViewProjection(const glm::dvec3& origin, int fa
 // Writes OUTDIR/cubemaps/c<x>_<y>_<z>.exr (a vertical strip +X -X +Y -Y +Z -Z, OpenEXR envmap
 // "cube", half float), links OUTDIR/materials/maps/<map>/c<x>_<y>_<z>.exr to it, and reloads the
 // scene's cubemaps. Each file is written atomically. Returns an empty string or the error.
-std::string BuildCubemaps(Scene& scene, IShaderAPI& api, const std::filesystem::path& out_dir, const BuildCubemapsOptions& options = {});
+[[nodiscard]] std::string BuildCubemaps(Scene& scene, IShaderAPI& api, const std::filesystem::path& out_dir, const BuildCubemapsOptions& options = {});
 
 }  // namespace p9

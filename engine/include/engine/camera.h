@@ -63,7 +63,7 @@ std::array<glm::vec4, 4> ViewProjection(const Camera& camera);
 
 // Empty when `camera` can be projected; otherwise what is wrong with the bad value ("fov_x 180 is
 // outside (0, 180)", "image size 0x480 ...", "z_near 0 must be positive and below z_far ...").
-std::string CameraProblem(const Camera& camera);
+[[nodiscard]] std::string CameraProblem(const Camera& camera);
 
 // The classnames a camera can come from, in the order CameraFromEntity lists them.
 inline constexpr std::array<std::string_view, 4> kCameraClassnames = {"point_camera", "info_player_start",
@@ -79,14 +79,14 @@ inline constexpr std::array<std::string_view, 4> kCameraClassnames = {"point_cam
 // Errors (reported to `diagnostics` with the map file; nullopt returned): no such entity — the
 // message lists the available camera entities (classname, targetname, id) — and bad key values,
 // quoted. Several entities with the name: the first is used, with a warning.
-std::optional<Camera> CameraFromEntity(const VmfMap& map, std::string_view name, Diagnostics& diagnostics);
+[[nodiscard]] std::optional<Camera> CameraFromEntity(const VmfMap& map, std::string_view name, Diagnostics& diagnostics);
 
 // Command-line forms: "X,Y,Z" (--camera) and "P,Y,R" (--angles): three finite numbers separated by
 // commas, spaces around each allowed. On failure nullopt and `error` says what is wrong, quoting
 // the value, e.g. "--camera '1,2' is not X,Y,Z (three numbers separated by commas)".
-std::optional<glm::dvec3> ParseCameraOrigin(std::string_view text, std::string& error);
-std::optional<glm::dvec3> ParseCameraAngles(std::string_view text, std::string& error);
+[[nodiscard]] std::optional<glm::dvec3> ParseCameraOrigin(std::string_view text, std::string& error);
+[[nodiscard]] std::optional<glm::dvec3> ParseCameraAngles(std::string_view text, std::string& error);
 // --fov DEG: a finite number in (0, 180).
-std::optional<double> ParseCameraFov(std::string_view text, std::string& error);
+[[nodiscard]] std::optional<double> ParseCameraFov(std::string_view text, std::string& error);
 
 }  // namespace p9

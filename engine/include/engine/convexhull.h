@@ -18,6 +18,6 @@ struct ConvexHullResult {
 
 // Qhull's (libqhull_r) 3-d hull with its default coplanar-facet merging, so a box of any number
 // of points gives 6 planes. Points exactly on the hull lie on a plane within qhull's roundoff.
-ConvexHullResult ConvexHullPlanes(const std::vector<glm::dvec3>& points);
+[[nodiscard]] ConvexHullResult ConvexHullPlanes(const std::vector<glm::dvec3>& points);
 
 }  // namespace p9

@@ -58,12 +58,12 @@ struct CubemapSample {
 // Pairs may be off parallel by up to ~0.8 degrees (Hammer snaps vertices; real boxes are off by a
 // few thousandths), in which case the other four corners land on the unit cube within that error.
 // nullopt for other shapes.
-std::optional<std::array<glm::dvec4, 3>> UnitBoxMatrix(const CompiledBrush& brush);
+[[nodiscard]] std::optional<std::array<glm::dvec4, 3>> UnitBoxMatrix(const CompiledBrush& brush);
 // The dissertation's and Mapbase's construction, kept to compare against: the corner and two edges
 // from the first side's winding, the third edge from the third side's. It depends on Hammer's side
 // order (nullopt when the first and third sides do not meet at the first winding's first vertex),
 // and its unit axes may be a permutation or mirror of UnitBoxMatrix's.
-std::optional<std::array<glm::dvec4, 3>> UnitBoxMatrixFromWindings(const CompiledBrush& brush);
+[[nodiscard]] std::optional<std::array<glm::dvec4, 3>> UnitBoxMatrixFromWindings(const CompiledBrush& brush);
 // True when the brush is a box whose faces are all axis-aligned.
 bool IsAxisAlignedBox(const CompiledBrush& brush);
 

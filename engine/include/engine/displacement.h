@@ -44,7 +44,7 @@ struct DisplacementSurface {
 // normals of the two triangles of each adjacent cell as CCoreDispInfo::CalcNormalFromEdges does,
 // then are normalised (Source leaves the average unnormalised); a vertex whose triangles are all
 // degenerate gets the face normal.
-std::optional<DisplacementSurface> BuildDisplacementSurface(const Winding& winding, const glm::dvec3& face_normal,
-                                                            const VmfDispInfo& disp);
+[[nodiscard]] std::optional<DisplacementSurface> BuildDisplacementSurface(const Winding& winding, const glm::dvec3& face_normal,
+                                                                          const VmfDispInfo& disp);
 
 }  // namespace p9

@@ -61,8 +61,8 @@ CompiledMap CompileMap(const VmfMap& map, const CompileOptions& options, Diagnos
 
 // Writes every output under `out_dir` (see above). `progress` gets one line per file written.
 // Returns an empty string or the error; on error nothing under out_dir has changed.
-std::string WriteCompiledMap(const CompiledMap& map, const std::filesystem::path& out_dir,
-                             const std::function<void(const std::string&)>& progress = {});
+[[nodiscard]] std::string WriteCompiledMap(const CompiledMap& map, const std::filesystem::path& out_dir,
+                                           const std::function<void(const std::string&)>& progress = {});
 
 // The manifest's path for `map_name` under `out_dir`.
 std::filesystem::path ManifestPath(const std::filesystem::path& out_dir, std::string_view map_name);

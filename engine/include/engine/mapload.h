@@ -41,11 +41,17 @@ ObbMatrix BoundsRows(const glm::dvec3& lo, const glm::dvec3& hi);
 // Finishes a compile that was killed while committing its outputs (tier1's roll-forward journal
 // in OUTDIR), so OUTDIR holds one whole compile; false, with an error naming the journal, when the
 // journal is malformed. LoadCompiledMap calls it first.
-bool RecoverCompileOutput(const std::filesystem::path& out_dir, Diagnostics& diagnostics);
+[[nodiscard]] bool RecoverCompileOutput(const std::filesystem::path& out_dir, Diagnostics& diagnostics);
 
 // Reads OUTDIR/maps/<map>.json and the files it names. Missing or malformed files are reported
 // naming them; returns nullopt when the manifest or a VPD cannot be read.
-std::optional<LoadedMap> LoadCompiledMap(const std::filesystem::path& out_dir, std::string_view map_name, IMaterialSystem& materials,
-                                         Diagnostics& diagnostics);
+[[nodiscard]] std::optional<LoadedMap> LoadCompiledMap(const std::filesystem::path& out_dir, std::string_view map_name,
+                                                       IMaterialSystem& materials, Diagnostics& diagnostics);
+
+// The VMF a compile output was made from: the "source" of its manifest OUTDIR/maps/<map>.json (the
+// first by file name when there are several), read as LoadCompiledMap reads manifests, after
+// RecoverCompileOutput. No manifest, one that is not a parallax9 manifest, and one without a
+// "source" string are errors naming the folder or the manifest, and give nullopt.
+[[nodiscard]] std::optional<std::filesystem::path> CompiledMapSource(const std::filesystem::path& out_dir, Diagnostics& diagnostics);
 
 }  // namespace p9

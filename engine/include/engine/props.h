@@ -89,7 +89,7 @@ std::vector<PropInstance> CollectProps(const VmfMap& map, const std::vector<std:
 // non-finite values, no triangles at all. nullopt on error; never throws on bad input. Faces
 // before the first usemtl go to a batch with an empty material name (with a warning). Loading is
 // not cached: caching by path is the caller's business.
-std::optional<ModelMesh> LoadObjModel(const std::filesystem::path& path, Diagnostics& diagnostics);
+[[nodiscard]] std::optional<ModelMesh> LoadObjModel(const std::filesystem::path& path, Diagnostics& diagnostics);
 
 // Where Source evaluates lighting and picks the cubemap for a model: the centre of its bounds,
 // transformed to world space by the prop's model_to_world rows (evaluated in double).

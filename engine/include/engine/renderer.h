@@ -41,11 +41,10 @@ class Renderer {
  public:
   // Compiles and builds cubemaps as needed (progress reported), then loads the scene. Errors are
   // reported to `diagnostics` and give nullptr.
-  static std::unique_ptr<Renderer> Open(const RenderSetup& setup, Diagnostics& diagnostics);
+  [[nodiscard]] static std::unique_ptr<Renderer> Open(const RenderSetup& setup, Diagnostics& diagnostics);
   ~Renderer();
 
   Scene& GetScene();
-  const std::filesystem::path& MapFile() const;
   const std::filesystem::path& CompiledDir() const;
   // Renders `camera` (its width and height are the image size) with every sample in its own mode,
   // or forced to `mode` where the data allows (messages for samples that keep theirs go to

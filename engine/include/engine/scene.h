@@ -42,8 +42,8 @@ class Scene {
  public:
   // Loads everything; errors (unreadable map, missing compile output) are reported and give
   // nullptr. Missing materials, textures and models are warnings (one per name).
-  static std::unique_ptr<Scene> Load(const std::filesystem::path& vmf, const SceneOptions& options, IMaterialSystem& materials,
-                                     IShaderAPI& api, Diagnostics& diagnostics);
+  [[nodiscard]] static std::unique_ptr<Scene> Load(const std::filesystem::path& vmf, const SceneOptions& options, IMaterialSystem& materials,
+                                                   IShaderAPI& api, Diagnostics& diagnostics);
   ~Scene();
   Scene(const Scene&) = delete;
   Scene& operator=(const Scene&) = delete;
@@ -57,7 +57,7 @@ class Scene {
   // Forces every sample to `mode` where its data allows it (none always; sphere, aabb and obb from
   // the volume's bounds or box; convex and concave only where the compile packed that geometry).
   // Returns one message per sample that keeps its own mode.
-  std::vector<std::string> ForceMode(ParallaxMode mode);
+  [[nodiscard]] std::vector<std::string> ForceMode(ParallaxMode mode);
   // Every sample back to the data map load gave it (after ForceMode).
   void RestoreModes();
   // Re-reads the cubemap textures from disk after buildcubemaps wrote them (keeps their data).
@@ -67,8 +67,6 @@ class Scene {
   void CubemapsChanged();
   // Every drawn triangle in world space (world brushes and props), for ray tracing.
   std::vector<std::array<glm::vec3, 3>> Triangles() const;
-  // Which cubemap (index into Compiled().cubemaps) each prop uses, in CollectProps order.
-  std::vector<int> PropCubemaps() const;
 
  private:
   struct Impl;

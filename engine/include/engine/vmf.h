@@ -90,7 +90,7 @@ bool EqualsIgnoreCase(std::string_view a, std::string_view b);
 
 // A whole token as a finite number (strtod syntax), or nullopt: map values such as "1e999",
 // "nan" or "12abc" are refused.
-std::optional<double> ParseFiniteNumber(std::string_view text);
+[[nodiscard]] std::optional<double> ParseFiniteNumber(std::string_view text);
 
 // Reads a VMF. Syntax errors (from tier1's KeyValues) and bad values (a "plane" that is not three
 // points, non-numeric ids, a dispinfo power other than 2-4 or a row with the wrong number of
@@ -98,7 +98,7 @@ std::optional<double> ParseFiniteNumber(std::string_view text);
 // ids and the offending value; the offending side or solid is left out (for a bad `dispinfo`, only
 // the displacement: the side keeps `has_dispinfo` and is not drawn). Returns nullopt only when
 // the file cannot be read or has no `world` block.
-std::optional<VmfMap> LoadVmf(const std::filesystem::path& path, Diagnostics& diagnostics);
-std::optional<VmfMap> LoadVmfFromBuffer(const std::string& name, std::string_view text, Diagnostics& diagnostics);
+[[nodiscard]] std::optional<VmfMap> LoadVmf(const std::filesystem::path& path, Diagnostics& diagnostics);
+[[nodiscard]] std::optional<VmfMap> LoadVmfFromBuffer(const std::string& name, std::string_view text, Diagnostics& diagnostics);
 
 }  // namespace p9

@@ -51,8 +51,8 @@ std::string VpdText(const VpdData& data);
 // in memory equals what map load reads back.
 VpdData RoundedAsStored(VpdData data);
 // Writes atomically (tier1's WriteFileAtomically). Returns an empty string or the error.
-std::string WriteVpd(const std::filesystem::path& path, const VpdData& data);
+[[nodiscard]] std::string WriteVpd(const std::filesystem::path& path, const VpdData& data);
 // Reads a VPD; malformed files and missing or mistyped attributes are reported naming the file.
-std::optional<VpdData> ReadVpd(const std::filesystem::path& path, Diagnostics& diagnostics);
+[[nodiscard]] std::optional<VpdData> ReadVpd(const std::filesystem::path& path, Diagnostics& diagnostics);
 
 }  // namespace p9

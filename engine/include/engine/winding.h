@@ -22,7 +22,7 @@ using Winding = std::vector<glm::dvec3>;
 
 // vbsp's plane from three side points: normal = normalize((p0 - p1) x (p2 - p1)). Returns false
 // (and leaves `out` alone) for collinear or coincident points.
-bool PlaneFromPoints(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& p2, Plane& out);
+[[nodiscard]] bool PlaneFromPoints(const glm::dvec3& p0, const glm::dvec3& p1, const glm::dvec3& p2, Plane& out);
 
 // A square on `plane`, far larger than the map (vbsp's BaseWindingForPlane), clockwise seen from
 // the front (the side the normal points to).

@@ -27,9 +27,9 @@ namespace p9 {
 class CubeImage {
  public:
   // `strip` must be N wide and 6N high (N >= 1); otherwise nullopt and `error` says why.
-  static std::optional<CubeImage> FromStrip(Image strip, std::string* error = nullptr);
+  [[nodiscard]] static std::optional<CubeImage> FromStrip(Image strip, std::string* error = nullptr);
   // Reads a strip image file (OpenImageIO).
-  static std::optional<CubeImage> Read(const std::filesystem::path& path, std::string* error = nullptr);
+  [[nodiscard]] static std::optional<CubeImage> Read(const std::filesystem::path& path, std::string* error = nullptr);
 
   int Size() const { return size_; }
   // Texel (x, y) of `face`, RGB.

@@ -27,7 +27,7 @@ struct ShaderCost {
   std::string source;   // file name validated
   std::string error;    // why there is no estimate
 };
-ShaderCost ModeShaderCost(ParallaxMode mode);  // cached per mode; thread-compatible
+[[nodiscard]] ShaderCost ModeShaderCost(ParallaxMode mode);  // cached per mode; thread-compatible
 
 struct TradeoffOptions {
   std::vector<std::filesystem::path> inputs;      // MAP.vmf or compile output folders
