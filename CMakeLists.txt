@@ -36,7 +36,7 @@ if(P9_BUILD_TESTS)
   enable_testing()
 endif()
 
-# Libraries in dependency order (ARCHITECTURE.md). A folder joins the build once it has code.
+# Libraries in dependency order (docs/architecture.md). A folder joins the build once it has code.
 foreach(dir tier1 mathlib shaderapi bitmap shadercompile texturepack stability materialsystem stdshaders engine reference tools)
   if(EXISTS ${CMAKE_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})

@@ -26,13 +26,12 @@ target_compile_definitions(materialsystem_material_tests PRIVATE
 
 # `parallax9 material`: patches and fallbacks resolved, JSON shape, missing material exit 1.
 set(P9_MATERIAL_GAME ${CMAKE_CURRENT_SOURCE_DIR}/data/game)
-add_test(NAME cli.material_json
-  COMMAND $<TARGET_FILE:parallax9> material maps/room/DEV_MEASUREGENERIC01B_0_0_48 --game ${P9_MATERIAL_GAME} --json)
-set_tests_properties(cli.material_json PROPERTIES PASS_REGULAR_EXPRESSION
-  "\"shader\": \"LightmappedGeneric\",\n  \"implemented\": true,.*\"\\$envmap\": \"maps/room/c0_0_48\",\n    \"\\$envmaptint\": \"{128 128 128}\".*\"files\": \\[\n[^\n]*dev_measuregeneric01b_0_0_48.vmt\",\n[^\n]*DEV/dev_measuregeneric01b.vmt\"")
-add_test(NAME cli.material_implemented_by_library
-  COMMAND $<TARGET_FILE:parallax9> material test/tint --game ${CMAKE_CURRENT_SOURCE_DIR}/data/game --shaders $<TARGET_FILE:p9_test_shaders> --json)
-set_tests_properties(cli.material_implemented_by_library PROPERTIES PASS_REGULAR_EXPRESSION "\"shader\": \"TestTint\",[^}]*\"implemented\": true")
-add_test(NAME cli.material_missing
-  COMMAND sh -c "$<TARGET_FILE:parallax9> material dev/none --game '${P9_MATERIAL_GAME}' 2>&1; test $? -eq 1")
-set_tests_properties(cli.material_missing PROPERTIES PASS_REGULAR_EXPRESSION "materials/dev/none.vmt: error: material 'dev/none' not found")
+p9_cli_test(NAME cli.material_json
+  COMMAND $<TARGET_FILE:parallax9> material maps/room/DEV_MEASUREGENERIC01B_0_0_48 --game ${P9_MATERIAL_GAME} --json
+  OUTPUT "\"shader\": \"LightmappedGeneric\",\n  \"implemented\": true,.*\"\\$envmap\": \"maps/room/c0_0_48\",\n    \"\\$envmaptint\": \"{128 128 128}\".*\"files\": \\[\n[^\n]*dev_measuregeneric01b_0_0_48.vmt\",\n[^\n]*DEV/dev_measuregeneric01b.vmt\"")
+p9_cli_test(NAME cli.material_implemented_by_library
+  COMMAND $<TARGET_FILE:parallax9> material test/tint --game ${CMAKE_CURRENT_SOURCE_DIR}/data/game --shaders $<TARGET_FILE:p9_test_shaders> --json
+  OUTPUT "\"shader\": \"TestTint\",[^}]*\"implemented\": true")
+p9_cli_test(NAME cli.material_missing
+  COMMAND $<TARGET_FILE:parallax9> material dev/none --game ${P9_MATERIAL_GAME}
+  EXIT 1 OUTPUT "materials/dev/none.vmt: error: material 'dev/none' not found")

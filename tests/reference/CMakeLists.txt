@@ -6,17 +6,16 @@ p9_test(reference_tests
   LIBS p9::tradeoff p9::reference p9::mathlib p9::bitmap)
 add_dependencies(reference_tests stdshaders)
 
-# The command end to end on one small case: exit 0 and the four outputs (report.json checked by
-# a second test that depends on the first).
+# The command end to end on one small case: exit 0 and its outputs.
 if(TARGET parallax9)
   set(P9_TRADEOFF_TEST_OUT ${CMAKE_BINARY_DIR}/reference_tests/tradeoff_command)
-  add_test(NAME tradeoff_command
+  p9_cli_test(NAME tradeoff_command
+    CLEAN ${P9_TRADEOFF_TEST_OUT}
     COMMAND $<TARGET_FILE:parallax9> tradeoff ${CMAKE_SOURCE_DIR}/scenes/box_room.vmf --game ${CMAKE_SOURCE_DIR}/scenes/game
-            --cubemap-sizes 16 --size 80x60 --frames 10 --warmup 0 --out ${P9_TRADEOFF_TEST_OUT})
-  set_tests_properties(tradeoff_command PROPERTIES FIXTURES_SETUP tradeoff_out)
-  add_test(NAME tradeoff_command_outputs
-    COMMAND ${CMAKE_COMMAND} -E cat ${P9_TRADEOFF_TEST_OUT}/report.json ${P9_TRADEOFF_TEST_OUT}/report.md
-            ${P9_TRADEOFF_TEST_OUT}/error_vs_cost.svg)
-  set_tests_properties(tradeoff_command_outputs PROPERTIES FIXTURES_REQUIRED tradeoff_out
-    PASS_REGULAR_EXPRESSION "\"psnr_db\".*\\| aabb \\|.*</svg>")
+            --cubemap-sizes 16 --size 80x60 --frames 10 --warmup 0 --out ${P9_TRADEOFF_TEST_OUT}
+    NOT_OUTPUT "error:|warning:"
+    FILES ${P9_TRADEOFF_TEST_OUT}/contact_sheet.png
+    FILE_MATCHES ${P9_TRADEOFF_TEST_OUT}/report.json "\"psnr_db\""
+                 ${P9_TRADEOFF_TEST_OUT}/report.md "\\| aabb \\|"
+                 ${P9_TRADEOFF_TEST_OUT}/error_vs_cost.svg "</svg>")
 endif()
