@@ -32,16 +32,34 @@ function(p9_library name)
   p9_warnings(${name})
 endfunction()
 
-# p9_test(name SOURCES ... LIBS ...) — one GoogleTest executable registered with CTest.
+# How CTest runs a GoogleTest executable. By default one CTest test per executable, all its cases
+# in one process: each process loads Mesa's llvmpipe and LLVM (about 0.35 s of CPU before the
+# first case, more under the sanitizers), and 600 cases one process each spent most of the test
+# phases' time starting up (docs/performance.md, "CI"). P9_TEST_PER_CASE=ON registers one CTest
+# test per case instead (gtest_discover_tests), for `ctest -R Case` while working on one test;
+# without it, run `build/bin/<exe> --gtest_filter=Case`.
+option(P9_TEST_PER_CASE "One CTest test per GoogleTest case (slower: a process per case)" OFF)
+
+# p9_test(name SOURCES ... LIBS ... [COST seconds]) — one GoogleTest executable registered with
+# CTest. COST (about how long the executable runs) makes CTest start the long ones first, so two
+# long executables do not end a parallel run one after the other.
 function(p9_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "COST" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   # Defaults for running a test binary by hand; CTest also sets the environment variables.
   target_compile_definitions(${name} PRIVATE P9_TEST_SOURCE_DIR="${CMAKE_SOURCE_DIR}" P9_TEST_BINARY_DIR="${CMAKE_BINARY_DIR}")
   p9_warnings(${name})
-  gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                       PROPERTIES ENVIRONMENT "P9_SOURCE_DIR=${CMAKE_SOURCE_DIR};P9_BINARY_DIR=${CMAKE_BINARY_DIR}"
-                       DISCOVERY_TIMEOUT 60)
+  set(environment "P9_SOURCE_DIR=${CMAKE_SOURCE_DIR};P9_BINARY_DIR=${CMAKE_BINARY_DIR}")
+  if(P9_TEST_PER_CASE)
+    gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                         PROPERTIES ENVIRONMENT "${environment}" DISCOVERY_TIMEOUT 60)
+  else()
+    add_test(NAME ${name} COMMAND ${name} WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+    set_tests_properties(${name} PROPERTIES ENVIRONMENT "${environment}")
+    if(ARG_COST)
+      set_tests_properties(${name} PROPERTIES COST ${ARG_COST})
+    endif()
+  endif()
 endfunction()
 include(GoogleTest)

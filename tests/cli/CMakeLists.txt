@@ -3,7 +3,8 @@
 # unknown and missing options, an output folder that cannot be made. Runs the built `parallax9`.
 p9_test(cli_tests
   SOURCES cli_errors_test.cpp
-  LIBS p9::tier1)
+  LIBS p9::tier1
+  COST 60)
 target_compile_definitions(cli_tests PRIVATE P9_CLI="$<TARGET_FILE:parallax9>"
   P9_CLI_ENGINE_DATA="${CMAKE_SOURCE_DIR}/tests/engine/data" P9_CLI_SCENES="${CMAKE_SOURCE_DIR}/scenes"
   P9_CLI_SHADERS="${CMAKE_SOURCE_DIR}/tests/shadercompile/shaders")

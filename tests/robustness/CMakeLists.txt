@@ -3,6 +3,7 @@
 # after RecoverInterruptedCommit, all-new, never a mix. The test runs the tool as a child process.
 p9_test(robustness_tests
   SOURCES kill_compile_test.cpp
-  LIBS p9::tier1)
+  LIBS p9::tier1
+  COST 60)
 target_compile_definitions(robustness_tests PRIVATE P9_PARALLAX9="$<TARGET_FILE:parallax9>")
 add_dependencies(robustness_tests parallax9)
