@@ -169,14 +169,22 @@ struct Generator {
   std::uniform_real_distribution<double> unit{0.0, 1.0}, sym{-1.0, 1.0};
   std::uniform_int_distribution<int> axis_distribution{0, 2};
   int Axis() { return axis_distribution(rng); }
+  // Every draw is its own statement: the order of function arguments and operands is unspecified
+  // in C++ (GCC takes them right to left, clang left to right), so `dvec3(sym(rng), sym(rng), ...)`
+  // gave each compiler other inputs. The draws keep the order GCC took, so the figures in
+  // docs/accuracy.md and the bounds below hold for the inputs they were measured on.
+  dvec3 Sym3() {
+    const double z = sym(rng), y = sym(rng), x = sym(rng);
+    return {x, y, z};
+  }
 
   dvec3 RandomDir() {
     dvec3 d;
-    do d = dvec3(sym(rng), sym(rng), sym(rng));
+    do d = Sym3();
     while (glm::dot(d, d) < 1e-6 || glm::dot(d, d) > 1.0);
     return glm::normalize(d);
   }
-  dvec3 Inside() { return dvec3(sym(rng), sym(rng), sym(rng)) * v.half; }
+  dvec3 Inside() { return Sym3() * v.half; }
   double Sign() { return unit(rng) < 0.5 ? -1.0 : 1.0; }
 
   // Local-frame ray parallel to at least one face: 1 or 2 components zero, or tiny.
@@ -210,6 +218,11 @@ struct Generator {
     return r;
   }
 
+  dvec3 InsideSphere() {
+    const double t = unit(rng);
+    return RandomDir() * v.half.x * t;
+  }
+
   dvec3 SurfaceLocal() {
     if (v.shape == Shape::kSphere) return RandomDir() * v.half.x;
     dvec3 p = Inside();
@@ -228,11 +241,18 @@ struct Generator {
 
   dvec3 OutsideLocal() {
     const double scale = std::pow(10.0, 4.0 * unit(rng));  // 1 .. 10^4 units out
-    if (v.shape == Shape::kSphere) return RandomDir() * (v.half.x + scale * unit(rng) + 1e-3);
+    if (v.shape == Shape::kSphere) {
+      const double t = unit(rng);
+      return RandomDir() * (v.half.x + scale * t + 1e-3);
+    }
     dvec3 p = Inside();
     const int c = Axis();
-    p[c] = Sign() * (v.half[c] + scale * (0.001 + unit(rng)));
-    if (unit(rng) < 0.3) p[(c + 1) % 3] = Sign() * (v.half[(c + 1) % 3] + scale * unit(rng));
+    const double sign = Sign();
+    p[c] = sign * (v.half[c] + scale * (0.001 + unit(rng)));
+    if (unit(rng) < 0.3) {
+      const double second_sign = Sign();
+      p[(c + 1) % 3] = second_sign * (v.half[(c + 1) % 3] + scale * unit(rng));
+    }
     return p;
   }
 
@@ -249,21 +269,30 @@ struct Generator {
     if (grid == Grid::kMixed) {
       const int k = static_cast<int>(i % 4);
       if (k == 3) {
-        const dvec3 p = v.shape == Shape::kSphere ? RandomDir() * v.half.x * unit(rng) : Inside();
+        const dvec3 p = v.shape == Shape::kSphere ? InsideSphere() : Inside();
         return Make(p, RandomDir());
       }
       // Parallel rays have their own cases: they are ill-conditioned on non-axis planes (docs/accuracy.md).
       g = k == 1 ? Grid::kSurface : k == 2 ? Grid::kOutside : Grid::kMixed;
-      if (g == Grid::kMixed) return Make(Inside(), RandomDir());
+      if (g == Grid::kMixed) {
+        const dvec3 r = RandomDir();
+        return Make(Inside(), r);
+      }
     }
     switch (g) {
       case Grid::kParallel: {
-        const dvec3 p = v.shape == Shape::kSphere ? (i % 2 ? SurfaceLocal() : RandomDir() * v.half.x * unit(rng))
+        const dvec3 p = v.shape == Shape::kSphere ? (i % 2 ? SurfaceLocal() : InsideSphere())
                                                   : (i % 3 == 0 ? SurfaceLocal() : Inside());
         return Make(p, ParallelRay(p));
       }
-      case Grid::kSurface: return Make(SurfaceLocal(), RandomDir());
-      case Grid::kOutside: return Make(OutsideLocal(), RandomDir());
+      case Grid::kSurface: {
+        const dvec3 r = RandomDir();
+        return Make(SurfaceLocal(), r);
+      }
+      case Grid::kOutside: {
+        const dvec3 r = RandomDir();
+        return Make(OutsideLocal(), r);
+      }
       default: break;
     }
     // Extreme values: world coordinates and reflection components from fixed sets.
@@ -276,7 +305,8 @@ struct Generator {
     in.p = F(v.World(local));
     for (int c = 0; c < 3; ++c)
       if (unit(rng) < 0.6) in.p[c] = coords[pc(rng)];
-    in.r = glm::vec3(dirs[pd(rng)], dirs[pd(rng)], dirs[pd(rng)]);
+    const float rz = dirs[pd(rng)], ry = dirs[pd(rng)], rx = dirs[pd(rng)];
+    in.r = glm::vec3(rx, ry, rz);
     in.o = F(v.origin);
     const double len = glm::length(dvec3(in.r));
     in.compare = len >= 1e-6 && len <= 1e18;
@@ -606,11 +636,17 @@ std::vector<CaseMaker> Makers() {
                         std::vector<GeometryRowInput> rows;
                         std::vector<Volume> volumes;
                         for (int r = 0; r < 2048; ++r) {
-                          const dvec3 center = FloatExact(dvec3(u(rng) - 0.5, u(rng) - 0.5, u(rng) - 0.5) * 32000.0);
-                          const dvec3 half = dvec3(50.0 + 950.0 * u(rng), 50.0 + 950.0 * u(rng), 50.0 + 450.0 * u(rng));
+                          // One draw per statement, in the order GCC took them (see Generator::Sym3).
+                          auto u3 = [&] {
+                            const double z = u(rng), y = u(rng), x = u(rng);
+                            return dvec3(x, y, z);
+                          };
+                          const dvec3 center = FloatExact((u3() - 0.5) * 32000.0);
+                          const dvec3 half = dvec3(50.0, 50.0, 50.0) + dvec3(950.0, 950.0, 450.0) * u3();
                           Volume v = MakeVolume(Shape::kConvex, center, half, false);
-                          v.rot = Rotation(6.28 * u(rng), 1.0 * u(rng), 0.5 * u(rng));
-                          v.origin = FloatExact(v.World(dvec3(0.3 * (u(rng) - 0.5), 0.3 * (u(rng) - 0.5), 0.3 * (u(rng) - 0.5)) * half));
+                          const dvec3 angles = u3();
+                          v.rot = Rotation(6.28 * angles.x, 1.0 * angles.y, 0.5 * angles.z);
+                          v.origin = FloatExact(v.World(0.3 * (u3() - 0.5) * half));
                           volumes.push_back(v);
                           rows.push_back(ConvexRow(v));
                         }
