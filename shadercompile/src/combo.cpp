@@ -1,11 +1,6 @@
 #include "shadercompile/combo.h"
 
-// GCC 12's <regex> trips -Wmaybe-uninitialized under -fsanitize=address (a libstdc++ false
-// positive); the warning would otherwise fail -Werror sanitizer builds.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <regex>
-#pragma GCC diagnostic pop
 #include <charconv>
 #include <limits>
 #include <set>

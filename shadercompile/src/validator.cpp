@@ -3,12 +3,7 @@
 #include <glslang/MachineIndependent/localintermediate.h>
 
 #include <algorithm>
-// GCC 12's <regex> trips -Wmaybe-uninitialized under -fsanitize=address (a libstdc++ false
-// positive); the warning would otherwise fail -Werror sanitizer builds.
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <regex>
-#pragma GCC diagnostic pop
 #include <fstream>
 #include <map>
 #include <set>
