@@ -3,8 +3,8 @@
 // and guards, in double), the exact ray/volume intersections the tests use as ground truth, and
 // the dissertation's convex prototype, kept for contrast. Math and figures: docs/parallax.md.
 //
-// "The dissertation" is ../shared/reference/parallax-corrected-cubemaps-dissertation.txt
-// (Implementing enhanced specular reflections for Portal: Outside Influence).
+// "The dissertation" is C. Morris, "Implementing Advanced Rendering Techniques in Valve's Source
+// Engine: implementing enhanced specular reflections for Portal: Outside Influence" (2018).
 //
 // Conventions (as the shaders'): `position` is the shaded point, `reflection` the world
 // reflection vector (any length; zero gives a zero direction), `origin` the cubemap sample origin.
