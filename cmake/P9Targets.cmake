@@ -49,6 +49,7 @@ function(p9_test name)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   # Defaults for running a test binary by hand; CTest also sets the environment variables.
   target_compile_definitions(${name} PRIVATE P9_TEST_SOURCE_DIR="${CMAKE_SOURCE_DIR}" P9_TEST_BINARY_DIR="${CMAKE_BINARY_DIR}")
+  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests/common)  # helpers every suite may use
   p9_warnings(${name})
   set(environment "P9_SOURCE_DIR=${CMAKE_SOURCE_DIR};P9_BINARY_DIR=${CMAKE_BINARY_DIR}")
   if(P9_TEST_PER_CASE)

@@ -5,16 +5,12 @@
 #include <filesystem>
 
 #include "bitmap/imageio.h"
+#include "scratch_dir.h"
 
 namespace p9 {
 namespace {
 
-std::filesystem::path Dir(const char* name) {
-  const auto dir = std::filesystem::path(P9_TEST_BINARY_DIR) / "bitmap_tests" / name;
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+std::filesystem::path Dir(const char* name) { return test::ScratchDir("bitmap_tests", name); }
 
 std::size_t FileCount(const std::filesystem::path& dir) {
   std::size_t n = 0;

@@ -13,16 +13,12 @@
 #include <unistd.h>
 
 #include "tier1/atomicfile.h"
+#include "scratch_dir.h"
 
 namespace p9 {
 namespace {
 
-std::filesystem::path Dir(const char* name) {
-  const auto dir = std::filesystem::path(P9_TEST_BINARY_DIR) / "atomicfile_tests" / name;
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
+std::filesystem::path Dir(const char* name) { return test::ScratchDir("atomicfile_tests", name); }
 
 std::string Read(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
