@@ -7,6 +7,9 @@
 #   running one after the other rebuilds nothing the first built.
 P9_ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 P9_JOBS=${P9_JOBS:-$(nproc)}
+# Debian 12's clang 14 with its compiler-rt (ASan, UBSan and libFuzzer runtimes) and symbolizer:
+# the sanitizer build of scripts/test and the fuzzers of scripts/fuzz.
+P9_CLANG_PACKAGES=(clang libclang-rt-14-dev llvm-14)
 
 p9_build() {
   local dir=$1; shift
