@@ -201,15 +201,12 @@ void ChooseMode(CubemapSample& s, const VmfEntity& e, const std::vector<const Co
 
 namespace {
 
-// Faces of a box made in Hammer can be off parallel by a vertex snapped 0.007 units away; 1e-4 of
-// cos(angle) is about 0.8 degrees, far beyond that and far below any intended non-box wedge.
-constexpr double kParallelTolerance = 1e-4;
-
-std::optional<glm::dvec3> Intersect(const Plane& a, const Plane& b, const Plane& c) {
-  const glm::dmat3 m = glm::transpose(glm::dmat3(a.normal, b.normal, c.normal));
-  if (std::fabs(glm::determinant(m)) < 1e-12) return std::nullopt;
-  return glm::inverse(m) * glm::dvec3(a.dist, b.dist, c.dist);
-}
+// Only pairs each face with its opposite one; whether the pairs make a box is decided in world
+// units (kBoxTolerance), since an angle says nothing about how far a wall moves: 0.8 degrees is
+// 14 units at the end of a 1000-unit wall. 1e-4 of cos(angle) is about 0.8 degrees, loose enough
+// for any box whose points Hammer rounded; a pair further off parallel than that is off its box by
+// more than kBoxTolerance once the brush is 4 units across.
+constexpr double kPairTolerance = 1e-4;
 
 // Rows of the affine map taking `corner` to 0 and corner + edges[i] to the unit axis i.
 std::optional<std::array<glm::dvec4, 3>> RowsFromCorner(const glm::dvec3& corner, const std::array<glm::dvec3, 3>& edges) {
@@ -224,21 +221,38 @@ std::optional<std::array<glm::dvec4, 3>> RowsFromCorner(const glm::dvec3& corner
   return rows;
 }
 
+// The orthogonal matrix nearest to `m` (the polar factor; Newton's iteration Q <- (Q + Q^-T) / 2,
+// quadratic from the start for the near-orthogonal axes of a box). It treats the three axes alike,
+// so the box does not depend on which pair comes first; an orthogonal `m` is returned as it is.
+std::optional<glm::dmat3> NearestOrthogonal(glm::dmat3 m) {
+  for (int iteration = 0; iteration < 64; ++iteration) {
+    if (!(std::fabs(glm::determinant(m)) > 1e-12)) return std::nullopt;
+    const glm::dmat3 next = 0.5 * (m + glm::transpose(glm::inverse(m)));
+    double change = 0;
+    for (int c = 0; c < 3; ++c) change = std::max(change, glm::length(next[c] - m[c]));
+    m = next;
+    if (change < 1e-15) return m;
+  }
+  return m;
+}
+
 }  // namespace
 
-std::optional<std::array<glm::dvec4, 3>> UnitBoxMatrix(const CompiledBrush& brush) {
+std::optional<BoxFit> FitBox(const CompiledBrush& brush) {
   if (brush.sides.size() != 6) return std::nullopt;
+  for (const BrushSide& side : brush.sides)
+    if (side.winding.empty()) return std::nullopt;
   // Three pairs of opposite faces; in each, `lo` is the face whose normal points down its main axis.
-  std::array<const Plane*, 3> lo{}, hi{};
+  std::array<const BrushSide*, 3> lo{}, hi{};
   std::vector<bool> used(6, false);
   int found = 0;
   for (std::size_t i = 0; i < 6 && found < 3; ++i) {
     if (used[i]) continue;
     for (std::size_t j = i + 1; j < 6; ++j) {
-      const Plane* a = &brush.sides[i].plane;
-      const Plane* b = &brush.sides[j].plane;
-      if (used[j] || glm::dot(a->normal, b->normal) > -1.0 + kParallelTolerance) continue;
-      const glm::dvec3 n = a->normal, m = glm::abs(n);
+      const BrushSide* a = &brush.sides[i];
+      const BrushSide* b = &brush.sides[j];
+      if (used[j] || glm::dot(a->plane.normal, b->plane.normal) > -1.0 + kPairTolerance) continue;
+      const glm::dvec3 n = a->plane.normal, m = glm::abs(n);
       const double main = m.x >= m.y && m.x >= m.z ? n.x : (m.y >= m.z ? n.y : n.z);
       if (main > 0) std::swap(a, b);
       lo[static_cast<std::size_t>(found)] = a;
@@ -249,21 +263,63 @@ std::optional<std::array<glm::dvec4, 3>> UnitBoxMatrix(const CompiledBrush& brus
   }
   if (found != 3) return std::nullopt;
   // Order the pairs by the axis their normals are most along, so an axis-aligned box maps x to x.
-  std::array<int, 3> order{0, 1, 2};
-  auto axis = [&](int k) {
-    const glm::dvec3 a = glm::abs(lo[static_cast<std::size_t>(k)]->normal);
+  std::array<std::size_t, 3> order{0, 1, 2};
+  auto axis = [&](std::size_t k) {
+    const glm::dvec3 a = glm::abs(lo[k]->plane.normal);
     return a.x >= a.y && a.x >= a.z ? 0 : (a.y >= a.z ? 1 : 2);
   };
-  std::sort(order.begin(), order.end(), [&](int p, int q) { return axis(p) < axis(q); });
-  const Plane& l0 = *lo[static_cast<std::size_t>(order[0])];
-  const Plane& l1 = *lo[static_cast<std::size_t>(order[1])];
-  const Plane& l2 = *lo[static_cast<std::size_t>(order[2])];
-  const auto corner = Intersect(l0, l1, l2);
-  const auto e0 = Intersect(*hi[static_cast<std::size_t>(order[0])], l1, l2);
-  const auto e1 = Intersect(l0, *hi[static_cast<std::size_t>(order[1])], l2);
-  const auto e2 = Intersect(l0, l1, *hi[static_cast<std::size_t>(order[2])]);
-  if (!corner || !e0 || !e1 || !e2) return std::nullopt;
-  return RowsFromCorner(*corner, {*e0 - *corner, *e1 - *corner, *e2 - *corner});
+  std::sort(order.begin(), order.end(), [&](std::size_t p, std::size_t q) { return axis(p) < axis(q); });
+  // The box's axes: each pair's mean direction (from its low face to its high face), then the
+  // nearest right-angled frame to the three, so that the rows are orthogonal and the shader's
+  // transpose is their inverse.
+  glm::dmat3 directions;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const glm::dvec3 d = hi[order[i]]->plane.normal - lo[order[i]]->plane.normal;
+    directions[static_cast<glm::length_t>(i)] = d / glm::length(d);
+  }
+  const auto frame = NearestOrthogonal(directions);
+  if (!frame) return std::nullopt;
+  // Each face's level along its axis: the middle of its vertices' range, which halves the largest
+  // distance to them.
+  std::array<double, 3> low{}, high{};
+  auto level = [&](const BrushSide& side, const glm::dvec3& q) {
+    double a = 1e300, b = -1e300;
+    for (const glm::dvec3& v : side.winding) {
+      a = std::min(a, glm::dot(q, v));
+      b = std::max(b, glm::dot(q, v));
+    }
+    return 0.5 * (a + b);
+  };
+  BoxFit fit;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const glm::dvec3 q = (*frame)[static_cast<glm::length_t>(i)];
+    low[i] = level(*lo[order[i]], q);
+    high[i] = level(*hi[order[i]], q);
+    const double size = high[i] - low[i];
+    if (!(size > 2 * kBoxTolerance)) return std::nullopt;  // flat, or its faces cross
+    fit.rows[i] = glm::dvec4(q / size, -low[i] / size) + 0.0;  // + 0.0: no "-0" in files
+  }
+  // Every vertex against the box corner it belongs to. A vertex's face gives its level along that
+  // face's axis; along the other two it belongs to the nearer level (the box is thicker than twice
+  // the tolerance, so a vertex within it has no other choice).
+  for (std::size_t i = 0; i < 3; ++i)
+    for (const BrushSide* side : {lo[order[i]], hi[order[i]]})
+      for (const glm::dvec3& v : side->winding) {
+        glm::dvec3 offset;
+        for (std::size_t k = 0; k < 3; ++k) {
+          const double s = glm::dot((*frame)[static_cast<glm::length_t>(k)], v);
+          const bool on_high = k == i ? side == hi[order[i]] : std::fabs(s - high[k]) < std::fabs(s - low[k]);
+          offset[static_cast<glm::length_t>(k)] = s - (on_high ? high[k] : low[k]);
+        }
+        fit.vertex_distance = std::max(fit.vertex_distance, glm::length(offset));
+      }
+  return fit;
+}
+
+std::optional<std::array<glm::dvec4, 3>> UnitBoxMatrix(const CompiledBrush& brush) {
+  const auto fit = FitBox(brush);
+  if (!fit || fit->vertex_distance > kBoxTolerance) return std::nullopt;
+  return fit->rows;
 }
 
 std::optional<std::array<glm::dvec4, 3>> UnitBoxMatrixFromWindings(const CompiledBrush& brush) {
