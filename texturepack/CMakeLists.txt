@@ -10,7 +10,8 @@ configure_file(src/glsl_include.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/glsl_include.
 file(GLOB P9_TEXTUREPACK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 p9_library(texturepack TYPE SHARED SOURCES ${P9_TEXTUREPACK_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/glsl_include.cpp)
 # tier1: the one atomic writer (StagedFiles) for EXR files.
-target_link_libraries(texturepack PUBLIC glm::glm PRIVATE p9::tier1 OpenEXR::OpenEXR)
+target_link_libraries(texturepack PUBLIC glm::glm PRIVATE p9::tier1 p9::mathlib OpenEXR::OpenEXR)
+# mathlib: the edges of a convex row (ConvexEdges), which the convex clamp needs.
 
 # Where shader sources find `#include "texturepack/geometry_texel.inc"` (an include directory for
 # the GLSL compiler), as a variable and as a property of the target.

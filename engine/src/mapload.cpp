@@ -102,6 +102,8 @@ CubemapParallaxParams ParallaxParamsFromVpd(const VpdData& vpd) {
   p.aabb_max = glm::vec3(vpd.aabb_max);
   p.geometry_row = vpd.geometry_row;
   p.geometry_count = vpd.geometry_count;
+  p.hull_row = vpd.hull_row;
+  p.hull_count = vpd.hull_count;
   p.apply_to = static_cast<std::uint32_t>(vpd.apply_to);
   p.priority = vpd.priority;
   p.influence_radius = static_cast<float>(vpd.influence_radius);

@@ -93,12 +93,80 @@ ParallaxResult CorrectObb(glm::dvec3 position, glm::dvec3 reflection, glm::dvec3
   return {q + w + r * t, ParallaxFade(glm::length(w), fade_distance)};
 }
 
-ParallaxResult CorrectConvex(glm::dvec3 position, glm::dvec3 reflection, glm::dvec3 origin,
-                             std::span<const RelativePlane> planes, double fade_distance) {
+std::vector<RelativeEdge> ConvexEdges(std::span<const RelativePlane> planes, double extent) {
+  double scale = 1.0;
+  for (const RelativePlane& p : planes) scale = std::max(scale, std::abs(p.w));
+  const double min_length = 1.0e-9 * scale;  // shorter: planes meeting at a corner only
+  std::vector<RelativeEdge> edges;
+  for (std::size_t i = 0; i < planes.size(); ++i)
+    for (std::size_t j = i + 1; j < planes.size(); ++j) {
+      const glm::dvec3 ni(planes[i]), nj(planes[j]), n = glm::cross(ni, nj);
+      const double nn = glm::dot(n, n);
+      if (nn < 1.0e-18) continue;  // parallel planes meet nowhere
+      // The point of both planes nearest the origin, and the line's direction.
+      const glm::dvec3 start = (planes[i].w * glm::cross(nj, n) + planes[j].w * glm::cross(n, ni)) / nn;
+      const glm::dvec3 dir = n / std::sqrt(nn);
+      // Clipped to the extent cube first: the slab |x_k| <= extent on each axis.
+      double lo = -kParallaxFar, hi = kParallaxFar;
+      for (glm::length_t a = 0; a < 3; ++a) {
+        if (dir[a] == 0.0) {
+          if (std::abs(start[a]) > extent) hi = lo;
+          continue;
+        }
+        const double t0 = (-extent - start[a]) / dir[a], t1 = (extent - start[a]) / dir[a];
+        lo = std::max(lo, std::min(t0, t1));
+        hi = std::min(hi, std::max(t0, t1));
+      }
+      for (std::size_t k = 0; k < planes.size() && lo < hi; ++k) {
+        if (k == i || k == j) continue;
+        const glm::dvec3 nk(planes[k]);
+        const double along = glm::dot(nk, dir), gap = planes[k].w - glm::dot(nk, start);
+        if (along == 0.0) {
+          if (gap < 0.0) hi = lo;  // the line is outside plane k everywhere
+        } else if (along > 0.0) {
+          hi = std::min(hi, gap / along);
+        } else {
+          lo = std::max(lo, gap / along);
+        }
+      }
+      if (hi - lo > min_length) edges.push_back({start + dir * lo, start + dir * hi});
+    }
+  return edges;
+}
+
+ConvexClamp ClampToConvex(glm::dvec3 q, std::span<const RelativePlane> planes, std::span<const RelativeEdge> edges) {
+  double worst = -kParallaxFar;
+  glm::dvec3 normal(0.0);
+  for (const RelativePlane& plane : planes) {
+    const double s = glm::dot(glm::dvec3(plane), q) - plane.w;
+    if (s > worst) worst = s, normal = glm::dvec3(plane);
+  }
+  const glm::dvec3 a = glm::abs(q);
+  const double tolerance = kParallaxFaceTolerance * (1.0 + a.x + a.y + a.z);
+  if (worst <= tolerance) return {q, 0.0};  // within float noise of the boundary: inside
+  ConvexClamp nearest{q - normal * (worst / std::max(glm::dot(normal, normal), 1.0e-18)), 0.0};  // |n| != 1 in half
+  double violation = -kParallaxFar;
+  for (const RelativePlane& plane : planes) violation = std::max(violation, glm::dot(glm::dvec3(plane), nearest.point) - plane.w);
+  if (violation > tolerance) {
+    double best = kParallaxFar;
+    for (const RelativeEdge& edge : edges) {
+      const glm::dvec3 ab = edge[1] - edge[0];
+      const double t = std::clamp(glm::dot(q - edge[0], ab) / std::max(glm::dot(ab, ab), 1.0e-18), 0.0, 1.0);
+      const glm::dvec3 c = edge[0] + ab * t;
+      const double d2 = glm::dot(q - c, q - c);
+      if (d2 < best) best = d2, nearest.point = c;
+    }
+  }
+  nearest.outside = glm::length(q - nearest.point);
+  return nearest;
+}
+
+ParallaxResult CorrectConvex(glm::dvec3 position, glm::dvec3 reflection, glm::dvec3 origin, std::span<const RelativePlane> planes,
+                             std::span<const RelativeEdge> edges, double fade_distance) {
   const glm::dvec3 r = Direction(reflection);
   const glm::dvec3 q = position - origin;
-  glm::dvec3 qc = q;
-  for (const RelativePlane& plane : planes) qc -= glm::dvec3(plane) * std::max(glm::dot(glm::dvec3(plane), qc) - plane.w, 0.0);
+  const ConvexClamp nearest = ClampToConvex(q, planes, edges);
+  const glm::dvec3 qc = nearest.point;
   double t = kParallaxFar;
   for (const RelativePlane& plane : planes) {
     const glm::dvec3 n(plane);
@@ -106,27 +174,31 @@ ParallaxResult CorrectConvex(glm::dvec3 position, glm::dvec3 reflection, glm::dv
     const double s = std::max(plane.w - glm::dot(n, qc), 0.0) / std::max(along, kParallaxParallel);
     if (along > kParallaxParallel) t = std::min(t, s);
   }
-  return {qc + r * t, ParallaxFade(glm::length(q - qc), fade_distance)};
+  return {qc + r * t, ParallaxFade(nearest.outside, fade_distance)};
 }
 
-ParallaxResult CorrectConcave(glm::dvec3 position, glm::dvec3 reflection, glm::dvec3 origin,
-                              std::span<const RelativeTriangle> triangles) {
+ParallaxResult CorrectConcave(glm::dvec3 position, glm::dvec3 reflection, glm::dvec3 origin, std::span<const RelativeTriangle> triangles,
+                              std::span<const RelativePlane> hull_planes, std::span<const RelativeEdge> hull_edges,
+                              double fade_distance) {
   const glm::dvec3 r = Direction(reflection);
-  const glm::dvec3 q = position - origin;
+  const ConvexClamp nearest = ClampToConvex(position - origin, hull_planes, hull_edges);
+  const glm::dvec3 q = nearest.point;
   const double tmin = 1.0e-3 + 1.0e-5 * (std::abs(q.x) + std::abs(q.y) + std::abs(q.z));
   double t = kParallaxFar;
   for (const RelativeTriangle& tri : triangles) {
     const glm::dvec3 e1 = tri[1] - tri[0], e2 = tri[2] - tri[0];
     const glm::dvec3 pv = glm::cross(r, e2);
     const double det = glm::dot(e1, pv);
-    const bool facing = std::abs(det) > 1.0e-12 * glm::dot(e1, e1) + 1.0e-30;
+    const glm::dvec3 normal = glm::cross(e1, e2);
+    const bool facing = det * det > kParallaxInPlane * kParallaxInPlane * glm::dot(normal, normal) +
+                                        1.0e-12 * glm::dot(e1, e1) * glm::dot(e2, e2) + 1.0e-30;
     const double inv = 1.0 / (facing ? det : 1.0);
     const glm::dvec3 tv = q - tri[0];
     const glm::dvec3 qv = glm::cross(tv, e1);
     const double u = glm::dot(tv, pv) * inv, v = glm::dot(r, qv) * inv, s = glm::dot(e2, qv) * inv;
     if (facing && u >= -1.0e-6 && v >= -1.0e-6 && u + v <= 1.0 + 1.0e-6 && s > tmin && s < t) t = s;
   }
-  return {q + r * t, 1.0};
+  return {q + r * t, ParallaxFade(nearest.outside, fade_distance)};
 }
 
 ParallaxResult CorrectConvexPrototype(glm::dvec3 position, glm::dvec3 reflection, glm::dvec3 origin,

@@ -35,8 +35,12 @@ std::string ReportJson(const Report& report) {
     e["p99_angle_error_rad"] = c.p99_angle_error_rad;
     e["max_ulp"] = c.max_ulp;
     e["compared"] = c.compared;
+    e["faded_out"] = c.faded_out;
     e["reference_nan_or_inf"] = c.reference_nan_or_inf;
     e["max_fade_error"] = c.max_fade_error;
+    if (c.compared > 0)
+      e["worst"] = {{"position", c.worst_position}, {"reflection", c.worst_reflection}, {"origin", c.worst_origin},
+                    {"device", c.worst_device}, {"reference", c.worst_reference}};
     e["function"] = c.function;
     e["reference"] = c.reference;
     e["contrast"] = c.contrast;

@@ -32,7 +32,7 @@ layout(std140, binding = 1) uniform PSConstants {
   layout(offset = 32) vec4 g_Obb3;
   layout(offset = 48) vec4 g_BoxMin;
   layout(offset = 64) vec4 g_BoxMax;
-  layout(offset = 80) vec4 g_Params;  // radius, fade distance, 0, 0
+  layout(offset = 80) vec4 g_Params;  // radius, fade distance, concave hull row (-1: none), 0
   layout(offset = 96) vec4 g_Sizes;   // geometry width, rows, input width, height
   layout(offset = 112) vec4 g_ObbInvRowLength2;  // 1 / |row i|^2 (c30)
 };
@@ -124,7 +124,7 @@ void main() {
 #elif MODE == 4
   o = p9ParallaxConvex(p, r, origin, Geometry, g_Sizes.xy, row, g_Params.y);
 #elif MODE == 5
-  o = p9ParallaxConcave(p, r, origin, Geometry, g_Sizes.xy, row);
+  o = p9ParallaxConcave(p, r, origin, Geometry, g_Sizes.xy, row, int(g_Params.z), g_Params.y);
 #elif MODE == 6
   o = p9StabilityConvexAbsolute(p, r, origin, Geometry, g_Sizes.xy, row, g_Params.y);
 #elif MODE == 7

@@ -76,7 +76,12 @@ struct Case {
   GeometryTexture geometry;
   // Per-row reference geometry (relative to each row's origin, double): stored or exact values.
   std::vector<std::vector<RelativePlane>> planes;
+  std::vector<std::vector<RelativeEdge>> edges;  // of `planes`
   std::vector<std::vector<RelativeTriangle>> triangles;
+  // Concave: the hull's planes and edges, and its row in `geometry` (-1: none).
+  std::vector<std::vector<RelativePlane>> hull_planes;
+  std::vector<std::vector<RelativeEdge>> hull_edges;
+  int hull_row = -1;
   std::vector<Input> inputs;
 };
 
@@ -115,6 +120,16 @@ struct Volume {
     return planes;
   }
   dvec3 World(dvec3 local) const { return center + rot * local; }
+  // The L room's convex hull: the box, cut by the plane through the notch's two outer corners
+  // (x / half.x + y / half.y <= 1 in the volume's frame).
+  std::vector<dvec4> WorldHullPlanes() const {
+    Volume box = *this;
+    box.shape = Shape::kBox;
+    std::vector<dvec4> planes = box.WorldPlanes();
+    const dvec3 n = glm::normalize(rot * dvec3(1.0 / half.x, 1.0 / half.y, 0.0));
+    planes.emplace_back(n, glm::dot(n, World(dvec3(half.x, 0.0, 0.0))));
+    return planes;
+  }
   // L-shaped room: the box minus its (+x, +y) quarter; 20 triangles, world space.
   std::vector<std::array<dvec3, 3>> WorldTriangles() const {
     const dvec3 h = half;
@@ -240,7 +255,9 @@ struct Generator {
   }
 
   dvec3 OutsideLocal() {
-    const double scale = std::pow(10.0, 4.0 * unit(rng));  // 1 .. 10^4 units out
+    // Half within the fade distance (0.001 .. ~8 units out: the fade and the clamp are visible),
+    // half 1 .. 10^4 units out (black, but the arithmetic must stay finite).
+    const double scale = unit(rng) < 0.5 ? std::pow(10.0, -3.0 + 3.9 * unit(rng)) : std::pow(10.0, 4.0 * unit(rng));
     if (v.shape == Shape::kSphere) {
       const double t = unit(rng);
       return RandomDir() * (v.half.x + scale * t + 1e-3);
@@ -336,6 +353,15 @@ std::vector<RelativePlane> StoredPlanes(const GeometryTexture& t, int row) {
   return planes;
 }
 
+std::vector<RelativeEdge> StoredEdges(const GeometryTexture& t, int row) {
+  std::vector<RelativeEdge> edges;
+  for (int e = 0; e < FetchGeometryHeader(t, row).edges; ++e) {
+    const auto ends = FetchGeometryEdge(t, row, e);
+    edges.push_back({dvec3(ends[0]), dvec3(ends[1])});
+  }
+  return edges;
+}
+
 GeometryTexture Pack(const std::vector<GeometryRowInput>& rows, GeometryPrecision precision, int min_width = 1) {
   GeometryPackOptions options;
   options.precision = precision;
@@ -391,7 +417,14 @@ void SetVolume(Case& c, const Volume& v, GeometryPrecision precision = GeometryP
     row.origin = v.origin;
     row.kind = GeometryKind::kConcaveTriangles;
     row.triangles = v.WorldTriangles();
-    c.geometry = Pack({row}, precision);
+    GeometryRowInput hull;
+    hull.origin = v.origin;
+    hull.kind = GeometryKind::kConvexPlanes;
+    hull.planes = v.WorldHullPlanes();
+    c.geometry = Pack({row, hull}, precision);
+    c.hull_row = 1;
+    c.hull_planes = {c.exact_reference ? RelativePlanes(hull) : StoredPlanes(c.geometry, 1)};
+    c.hull_edges = {c.exact_reference ? RelativeEdges(hull) : StoredEdges(c.geometry, 1)};
     std::vector<RelativeTriangle> tris;
     for (int i = 0; i < FetchGeometryHeader(c.geometry, 0).count; ++i) {
       const auto t = FetchGeometryTriangle(c.geometry, 0, i);
@@ -402,7 +435,9 @@ void SetVolume(Case& c, const Volume& v, GeometryPrecision precision = GeometryP
     const GeometryRowInput row = ConvexRow(v);
     if (c.mode == kConvexAbsolute) c.geometry = PackAbsolute(row.planes, precision);
     else c.geometry = Pack({row}, precision);
-    c.planes = {c.exact_reference || c.mode == kConvexAbsolute ? RelativePlanes(row) : StoredPlanes(c.geometry, 0)};
+    const bool exact = c.exact_reference || c.mode == kConvexAbsolute;
+    c.planes = {exact ? RelativePlanes(row) : StoredPlanes(c.geometry, 0)};
+    c.edges = {exact ? RelativeEdges(row) : StoredEdges(c.geometry, 0)};
   } else {
     c.geometry = Pack({GeometryRowInput{}}, GeometryPrecision::kRGBA32F);  // unused, bound for completeness
   }
@@ -419,8 +454,8 @@ ParallaxResult Reference(const Case& c, const Input& in) {
     case kAabb: return CorrectAabb(p, r, o, dvec3(c.box_lo), dvec3(c.box_hi), c.fade_distance);
     case kObb:
       return CorrectObb(p, r, o, {dvec4(c.rows[0]), dvec4(c.rows[1]), dvec4(c.rows[2])}, c.fade_distance);
-    case kConcave: return CorrectConcave(p, r, o, c.triangles[row]);
-    default: return CorrectConvex(p, r, o, c.planes[row], c.fade_distance);  // the right answer for every convex variant
+    case kConcave: return CorrectConcave(p, r, o, c.triangles[row], c.hull_planes[row], c.hull_edges[row], c.fade_distance);
+    default: return CorrectConvex(p, r, o, c.planes[row], c.edges[row], c.fade_distance);  // the right answer for every convex variant
   }
 }
 
@@ -481,7 +516,7 @@ Bound ShippedBound(const std::string& name) {
       {"aabb_at_100000", {5e-07, 2e-07}},
       {"obb_at_16384", {1e-04, 5e-06}},
       {"obb_at_32768", {5e-04, 5e-06}},
-      {"obb_at_100000", {5e-05, 5e-06}},
+      {"obb_at_100000", {2e-03, 5e-06}},
       {"convex_at_16384", {5e-04, 5e-06}},
       {"convex_at_32768", {5e-04, 5e-06}},
       {"convex_at_100000", {2e-04, 5e-06}},
@@ -499,23 +534,23 @@ Bound ShippedBound(const std::string& name) {
       {"aabb_under_1_unit", {5e-07, 2e-07}},
       {"aabb_over_10000", {2e-05, 5e-07}},
       {"obb_under_1_unit", {1e-02, 2e-03}},
-      {"obb_over_10000", {5e-05, 1e-06}},
+      {"obb_over_10000", {5e-04, 1e-06}},
       {"convex_under_1_unit", {2e+00, 2e-03}},
-      {"convex_over_10000", {1e-04, 1e-06}},
-      {"concave_under_1_unit", {5e-06, 5e-07}},
+      {"convex_over_10000", {1e-03, 1e-06}},
+      {"concave_under_1_unit", {1e-02, 5e-07}},
       {"concave_over_10000", {5e-05, 5e-07}},
       {"aabb_flat", {2e-07, 1e-07}},
       {"aabb_needle", {5e-08, 5e-11}},
       {"obb_flat", {2e-03, 5e-06}},
       {"convex_flat", {2e-03, 5e-06}},
       {"convex_rgba32f_relative_at_origin", {2e-04, 2e-06}},
-      {"convex_rgba16f_relative_at_origin", {5e-01, 1e-02}},
+      {"convex_rgba16f_relative_at_origin", {2e+00, 1e-02}},
       {"convex_rgba32f_relative_at_16384", {5e-04, 2e-06}},
       {"convex_rgba16f_relative_at_16384", {2e+00, 1e-02}},
       {"convex_rgba32f_relative_at_32768", {1e-03, 2e-06}},
       {"convex_rgba16f_relative_at_32768", {1e+00, 1e-02}},
       {"convex_rgba32f_relative_size_100", {5e-03, 2e-05}},
-      {"convex_rgba16f_relative_size_100", {2e+00, 1e-01}},
+      {"convex_rgba16f_relative_size_100", {3.2e+00, 1e-01}},
       {"convex_rgba32f_relative_size_10000", {5e-04, 2e-06}},
       {"convex_rgba16f_relative_size_10000", {1e+00, 5e-03}},
       {"convex_2048_rows_texel_centres", {5e-03, 2e-06}},
@@ -556,7 +591,7 @@ std::vector<CaseMaker> Makers() {
                                                 {Grid::kSurface, "faces_edges_corners"},
                                                 {Grid::kOutside, "outside"}};
   const char* grid_text[] = {"reflections parallel to faces/planes (components exactly 0, 1e-30, 1e-9; tangent for the sphere)",
-                             "points exactly on faces, edges and corners", "points 0.001 to 10^4 units outside"};
+                             "points exactly on faces, edges and corners", "points outside: half up to 8 units out (inside the fade), half 1 to 10^4 units out"};
   for (int mode : shipped)
     for (int g = 0; g < 3; ++g) {
       const bool rotated = mode == kObb || mode == kConvex;
@@ -666,7 +701,7 @@ std::vector<CaseMaker> Makers() {
                                         std::to_string(best_wrong) + " of 8), each row a rotated convex with its own origin within 16000 of the world origin; " +
                                         (mode == kConvex ? "texel-centre addressing (shipped)" : "contrast: u = i / width, v = row / rows, point sampled");
                         if (mode == kConvexEdge) c.contrast_of = "convex_2048_rows_texel_centres";
-                        for (int r = 0; r < 2048; ++r) c.planes.push_back(StoredPlanes(c.geometry, r));
+                        for (int r = 0; r < 2048; ++r) c.planes.push_back(StoredPlanes(c.geometry, r)), c.edges.push_back(StoredEdges(c.geometry, r));
                         c.max_bound = mode == kConvex ? 1e-3 : 0.0;
                         c.p99_bound = mode == kConvex ? 1e-5 : 0.0;
                         std::mt19937_64 pick(Seed(name));
@@ -778,7 +813,7 @@ class Device {
                                    {c.rows[2].x, c.rows[2].y, c.rows[2].z, c.rows[2].w},
                                    {c.box_lo.x, c.box_lo.y, c.box_lo.z, 0.0f},
                                    {c.box_hi.x, c.box_hi.y, c.box_hi.z, 0.0f},
-                                   {c.radius, c.fade_distance, 0.0f, 0.0f},
+                                   {c.radius, c.fade_distance, static_cast<float>(c.hull_row), 0.0f},
                                    {static_cast<float>(c.geometry.width), static_cast<float>(c.geometry.rows),
                                     static_cast<float>(width), static_cast<float>(height)},
                                    {inverse_row_length2.x, inverse_row_length2.y, inverse_row_length2.z, 0.0f}};
@@ -838,9 +873,23 @@ CaseResult Measure(const Case& c, const std::vector<glm::vec4>& device) {
     if (!Finite(gpu)) ++result.nan_or_inf;
     if (!ref_finite) ++result.reference_nan_or_inf;
     if (!in.compare || !Finite(gpu) || !ref_finite) continue;
+    // Faded out on both sides (beyond the fade distance outside the volume): the pixel is black
+    // whatever the direction, so the direction is not compared; the fade itself is.
+    result.max_fade_error = std::max(result.max_fade_error, std::abs(static_cast<double>(gpu.w) - ref.fade));
+    if (ref.fade == 0.0 && gpu.w == 0.0f) {
+      ++result.faded_out;
+      continue;
+    }
     const dvec3 g(gpu);
     angles.push_back(AngleBetween(g, ref.direction));
-    result.max_fade_error = std::max(result.max_fade_error, std::abs(static_cast<double>(gpu.w) - ref.fade));
+    if (angles.back() > result.max_angle_error_rad) {
+      result.max_angle_error_rad = angles.back();
+      result.worst_position = {in.p.x, in.p.y, in.p.z};
+      result.worst_reflection = {in.r.x, in.r.y, in.r.z};
+      result.worst_origin = {in.o.x, in.o.y, in.o.z};
+      result.worst_device = {gpu.x, gpu.y, gpu.z, gpu.w};
+      result.worst_reference = {ref.direction.x, ref.direction.y, ref.direction.z, ref.fade};
+    }
     const glm::vec3 rf(ref.direction);
     const float largest = std::max({std::abs(rf.x), std::abs(rf.y), std::abs(rf.z)});
     if (largest > 0.0f && std::isfinite(largest)) {

@@ -36,7 +36,7 @@ EnvmapParallaxData BrushEnvmapParallax(IMaterialVar** params);
 // The ps_3_0 loop bounds (spec constants 1 = planes, 2 = triangles): the sample's own count when
 // known (`count` > 0, for `mode`), else what a row of `geometry_width` texels can hold; always
 // within the validated maxima.
-std::vector<SpecConstant> LoopBoundConstants(int geometry_width, int mode = 0, int count = 0);
+std::vector<SpecConstant> LoopBoundConstants(int geometry_width, int mode = 0, int count = 0, int hull_count = 0);
 
 // Samplers: base (trilinear, wrap), cube (trilinear, clamp), geometry (point, clamp, no mips).
 void EnableSamplers(IShaderShadow& shadow, bool envmap, bool geometry);

@@ -52,8 +52,9 @@ class LightmappedGenericShader final : public IShader {
       index.SetMODE(data.mode);
       shadow.SetPixelShader("lightmappedgeneric_ps30", index.GetIndex());
       const ITexture* geometry = GetCubemapInterface(params[kEnvmap]->GetTextureValue())->GetGeometryTexture();
-      const int count = GetCubemapInterface(params[kEnvmap]->GetTextureValue())->GetParallaxParams().geometry_count;
-      shadow.SetPixelShaderSpecialization(LoopBoundConstants(geometry != nullptr ? geometry->GetActualWidth() : 1, data.mode, count));
+      const CubemapParallaxParams& sample = GetCubemapInterface(params[kEnvmap]->GetTextureValue())->GetParallaxParams();
+      shadow.SetPixelShaderSpecialization(
+          LoopBoundConstants(geometry != nullptr ? geometry->GetActualWidth() : 1, data.mode, sample.geometry_count, sample.hull_count));
     } else {
       lightmappedgeneric_ps20b_Static_Index index;
       index.SetENVMAP(envmap ? 1 : 0);

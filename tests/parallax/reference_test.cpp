@@ -52,8 +52,8 @@ std::vector<std::pair<const char*, ParallaxResult>> AllBoxModes(dvec3 p, dvec3 r
   const auto triangles = RoomTriangles(lo, hi, origin);
   return {{"aabb", CorrectAabb(p, r, origin, lo, hi)},
           {"obb", CorrectObb(p, r, origin, BoxRows(lo, hi))},
-          {"convex", CorrectConvex(p, r, origin, planes)},
-          {"concave", CorrectConcave(p, r, origin, triangles)}};
+          {"convex", CorrectConvex(p, r, origin, planes, ConvexEdges(planes))},
+          {"concave", CorrectConcave(p, r, origin, triangles, planes, ConvexEdges(planes))}};
 }
 
 void ExpectNear(dvec3 actual, dvec3 expected, double tolerance, const char* what) {
@@ -199,7 +199,7 @@ TEST(ParallaxPrototype, PicksAPlaneBehindThePoint) {
   const dvec3 p(kHi.x + 1, 0, 64), r = glm::normalize(dvec3(0.05, 1, 0));
   const dvec3 truth = dvec3(kHi.x, 0, 64) - kOrigin;  // the clamped point's exit
   const ParallaxResult proto = CorrectConvexPrototype(p - kOrigin, r, dvec3(0.0), relative);
-  const ParallaxResult fixed = CorrectConvex(p, r, kOrigin, planes);
+  const ParallaxResult fixed = CorrectConvex(p, r, kOrigin, planes, ConvexEdges(planes));
   ExpectNear(fixed.direction, truth, 1e-9, "fixed");
   EXPECT_GT(glm::length(proto.direction - truth), 19.0);
   EXPECT_GT(AngleBetween(proto.direction, truth), 0.1);  // ~0.12 rad from the sample at (30, -20, 64)
@@ -218,7 +218,8 @@ TEST(ParallaxPrototype, InwardNormalsMakeItPickEntryPlanes) {
   // The floor (z = 0) is 10 units behind along the ray; the ceiling 118 ahead is the exit.
   ExpectNear(proto.direction, p - r * (10.0 / r.z) - kOrigin, 1e-9, "prototype");
   EXPECT_GT(AngleBetween(proto.direction, truth), 1.0);
-  ExpectNear(CorrectConvex(p, r, kOrigin, RoomPlanes(kLo, kHi, kOrigin)).direction, truth, 1e-8, "fixed");
+  const auto room = RoomPlanes(kLo, kHi, kOrigin);
+  ExpectNear(CorrectConvex(p, r, kOrigin, room, ConvexEdges(room)).direction, truth, 1e-8, "fixed");
 }
 
 TEST(ParallaxReference, AngleBetween) {

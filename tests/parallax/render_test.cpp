@@ -8,17 +8,14 @@
 #include <array>
 #include <cmath>
 #include <iostream>
-#include <memory>
 #include <random>
 #include <string>
 #include <vector>
 
 #include <glm/geometric.hpp>
 
+#include "device_harness.h"
 #include "mathlib/parallax.h"
-#include "parallax_glsl.h"
-#include "shaderapi/fullscreenquad.h"
-#include "shadercompile/shaderloader.h"
 #include "texturepack/fetch.h"
 #include "texturepack/pack.h"
 
@@ -28,13 +25,6 @@ namespace {
 using glm::dvec3;
 
 constexpr int kSize = 64;  // inputs per render: kSize x kSize
-
-constexpr const char* kVs = R"(#version 450
-layout(location = 0) in vec3 in_position;
-layout(location = 4) in vec2 in_texcoord0;
-layout(location = 0) out vec2 v_texcoord;
-void main() { gl_Position = vec4(in_position, 1.0); v_texcoord = in_texcoord0; }
-)";
 
 // MODE: 0 none, 1 sphere, 2 aabb, 3 obb, 4 convex, 5 concave (p9::ParallaxMode's order).
 constexpr const char* kPs = R"(#version 450
@@ -69,7 +59,7 @@ void main() {
 #elif MODE == 4
   o = p9ParallaxConvex(p, r, g_Origin.xyz, Geometry, g_Sizes.xy, int(g_Params.z), g_Params.y);
 #else
-  o = p9ParallaxConcave(p, r, g_Origin.xyz, Geometry, g_Sizes.xy, int(g_Params.z));
+  o = p9ParallaxConcave(p, r, g_Origin.xyz, Geometry, g_Sizes.xy, int(g_Params.z), 0, g_Params.y);  // row 0: the room's planes, its hull
 #endif
 }
 )";
@@ -118,18 +108,21 @@ ParallaxResult Reference(int mode, const Volume& v, glm::vec3 pf, glm::vec3 rf) 
     case 1: return CorrectSphere(p, r, o, v.radius, v.fade_distance);
     case 2: return CorrectAabb(p, r, o, dvec3(v.lo), dvec3(v.hi), v.fade_distance);
     case 3: return CorrectObb(p, r, o, {glm::dvec4(v.rows[0]), glm::dvec4(v.rows[1]), glm::dvec4(v.rows[2])}, v.fade_distance);
-    case 4: {
-      std::vector<RelativePlane> planes;
-      for (int i = 0; i < FetchGeometryHeader(v.geometry, 0).count; ++i) planes.push_back(glm::dvec4(FetchGeometryPlane(v.geometry, 0, i)));
-      return CorrectConvex(p, r, o, planes, v.fade_distance);
-    }
     default: {
+      std::vector<RelativePlane> planes;
+      std::vector<RelativeEdge> edges;
+      for (int i = 0; i < FetchGeometryHeader(v.geometry, 0).count; ++i) planes.push_back(glm::dvec4(FetchGeometryPlane(v.geometry, 0, i)));
+      for (int e = 0; e < FetchGeometryHeader(v.geometry, 0).edges; ++e) {
+        const auto ends = FetchGeometryEdge(v.geometry, 0, e);
+        edges.push_back({dvec3(ends[0]), dvec3(ends[1])});
+      }
+      if (mode == 4) return CorrectConvex(p, r, o, planes, edges, v.fade_distance);
       std::vector<RelativeTriangle> triangles;
       for (int i = 0; i < FetchGeometryHeader(v.geometry, 1).count; ++i) {
         const auto t = FetchGeometryTriangle(v.geometry, 1, i);
         triangles.push_back({dvec3(t[0]), dvec3(t[1]), dvec3(t[2])});
       }
-      return CorrectConcave(p, r, o, triangles);
+      return CorrectConcave(p, r, o, triangles, planes, edges, v.fade_distance);
     }
   }
 }
@@ -138,78 +131,35 @@ struct Inputs {
   std::vector<glm::vec3> positions, reflections;  // kSize * kSize each
 };
 
-class ParallaxRender : public ::testing::Test {
+class ParallaxRender : public test::DeviceTest {
  public:
   void SetUp() override {
-    api = CreateShaderAPIOSMesa();
-    api->SetErrorHandler([this](std::string_view message) { device_errors.emplace_back(message); });
-    vs = CreateShaderFromGlsl(*api, "parallax_vs", ShaderStage::kVertex, kVs);
-    quad = CreateFullscreenQuad(*api);
+    DeviceTest::SetUp();
     for (int mode = 0; mode < 6; ++mode)
-      ps[mode] = test::CreateParallaxShader(*api, std::string("parallax_") + kModeNames[mode], ShaderStage::kPixel, kPs,
-                                            {{"MODE", std::to_string(mode)}, {"P9_MAX_PLANES", "8"}, {"P9_MAX_TRIANGLES", "16"}});
-  }
-  void TearDown() override { EXPECT_TRUE(device_errors.empty()) << device_errors.front(); }
-
-  ShaderAPITextureHandle_t FloatTexture(const std::string& name, int width, int height, const std::vector<float>& rgba) {
-    const auto texture = api->CreateTexture({name, TextureType::k2D, ImageFormat::kRGBA32F, width, height, 1, false});
-    Image image(width, height);
-    image.pixels = rgba;
-    api->UploadTexture(texture, 0, 0, image);
-    return texture;
+      ps[mode] = PixelShader(std::string("parallax_") + kModeNames[mode], kPs,
+                             {{"MODE", std::to_string(mode)}, {"P9_MAX_PLANES", "8"}, {"P9_MAX_TRIANGLES", "16"}});
   }
 
   // (direction, fade) per input for `mode`, from the device.
   std::vector<glm::vec4> Run(int mode, const Volume& v, const Inputs& in) {
-    std::vector<float> pos, refl;
-    for (std::size_t i = 0; i < in.positions.size(); ++i) {
-      pos.insert(pos.end(), {in.positions[i].x, in.positions[i].y, in.positions[i].z, 0.0f});
-      refl.insert(refl.end(), {in.reflections[i].x, in.reflections[i].y, in.reflections[i].z, 0.0f});
-    }
-    const auto positions = FloatTexture("positions", kSize, kSize, pos);
-    const auto reflections = FloatTexture("reflections", kSize, kSize, refl);
-    const auto geometry = FloatTexture("geometry", v.geometry.width, v.geometry.rows, v.geometry.texels);
-    const auto target = api->CreateTexture({"rt", TextureType::k2D, ImageFormat::kRGBA32F, kSize, kSize, 1, true});
-    api->SetRenderTarget(target, 0, INVALID_SHADERAPI_TEXTURE_HANDLE);
-    const float clear[4] = {0, 0, 0, 0};
-    api->ClearBuffers(true, false, clear, 1.0f);
-    ShadowState state;
-    state.depth_test = false;
-    state.depth_write = false;
-    api->SetShadowState(state);
-    SamplerState point;
-    point.min_filter = point.mag_filter = TextureFilter::kPoint;
-    point.mip_filter = TextureFilter::kNone;
-    point.address_u = point.address_v = TextureAddress::kClamp;
-    for (Sampler_t s : {SHADER_SAMPLER0, SHADER_SAMPLER1, SHADER_SAMPLER2}) api->SetSamplerState(s, point);
-    api->BindTexture(SHADER_SAMPLER0, positions);
-    api->BindTexture(SHADER_SAMPLER1, reflections);
-    api->BindTexture(SHADER_SAMPLER2, geometry);
+    const test::FloatTextureInput textures[] = {{SHADER_SAMPLER0, kSize, kSize, test::Texels(in.positions)},
+                                                {SHADER_SAMPLER1, kSize, kSize, test::Texels(in.reflections)},
+                                                {SHADER_SAMPLER2, v.geometry.width, v.geometry.rows, v.geometry.texels}};
     const int row = mode == 5 ? 1 : 0;
-    const float constants[8][4] = {{v.origin.x, v.origin.y, v.origin.z, 1.0f},
-                                   {v.rows[0].x, v.rows[0].y, v.rows[0].z, v.rows[0].w},
-                                   {v.rows[1].x, v.rows[1].y, v.rows[1].z, v.rows[1].w},
-                                   {v.rows[2].x, v.rows[2].y, v.rows[2].z, v.rows[2].w},
-                                   {v.lo.x, v.lo.y, v.lo.z, 0.0f},
-                                   {v.hi.x, v.hi.y, v.hi.z, 0.0f},
-                                   {v.radius, v.fade_distance, static_cast<float>(row), 0.0f},
-                                   {static_cast<float>(v.geometry.width), static_cast<float>(v.geometry.rows),
-                                    static_cast<float>(kSize), static_cast<float>(kSize)}};
-    api->SetPixelShaderConstant(0, &constants[0][0], 8);
-    api->SetVertexShader(vs);
-    api->SetPixelShader(ps[mode]);
-    api->Draw(quad);
-    const Image image = api->ReadRenderTarget(target, 0);
-    std::vector<glm::vec4> out;
-    for (int y = 0; y < kSize; ++y)
-      for (int x = 0; x < kSize; ++x) out.emplace_back(image.At(x, y)[0], image.At(x, y)[1], image.At(x, y)[2], image.At(x, y)[3]);
-    return out;
+    const test::PixelConstants constants{0,
+                                         {v.origin.x, v.origin.y, v.origin.z, 1.0f,
+                                          v.rows[0].x, v.rows[0].y, v.rows[0].z, v.rows[0].w,
+                                          v.rows[1].x, v.rows[1].y, v.rows[1].z, v.rows[1].w,
+                                          v.rows[2].x, v.rows[2].y, v.rows[2].z, v.rows[2].w,
+                                          v.lo.x, v.lo.y, v.lo.z, 0.0f,
+                                          v.hi.x, v.hi.y, v.hi.z, 0.0f,
+                                          v.radius, v.fade_distance, static_cast<float>(row), 0.0f,
+                                          static_cast<float>(v.geometry.width), static_cast<float>(v.geometry.rows),
+                                          static_cast<float>(kSize), static_cast<float>(kSize)}};
+    return Draw(ps[mode], kSize, kSize, textures, constants);
   }
 
-  std::unique_ptr<IShaderAPI> api;
-  std::vector<std::string> device_errors;
-  ShaderHandle vs{}, ps[6]{};
-  MeshHandle quad{};
+  ShaderHandle ps[6]{};
 };
 
 const dvec3 kLo(-200, -100, 0), kHi(200, 100, 128), kOrigin(30, -20, 64);

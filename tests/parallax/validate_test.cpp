@@ -68,7 +68,7 @@ TEST(ParallaxProfiles, GeometryModesAreOptInBecausePs20bRejectsTheirLoops) {
 
 TEST(ParallaxProfiles, GeometryModesFitPs30WithTheirLoopBounds) {
   const std::string convex = "p9ParallaxConvex(v_world, v_reflect, c21.xyz, Geometry, c25.xy, int(c25.z), 8.0)";
-  const std::string concave = "p9ParallaxConcave(v_world, v_reflect, c21.xyz, Geometry, c25.xy, int(c25.z))";
+  const std::string concave = "p9ParallaxConcave(v_world, v_reflect, c21.xyz, Geometry, c25.xy, int(c25.z), int(c25.w), 8.0)";
   for (const char* planes : {"6", "32", "255"}) {
     const ValidationResult r = Validate(std::string("convex, P9_MAX_PLANES ") + planes, Profile::kPs30, convex, true, {{"P9_MAX_PLANES", planes}});
     for (const LoopReport& loop : r.loops) EXPECT_FALSE(loop.unrolled) << "line " << loop.line;  // stays a ps_3_0 loop
@@ -88,7 +88,7 @@ TEST(ParallaxProfiles, TheLargestConcaveBoundBreaksTheExecutedBudget) {
   options.include_dirs = test::ParallaxIncludeDirs();
   options.defines = {{"P9_MAX_TRIANGLES", "1365"}};
   const ValidationResult r =
-      ValidateShader(Wrapper("p9ParallaxConcave(v_world, v_reflect, c21.xyz, Geometry, c25.xy, int(c25.z))", true), options);
+      ValidateShader(Wrapper("p9ParallaxConcave(v_world, v_reflect, c21.xyz, Geometry, c25.xy, int(c25.z), int(c25.w), 8.0)", true), options);
   EXPECT_FALSE(r.ok());
   std::cout << "concave, P9_MAX_TRIANGLES 1365 (ps_3_0): " << DescribeEstimate(r.slots, Profile::kPs30) << "\n";
 }

@@ -25,7 +25,7 @@ TEST(Stability, ShippedFunctionsStayWithinTheirBoundsAndContrastCasesAreWorse) {
   int shipped = 0, contrast = 0, must_be_worse = 0;
   for (const CaseResult& c : report.cases) {
     EXPECT_EQ(c.inputs, 2048) << c.name;
-    EXPECT_GT(c.compared, c.inputs / 2) << c.name;
+    EXPECT_GT(c.compared + c.faded_out, c.inputs / 2) << c.name;
     EXPECT_EQ(c.reference_nan_or_inf, 0) << c.name;
     if (!c.contrast) {
       ++shipped;

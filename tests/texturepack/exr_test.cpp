@@ -58,7 +58,7 @@ TEST_P(GeometryExr, RoundTripIsBitExact) {
   // The layout is in the header and the channels have the storage type.
   Imf::InputFile file(path.c_str());
   const Imf::Header& h = file.header();
-  EXPECT_EQ(h.typedAttribute<Imf::IntAttribute>("p9GeometryVersion").value(), 1);
+  EXPECT_EQ(h.typedAttribute<Imf::IntAttribute>("p9GeometryVersion").value(), kGeometryLayoutVersion);
   EXPECT_EQ(h.typedAttribute<Imf::IntAttribute>("p9GeometryRows").value(), texture.rows);
   EXPECT_EQ(h.typedAttribute<Imf::IntAttribute>("p9GeometryWidth").value(), texture.width);
   EXPECT_EQ(h.typedAttribute<Imf::IntAttribute>("p9GeometryTexelsPerPlane").value(), 1);
@@ -80,7 +80,7 @@ std::string WriteForeign(const std::string& path, const std::function<void(Imf::
   auto insert = [&](const char* name, const Imf::Attribute& value) {
     if (name != omit) header.insert(name, value);
   };
-  insert("p9GeometryVersion", Imf::IntAttribute(1));
+  insert("p9GeometryVersion", Imf::IntAttribute(kGeometryLayoutVersion));
   insert("p9GeometryRows", Imf::IntAttribute(1));
   insert("p9GeometryWidth", Imf::IntAttribute(1));
   insert("p9GeometryTexelsPerPlane", Imf::IntAttribute(1));
@@ -120,7 +120,7 @@ TEST(GeometryExrErrors, NameTheFileAndTheAttribute) {
       path("typed.exr"), [](Imf::Header& h) { h.insert("p9GeometryRows", Imf::StringAttribute("1")); }, Imf::FLOAT, 4.0f, 0.0f, "p9GeometryRows");
   EXPECT_EQ(ReadError(typed), typed + ": attribute p9GeometryRows has type string, expected int");
   const std::string version = WriteForeign(path("version.exr"), [](Imf::Header& h) { h.insert("p9GeometryVersion", Imf::IntAttribute(7)); });
-  EXPECT_EQ(ReadError(version), version + ": attribute p9GeometryVersion is 7; this build reads version 1");
+  EXPECT_EQ(ReadError(version), version + ": attribute p9GeometryVersion is 7; this build reads version " + std::to_string(kGeometryLayoutVersion));
   const std::string rows = WriteForeign(path("rows.exr"), [](Imf::Header& h) { h.insert("p9GeometryRows", Imf::IntAttribute(2)); });
   EXPECT_EQ(ReadError(rows), rows + ": attributes p9GeometryWidth = 1 and p9GeometryRows = 2 do not match the data window (1 x 1)");
   const std::string precision = WriteForeign(path("precision.exr"), [](Imf::Header& h) { h.insert("p9GeometryPrecision", Imf::StringAttribute("rgba8")); });

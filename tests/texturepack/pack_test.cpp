@@ -39,7 +39,8 @@ TEST(PackGeometry, HeaderThenPlanesThenZeroPadding) {
   EXPECT_EQ(t.precision, GeometryPrecision::kRGBA32F);
   ASSERT_EQ(result.layout.size(), 2u);
   EXPECT_EQ(result.layout[0].count, 6);
-  EXPECT_EQ(result.layout[0].texel_count, 7);
+  EXPECT_EQ(result.layout[0].edges, 12);  // a box's
+  EXPECT_EQ(result.layout[0].texel_count, 1 + 6 + 2 * 12);
   EXPECT_EQ(result.layout[1].count, 12);
   EXPECT_EQ(result.layout[1].texel_count, 37);
   EXPECT_EQ(result.layout[1].first_texel, 1);
@@ -48,11 +49,31 @@ TEST(PackGeometry, HeaderThenPlanesThenZeroPadding) {
   EXPECT_EQ(h[0], 6.0f);
   EXPECT_EQ(h[1], 4.0f);
   EXPECT_EQ(h[2], 5.0f);
-  EXPECT_EQ(h[3], 0.0f);
+  EXPECT_EQ(h[3], 12.0f);
   const float* p1 = t.Texel(0, P9_GEOMETRY_PLANE_TEXEL(1));  // -x plane at x = -1: d = 1
   EXPECT_EQ(p1[0], -1.0f);
   EXPECT_EQ(p1[3], 1.0f);
-  for (int i = 7; i < t.width; ++i)
+  // The box's edges after the planes: 4 along each axis, as long as the box is (5, 7, 9).
+  int along[3] = {0, 0, 0};
+  for (int e = 0; e < 12; ++e) {
+    const glm::vec3 a(t.Texel(0, P9_GEOMETRY_EDGE_TEXEL(6, e, 0))[0], t.Texel(0, P9_GEOMETRY_EDGE_TEXEL(6, e, 0))[1],
+                      t.Texel(0, P9_GEOMETRY_EDGE_TEXEL(6, e, 0))[2]);
+    const glm::vec3 b(t.Texel(0, P9_GEOMETRY_EDGE_TEXEL(6, e, 1))[0], t.Texel(0, P9_GEOMETRY_EDGE_TEXEL(6, e, 1))[1],
+                      t.Texel(0, P9_GEOMETRY_EDGE_TEXEL(6, e, 1))[2]);
+    const glm::vec3 d(std::abs(b.x - a.x), std::abs(b.y - a.y), std::abs(b.z - a.z));
+    for (int k = 0; k < 3; ++k)
+      if (d[k] > 0.0f) {
+        ++along[k];
+        EXPECT_EQ(d[k], (glm::vec3(5, 7, 9))[k]) << "edge " << e;
+        EXPECT_EQ(d[(k + 1) % 3] + d[(k + 2) % 3], 0.0f) << "edge " << e << " is along one axis";
+      }
+    for (const glm::vec3& end : {a, b})
+      for (int k = 0; k < 3; ++k) EXPECT_TRUE(end[k] == (glm::vec3(-1, -2, -3))[k] || end[k] == (glm::vec3(4, 5, 6))[k]) << "edge " << e << " ends at a corner";
+  }
+  EXPECT_EQ(along[0], 4);
+  EXPECT_EQ(along[1], 4);
+  EXPECT_EQ(along[2], 4);
+  for (int i = 1 + 6 + 24; i < t.width; ++i)
     for (int c = 0; c < 4; ++c) EXPECT_EQ(t.Texel(0, i)[c], 0.0f) << "texel " << i;
   EXPECT_EQ(t.Texel(1, 0)[0], 12.0f);
   EXPECT_EQ(t.Texel(1, 0)[1], 5.0f);

@@ -33,7 +33,7 @@ void main() { o = p9GeometryTexel(Geometry, g_GeometrySize.xy, int(gl_FragCoord.
 )";
 
 // Pixel (x, y): item x of row y decoded as its mode says: plane x, or vertex x % 3 of triangle
-// x / 3 with w = mode; (-1, -1, -1, flags) past the header's count. The count comes from the
+// x / 3 with w = mode; a convex row's edge ends after its planes with w = edge count; (-1, -1, -1, flags) past them. The count comes from the
 // header, as a volume shader's loop bound does.
 constexpr const char* kDecodePs = R"(#version 450
 #include "texturepack/geometry_texel.inc"
@@ -42,9 +42,12 @@ layout(std140, binding = 1) uniform PSConstants { layout(offset = 0) vec4 g_Geom
 layout(location = 0) out vec4 o;
 void main() {
   int x = int(gl_FragCoord.x), row = int(gl_FragCoord.y);
-  ivec3 header = p9GeometryHeader(Geometry, g_GeometrySize.xy, row);
+  ivec4 header = p9GeometryHeader(Geometry, g_GeometrySize.xy, row);
+  int edgeTexel = x - header.x;
   if (header.y == P9_GEOMETRY_MODE_CONVEX) {
     o = x < header.x ? p9GeometryPlane(Geometry, g_GeometrySize.xy, row, x) : vec4(-1.0, -1.0, -1.0, float(header.z));
+    if (x >= header.x && edgeTexel < 2 * header.w)
+      o = vec4(p9GeometryEdge(Geometry, g_GeometrySize.xy, row, header.x, edgeTexel / 2, edgeTexel % 2), float(header.w));
   } else {
     o = x < 3 * header.x ? vec4(p9GeometryVertex(Geometry, g_GeometrySize.xy, row, x / 3, x % 3), float(header.y))
                          : vec4(-1.0, -1.0, -1.0, float(header.z));
@@ -151,6 +154,9 @@ TEST_P(GeometryRenderPrecision, ShaderDecodeEqualsCpuDecodeBitForBit) {
     for (int x = 0; x < items; ++x) {
       glm::vec4 cpu(-1, -1, -1, static_cast<float>(header.flags));
       if (header.mode == P9_GEOMETRY_MODE_CONVEX && x < header.count) cpu = FetchGeometryPlane(texture, r, x);
+      if (header.mode == P9_GEOMETRY_MODE_CONVEX && x >= header.count && x - header.count < 2 * header.edges)
+        cpu = glm::vec4(FetchGeometryEdge(texture, r, (x - header.count) / 2)[static_cast<std::size_t>((x - header.count) % 2)],
+                        static_cast<float>(header.edges));
       if (header.mode == P9_GEOMETRY_MODE_CONCAVE && x < 3 * header.count)
         cpu = glm::vec4(FetchGeometryTriangle(texture, r, x / 3)[static_cast<std::size_t>(x % 3)], static_cast<float>(header.mode));
       for (int c = 0; c < 4; ++c)

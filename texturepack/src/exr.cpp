@@ -267,6 +267,12 @@ std::string ValidateGeometryTexture(const GeometryTexture& texture) {
     if (!(h[0] >= 0.0f) || h[0] != std::floor(h[0]) || h[0] > static_cast<float>((texture.width - 1) / per_item))
       return Cat("row ", r, ": header count ", h[0], " does not fit a row of ", texture.width, " texels");
     if (!(h[2] >= 0.0f) || h[2] != std::floor(h[2])) return Cat("row ", r, ": header flags ", h[2], " are not a non-negative integer");
+    // Edges follow a convex row's planes; a concave row has none.
+    const bool convex = per_item == kGeometryTexelsPerPlane;
+    if (!(h[3] >= 0.0f) || h[3] != std::floor(h[3]) || (!convex && h[3] != 0.0f) ||
+        h[0] * static_cast<float>(per_item) + h[3] * static_cast<float>(kGeometryTexelsPerEdge) > static_cast<float>(texture.width - 1))
+      return Cat("row ", r, ": header edge count ", h[3], " does not fit a ", convex ? "convex" : "concave", " row of ", h[0], " items in ", texture.width,
+                 " texels");
   }
   return {};
 }

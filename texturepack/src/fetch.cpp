@@ -27,11 +27,17 @@ glm::vec4 FetchGeometryTexel(const GeometryTexture& texture, int row, int index)
 GeometryRowHeader FetchGeometryHeader(const GeometryTexture& texture, int row) {
   const glm::vec4 h = FetchGeometryTexel(texture, row, P9_GEOMETRY_HEADER_TEXEL);
   // GLSL's int(float) truncates toward zero, as static_cast does.
-  return {static_cast<int>(h.x), static_cast<int>(h.y), static_cast<int>(h.z)};
+  return {static_cast<int>(h.x), static_cast<int>(h.y), static_cast<int>(h.z), static_cast<int>(h.w)};
 }
 
 glm::vec4 FetchGeometryPlane(const GeometryTexture& texture, int row, int plane) {
   return FetchGeometryTexel(texture, row, P9_GEOMETRY_PLANE_TEXEL(plane));
+}
+
+std::array<glm::vec3, 2> FetchGeometryEdge(const GeometryTexture& texture, int row, int edge) {
+  const int planes = FetchGeometryHeader(texture, row).count;
+  return {glm::vec3(FetchGeometryTexel(texture, row, P9_GEOMETRY_EDGE_TEXEL(planes, edge, 0))),
+          glm::vec3(FetchGeometryTexel(texture, row, P9_GEOMETRY_EDGE_TEXEL(planes, edge, 1)))};
 }
 
 std::array<glm::vec3, 3> FetchGeometryTriangle(const GeometryTexture& texture, int row, int triangle) {

@@ -6,6 +6,8 @@
 
 #include <glm/geometric.hpp>
 
+#include "mathlib/parallax.h"
+
 #include <Imath/half.h>
 
 #include "text.h"
@@ -75,6 +77,12 @@ void CheckStorageRange(int r, const GeometryRowInput& row, GeometryPrecision pre
     const auto planes = RelativePlanes(row);
     for (std::size_t i = 0; i < planes.size(); ++i)
       if (!check(planes[i].w, Cat("plane ", i, " distance"))) return;
+    // An open volume's edges run to +-kParallaxFar, which a half texture cannot hold.
+    const auto edges = RelativeEdges(row, precision);
+    for (std::size_t e = 0; e < edges.size(); ++e)
+      for (int k = 0; k < 2; ++k)
+        for (int c = 0; c < 3; ++c)
+          if (!check(edges[e][static_cast<std::size_t>(k)][c], Cat("edge ", e, " end ", k))) return;
   } else {
     const auto triangles = RelativeTriangles(row);
     for (std::size_t i = 0; i < triangles.size(); ++i)
@@ -101,6 +109,14 @@ std::vector<glm::dvec4> RelativePlanes(const GeometryRowInput& row) {
     out.emplace_back(n / length, (p.w - glm::dot(n, row.origin)) / length);
   }
   return out;
+}
+
+std::vector<std::array<glm::dvec3, 2>> RelativeEdges(const GeometryRowInput& row, std::optional<GeometryPrecision> stored) {
+  std::vector<glm::dvec4> planes = RelativePlanes(row);
+  if (stored)
+    for (glm::dvec4& p : planes)
+      for (int c = 0; c < 4; ++c) p[c] = static_cast<double>(RoundToPrecision(p[c], *stored));
+  return ConvexEdges(planes);
 }
 
 std::vector<std::array<glm::dvec3, 3>> RelativeTriangles(const GeometryRowInput& row) {
@@ -133,11 +149,13 @@ GeometryPackResult PackGeometry(std::span<const GeometryRowInput> rows, const Ge
     GeometryRowLayout layout;
     layout.kind = row.kind;
     layout.count = ItemCount(row);
-    layout.texel_count = 1 + layout.count * TexelsPerItem(row.kind);
-    result.layout.push_back(layout);
     const std::size_t before = result.errors.size();
     CheckInput(static_cast<int>(r), row, limits, result.errors);
     if (result.errors.size() == before) CheckStorageRange(static_cast<int>(r), row, options.precision, result.errors);
+    if (result.errors.size() == before && row.kind == GeometryKind::kConvexPlanes)
+      layout.edges = static_cast<int>(RelativeEdges(row, options.precision).size());
+    layout.texel_count = 1 + layout.count * TexelsPerItem(row.kind) + layout.edges * kGeometryTexelsPerEdge;
+    result.layout.push_back(layout);
     width = std::max(width, layout.texel_count);
   }
   if (width > limits.max_width)
@@ -153,10 +171,15 @@ GeometryPackResult PackGeometry(std::span<const GeometryRowInput> rows, const Ge
     const GeometryRowInput& row = rows[static_cast<std::size_t>(r)];
     const GeometryRowLayout& layout = result.layout[static_cast<std::size_t>(r)];
     Store(texture.Texel(r, P9_GEOMETRY_HEADER_TEXEL),
-          glm::dvec4(layout.count, static_cast<int>(row.kind), static_cast<double>(row.flags), 0.0), options.precision);
+          glm::dvec4(layout.count, static_cast<int>(row.kind), static_cast<double>(row.flags), layout.edges), options.precision);
     if (row.kind == GeometryKind::kConvexPlanes) {
       const auto planes = RelativePlanes(row);
       for (int i = 0; i < layout.count; ++i) Store(texture.Texel(r, P9_GEOMETRY_PLANE_TEXEL(i)), planes[static_cast<std::size_t>(i)], options.precision);
+      const auto edges = RelativeEdges(row, options.precision);
+      for (int e = 0; e < layout.edges; ++e)
+        for (int k = 0; k < 2; ++k)
+          Store(texture.Texel(r, P9_GEOMETRY_EDGE_TEXEL(layout.count, e, k)),
+                glm::dvec4(edges[static_cast<std::size_t>(e)][static_cast<std::size_t>(k)], 0.0), options.precision);
     } else {
       const auto triangles = RelativeTriangles(row);
       for (int i = 0; i < layout.count; ++i)

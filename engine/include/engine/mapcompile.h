@@ -26,9 +26,10 @@
 namespace p9 {
 
 // The compile's output format: bumped whenever what the compile writes changes (2: concave samples
-// carry their convex hull's row; 3: VPDs carry their rows' plane/triangle counts), so render caches
+// carry their convex hull's row; 3: VPDs carry their rows' plane/triangle counts; 4: geometry
+// layout 2, convex rows carry their edges, and only right-angled boxes are OBBs), so render caches
 // built by an older compile are rebuilt.
-inline constexpr int kCompiledMapVersion = 3;
+inline constexpr int kCompiledMapVersion = 4;
 
 struct CompileOptions {
   std::vector<std::filesystem::path> games;  // where materials/ are found (Source's -game)

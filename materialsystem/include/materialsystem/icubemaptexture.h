@@ -51,6 +51,10 @@ struct CubemapParallaxParams {
   // Planes (convex) or triangles (concave) in that row, so a shader's loop bound can be the
   // sample's own ("model only what the scene requires"); 0 = unknown: the row's width bounds it.
   int geometry_count = 0;
+  // Concave: the row of the volume's convex hull planes (the clamp and the edge fade) and their
+  // count; -1 / 0 when it has none (the position is then not clamped and the fade is 1).
+  int hull_row = -1;
+  int hull_count = 0;
   std::uint32_t apply_to = CUBEMAP_APPLY_ALL;
   int priority = 0;
   PriorityVolume influence = PriorityVolume::kNone;

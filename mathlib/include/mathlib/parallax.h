@@ -14,6 +14,7 @@
 #include <array>
 #include <optional>
 #include <span>
+#include <vector>
 
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
@@ -25,6 +26,13 @@ inline constexpr double kParallaxEpsilon = 1.0e-8;       // smallest |denominato
 inline constexpr double kParallaxParallel = 1.0e-6;      // convex: |dot(n, r)| below this is parallel (P9_PARALLAX_PARALLEL)
 inline constexpr double kParallaxFar = 1.0e8;            // distance along the ray when nothing is hit
 inline constexpr double kParallaxFadeDistance = 8.0;     // default fade distance outside a volume
+// Convex clamp: float noise of a plane test, as a multiple of (1 + |q|_1), q the point being
+// clamped (P9_PARALLAX_FACE_TOLERANCE). A point outside by less is inside; the projection onto
+// the most violated plane is the nearest point when it is outside no plane by more.
+inline constexpr double kParallaxFaceTolerance = 4.0e-6;
+// Concave: a triangle whose plane the ray meets at a sine below this is parallel to it
+// (P9_PARALLAX_IN_PLANE); such a triangle never stops the ray.
+inline constexpr double kParallaxInPlane = 1.0e-5;
 
 struct ParallaxResult {
   glm::dvec3 direction{0.0};  // the cubemap lookup direction: hit - origin
@@ -39,6 +47,9 @@ using ObbRows = std::array<glm::dvec4, 3>;
 using RelativePlane = glm::dvec4;
 // A triangle's vertices relative to the sample origin (texturepack's concave rows).
 using RelativeTriangle = std::array<glm::dvec3, 3>;
+// An edge of a convex volume: its two end points relative to the sample origin (texturepack's
+// convex rows store them after the planes).
+using RelativeEdge = std::array<glm::dvec3, 2>;
 
 // The fade for a point `outside` units outside the volume: clamp(1 - outside / distance, 0, 1)
 // (dissertation, "Accounting for Volume Edges": "faded to black over a short distance").
@@ -63,17 +74,41 @@ ParallaxResult CorrectAabb(glm::dvec3 position, glm::dvec3 reflection, glm::dvec
 ParallaxResult CorrectObb(glm::dvec3 position, glm::dvec3 reflection, glm::dvec3 origin, const ObbRows& rows,
                           double fade_distance = kParallaxFadeDistance);
 
-// Mode convex: the nearest EXIT plane (dot(n, r) > 0) from the position clamped into the volume
-// by projecting onto each violated plane in order (dissertation, "Convex and Concave Geometry",
-// with the plane choice fixed). `planes` relative to the origin.
-ParallaxResult CorrectConvex(glm::dvec3 position, glm::dvec3 reflection, glm::dvec3 origin,
-                             std::span<const RelativePlane> planes, double fade_distance = kParallaxFadeDistance);
+// The edges of the convex volume bounded by `planes` (relative planes, outward unit normals):
+// for each pair of non-parallel planes, their line clipped by every other plane, kept when a
+// segment of positive length is left. A closed volume of F faces has at most 3F - 6 of them. An
+// open volume's edges stop at `extent` units from the origin on each axis (the default: twice
+// Source's map half-size, so every point of a map is nearer to them than their cut ends, and
+// their ends stay exact in float and finite in half).
+inline constexpr double kParallaxEdgeExtent = 32768.0;
+std::vector<RelativeEdge> ConvexEdges(std::span<const RelativePlane> planes, double extent = kParallaxEdgeExtent);
 
-// Mode concave: the nearest hit at t > tmin = 1e-3 + 1e-5·|q|_1 among `triangles` (relative to the
-// origin), Moller-Trumbore with edge-inclusive barycentrics; no hit: a far point along the ray.
-// fade is always 1 (no clamp: inside a concave mesh needs a parity count).
-ParallaxResult CorrectConcave(glm::dvec3 position, glm::dvec3 reflection, glm::dvec3 origin,
-                              std::span<const RelativeTriangle> triangles);
+// The nearest point of the convex volume (`planes`, and its `edges` from ConvexEdges) to `q`
+// (relative to the origin), and its distance (0 inside). Exact: a point whose nearest point lies
+// inside a face is farther outside that face's plane than outside any other (so the face is the
+// most violated plane, and its projection is inside the volume); otherwise the nearest point is
+// on an edge or a corner, and the nearest point over the edge segments is it.
+struct ConvexClamp {
+  glm::dvec3 point{0.0};
+  double outside = 0.0;
+};
+ConvexClamp ClampToConvex(glm::dvec3 q, std::span<const RelativePlane> planes, std::span<const RelativeEdge> edges);
+
+// Mode convex: the nearest EXIT plane (dot(n, r) > 0) from the position clamped to the nearest
+// point of the volume (ClampToConvex; dissertation, "Convex and Concave Geometry", with the plane
+// choice fixed). `planes` and `edges` relative to the origin.
+ParallaxResult CorrectConvex(glm::dvec3 position, glm::dvec3 reflection, glm::dvec3 origin, std::span<const RelativePlane> planes,
+                             std::span<const RelativeEdge> edges, double fade_distance = kParallaxFadeDistance);
+
+// Mode concave: the position clamped to the nearest point of the volume's convex hull
+// (`hull_planes`, `hull_edges`; none: not clamped, fade 1), then the nearest hit at
+// t > tmin = 1e-3 + 1e-5·|qc|_1 among `triangles` (relative to the origin), Moller-Trumbore with
+// edge-inclusive barycentrics, skipping triangles the ray runs along (kParallaxInPlane); no hit:
+// a far point along the ray. The fade is the hull's: a point in a notch of the volume (inside the
+// hull) keeps full strength.
+ParallaxResult CorrectConcave(glm::dvec3 position, glm::dvec3 reflection, glm::dvec3 origin, std::span<const RelativeTriangle> triangles,
+                              std::span<const RelativePlane> hull_planes = {}, std::span<const RelativeEdge> hull_edges = {},
+                              double fade_distance = kParallaxFadeDistance);
 
 // The dissertation's convex prototype ("Convex and Concave Geometry" listing), line for line:
 // a plane is intersected when dot(ray, normal) >= 1e-7 (IntersectRayPlane), at s = dot(n, n·d -

@@ -4,6 +4,7 @@
 // Cases, metrics and measured figures: docs/accuracy.md, "Numerical stability".
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -22,7 +23,8 @@ struct CaseResult {
   std::int64_t inputs = 0;
   std::int64_t nan_or_inf = 0;            // device outputs with a NaN or Inf component (direction or fade)
   std::int64_t reference_nan_or_inf = 0;  // the same for the reference
-  std::int64_t compared = 0;              // inputs whose angle is measured (|reflection| in [1e-6, 1e18])
+  std::int64_t compared = 0;              // inputs whose angle is measured (|reflection| in [1e-6, 1e18], not faded out)
+  std::int64_t faded_out = 0;             // inputs with fade 0 on both sides (black whatever the direction): fade compared, angle not
   double max_angle_error_rad = 0.0;       // angle between device and reference directions
   double p99_angle_error_rad = 0.0;
   // Largest |device_i - float(reference_i)| over the three components, in ulps of the largest
@@ -30,6 +32,10 @@ struct CaseResult {
   // component that is ~0 as millions of ulps).
   double max_ulp = 0.0;
   double max_fade_error = 0.0;
+  // The input with the largest angle, to reproduce it: position, reflection, sample origin (as
+  // the device read them), and both answers (direction xyz, fade w).
+  std::array<double, 3> worst_position{}, worst_reflection{}, worst_origin{};
+  std::array<double, 4> worst_device{}, worst_reference{};
   // The documented bounds (docs/accuracy.md), asserted by tests/stability for shipped cases. For
   // contrast cases: p99_angle_bound is the floor their p99 must exceed (0: shown for comparison only).
   double max_angle_bound = 0.0;

@@ -1,6 +1,7 @@
 // The parallax data a standard shader reads for a cubemap: pixel registers c21..c30 (Mapbase's
 // c21 = origin with w = 1 when correction is on, c22..c25 = OBB rows and (0 0 0 1); parallax9's
-// c26 = (sphere radius, geometry row, geometry width, geometry rows), c27/c28 = AABB min/max,
+// c26 = (sphere radius, geometry row, geometry width, geometry rows), c27/c28 = AABB min/max
+// (c27.w = the concave volume's hull row, -1 for none),
 // c29/c30 = the OBB's per-draw terms), the
 // mode (the shaders' MODE combo) and the geometry texture. Header-only: the engine packs it into
 // InstanceContext::extension for models, stdshaders' SET_ENV_CUBEMAP_PARALLAX unpacks it.
@@ -67,7 +68,7 @@ inline EnvmapParallaxData MakeEnvmapParallaxData(const CubemapParallaxParams& pa
   const float width = geometry != nullptr ? static_cast<float>(geometry->GetActualWidth()) : 1.0f;
   const float rows = geometry != nullptr ? static_cast<float>(geometry->GetActualHeight()) : 1.0f;
   set(26, params.sphere_radius, static_cast<float>(params.geometry_row), width, rows);
-  set(27, params.aabb_min.x, params.aabb_min.y, params.aabb_min.z, 0);
+  set(27, params.aabb_min.x, params.aabb_min.y, params.aabb_min.z, static_cast<float>(params.hull_row));
   set(28, params.aabb_max.x, params.aabb_max.y, params.aabb_max.z, 0);
   const ObbShaderTerms obb = MakeObbShaderTerms(params.obb, params.origin);
   set(29, obb.unit_origin.x, obb.unit_origin.y, obb.unit_origin.z, 0);

@@ -13,24 +13,7 @@ layout(location = 2) in vec2 v_texcoord;
 layout(location = 0) out vec4 out_color;
 
 #if ENVMAP
-vec4 p9CorrectedLookup(vec3 reflectWorld) {
-  vec3 origin = g_EnvmapOrigin.xyz;
-#if MODE == 1
-  return p9ParallaxSphere(v_worldPos, reflectWorld, origin, g_EnvmapParallaxExtra.x, P9_PARALLAX_FADE_DISTANCE);
-#elif MODE == 2
-  return p9ParallaxAabb(v_worldPos, reflectWorld, origin, g_EnvmapAabbMin.xyz, g_EnvmapAabbMax.xyz, P9_PARALLAX_FADE_DISTANCE);
-#elif MODE == 3
-  return p9ParallaxObbPrepared(v_worldPos, reflectWorld, origin, g_EnvmapParallaxObb[0].xyz, g_EnvmapParallaxObb[1].xyz,
-                               g_EnvmapParallaxObb[2].xyz, g_EnvmapObbOrigin.xyz, g_EnvmapObbInvRowLength2.xyz, P9_PARALLAX_FADE_DISTANCE);
-#elif MODE == 4
-  return p9ParallaxConvex(v_worldPos, reflectWorld, origin, GeometrySampler, g_EnvmapParallaxExtra.zw, int(g_EnvmapParallaxExtra.y),
-                          P9_PARALLAX_FADE_DISTANCE);
-#elif MODE == 5
-  return p9ParallaxConcave(v_worldPos, reflectWorld, origin, GeometrySampler, g_EnvmapParallaxExtra.zw, int(g_EnvmapParallaxExtra.y));
-#else
-  return p9ParallaxNone(reflectWorld);
-#endif
-}
+#include "common/envmap_lookup.inc"
 #endif
 
 void main() {
@@ -41,7 +24,7 @@ void main() {
   float reflective = 0.0;
 #if ENVMAP
   vec3 reflectWorld = reflect(v_worldPos - g_EyePos.xyz, n);
-  vec4 lookup = p9CorrectedLookup(reflectWorld);
+  vec4 lookup = p9EnvmapLookup(v_worldPos, reflectWorld);
   reflection = texture(EnvmapSampler, lookup.xyz).rgb * lookup.w;
   reflective = 1.0;
 #endif

@@ -14,8 +14,8 @@
 // * no division can be by ~0: denominators are max(|x|, P9_PARALLAX_EPSILON) and the chosen
 //   distance is finite (at most P9_PARALLAX_FAR), so no NaN/Inf reaches the direction for finite
 //   inputs (|reflection| < 1e18, coordinates < 1e7 from the origin);
-// * the position is clamped into the volume before the ray is cast (dissertation, "Accounting
-//   for Volume Edges"), and the fade comes from the clamped distance;
+// * the position is clamped to the volume's nearest point before the ray is cast (dissertation,
+//   "Accounting for Volume Edges"; concave: its convex hull's), and the fade comes from that distance;
 // * the exit is the nearest EXIT face along the ray: a plane counts only where the ray leaves
 //   through it (dot(normal, ray) > 0) — the dissertation's convex prototype ranked hits by
 //   unsigned distance, so a plane behind the point could win (docs/parallax.md, "Exit planes");
@@ -45,6 +45,17 @@
 // The distance along the ray when nothing is hit (an open volume): a far point, i.e. no parallax.
 // Both stay inside fp24 range (ps_2_0's minimum precision, about 1e-19..1e19).
 #define P9_PARALLAX_FAR 1.0e8
+// Convex clamp: float noise of the plane tests, as a multiple of (1 + |q|_1), q the shaded point
+// relative to the sample origin (the projection q - n s cancels digits of q, so its float error
+// grows with |q|; this is about 16 such roundings). A point outside by less is not moved, and the
+// projection onto the most violated plane is the nearest point when it is outside no plane by
+// more, so noise never sends a face point to the edge search (mathlib's kParallaxFaceTolerance).
+#define P9_PARALLAX_FACE_TOLERANCE 4.0e-6
+// Concave: a ray within this sine of a triangle's plane runs along it and is not stopped by it.
+// Storing the vertices in float tilts a triangle's plane by about 1e-7 x |vertex| / |edge|, so a
+// smaller threshold let rounding decide whether a ray along a wall hits it (mathlib's
+// kParallaxInPlane).
+#define P9_PARALLAX_IN_PLANE 1.0e-5
 
 // The direction of `v`, or 0 for a zero vector (never NaN).
 vec3 p9ParallaxDirection(vec3 v) {
@@ -146,26 +157,78 @@ vec4 p9ParallaxEnvmap(vec3 worldPos, vec3 reflectWorld, vec4 c21, vec4 c22, vec4
 #ifndef P9_MAX_TRIANGLES
 #define P9_MAX_TRIANGLES 64
 #endif
-// ps_3_0 loops run at most 255 times: the triangle walk is blocks of at most 255.
-#define P9_TRIANGLE_LOOP_INNER (P9_MAX_TRIANGLES < 255 ? P9_MAX_TRIANGLES : 255)
+// ps_3_0 loops run at most 255 times: the triangle walk is the fewest blocks of at most 255, all
+// of one size, so blocks x size exceeds the bound by less than one block (768: 4 x 192).
 #define P9_TRIANGLE_LOOP_BLOCKS ((P9_MAX_TRIANGLES + 254) / 255)
+#define P9_TRIANGLE_LOOP_INNER ((P9_MAX_TRIANGLES + P9_TRIANGLE_LOOP_BLOCKS - 1) / P9_TRIANGLE_LOOP_BLOCKS)
+// A closed convex volume of F faces has at most 3F - 6 edges (Euler); walked in blocks of 255 too.
+#define P9_MAX_EDGES (P9_MAX_PLANES > 3 ? 3 * P9_MAX_PLANES - 6 : 1)
+#define P9_EDGE_LOOP_BLOCKS ((P9_MAX_EDGES + 254) / 255)
+#define P9_EDGE_LOOP_INNER ((P9_MAX_EDGES + P9_EDGE_LOOP_BLOCKS - 1) / P9_EDGE_LOOP_BLOCKS)
+
+// The nearest point of the convex volume in row `row` to `q` (relative to the sample origin):
+// xyz = the point (q itself inside), w = its distance from q. Exact, not an approximation: a point
+// whose nearest point lies inside a face is farther outside that face's plane than outside any
+// other, so the most violated plane names the face, and its projection is then inside the volume;
+// when the projection is outside, the nearest point lies on an edge or a corner, and the nearest
+// point over the row's edge segments is it (docs/parallax.md, "The convex clamp").
+vec4 p9ParallaxConvexClamp(sampler2D geometry, vec2 geometrySize, int row, vec3 q) {
+  ivec4 header = p9GeometryHeader(geometry, geometrySize, row);
+  int count = header.x;
+  int edges = header.w;
+  float worst = -P9_PARALLAX_FAR;
+  vec4 face = vec4(0.0);
+  for (int i = 0; i < P9_MAX_PLANES; i++) {
+    if (i >= count) break;
+    vec4 plane = p9GeometryPlane(geometry, geometrySize, row, i);
+    float s = dot(plane.xyz, q) - plane.w;
+    face = s > worst ? plane : face;
+    worst = max(worst, s);
+  }
+  // Within float noise of the boundary counts as inside: moving a point on a face by noise would
+  // make a ray along that face hit or miss it by chance.
+  float tolerance = P9_PARALLAX_FACE_TOLERANCE * (1.0 + dot(abs(q), vec3(1.0)));
+  vec3 nearest = q;
+  if (worst > tolerance) {
+    // Divided by |n|^2: a half-precision normal is 1 +- 5e-4 long, and projecting with it as if
+    // unit would leave the point off its own plane by more than the tolerance.
+    nearest = q - face.xyz * (worst / max(dot(face.xyz, face.xyz), 1.0e-18));
+    float violation = -P9_PARALLAX_FAR;
+    for (int i = 0; i < P9_MAX_PLANES; i++) {
+      if (i >= count) break;
+      vec4 plane = p9GeometryPlane(geometry, geometrySize, row, i);
+      violation = max(violation, dot(plane.xyz, nearest) - plane.w);
+    }
+    if (violation > tolerance) {
+      float best = P9_PARALLAX_FAR;
+      for (int block = 0; block < P9_EDGE_LOOP_BLOCKS; block++) {
+        for (int k = 0; k < P9_EDGE_LOOP_INNER; k++) {
+          int e = block * P9_EDGE_LOOP_INNER + k;
+          if (e >= edges) break;
+          vec3 a = p9GeometryEdge(geometry, geometrySize, row, count, e, 0);
+          vec3 ab = p9GeometryEdge(geometry, geometrySize, row, count, e, 1) - a;
+          float t = clamp(dot(q - a, ab) / max(dot(ab, ab), 1.0e-18), 0.0, 1.0);
+          vec3 c = a + ab * t;
+          float d2 = dot(q - c, q - c);
+          nearest = d2 < best ? c : nearest;
+          best = min(best, d2);
+        }
+      }
+    }
+  }
+  return vec4(nearest, length(q - nearest));
+}
 
 // Mode "convex": the planes of geometry-texture row `row` ((unit normal, distance from the sample
-// origin), normals out of the volume; docs/texturepack.md). Two fixed-bound loops: clamp the
-// position into the volume, then the nearest exit plane.
+// origin), normals out of the volume, then the volume's edges; docs/texturepack.md). The position
+// is clamped to the volume's nearest point (p9ParallaxConvexClamp), then the nearest exit plane.
 vec4 p9ParallaxConvex(vec3 worldPos, vec3 reflectWorld, vec3 origin, sampler2D geometry, vec2 geometrySize, int row,
                       float fadeDistance) {
   vec3 r = p9ParallaxDirection(reflectWorld);
   vec3 q = worldPos - origin;
   int count = p9GeometryHeader(geometry, geometrySize, row).x;
-  // Clamp: project onto every plane the point is outside of (exact for a face; near edges and
-  // corners of non-orthogonal planes it may stay a little outside, which the exit test absorbs).
-  vec3 qc = q;
-  for (int i = 0; i < P9_MAX_PLANES; i++) {
-    if (i >= count) break;
-    vec4 plane = p9GeometryPlane(geometry, geometrySize, row, i);
-    qc -= plane.xyz * max(dot(plane.xyz, qc) - plane.w, 0.0);
-  }
+  vec4 nearest = p9ParallaxConvexClamp(geometry, geometrySize, row, q);
+  vec3 qc = nearest.xyz;
   // Nearest exit: only planes the ray leaves through (dot(n, r) > 0) bound the ray; entry planes
   // and planes behind the point never do.
   float t = P9_PARALLAX_FAR;
@@ -176,17 +239,23 @@ vec4 p9ParallaxConvex(vec3 worldPos, vec3 reflectWorld, vec3 origin, sampler2D g
     float s = max(plane.w - dot(plane.xyz, qc), 0.0) / max(along, P9_PARALLAX_PARALLEL);
     t = along > P9_PARALLAX_PARALLEL ? min(t, s) : t;
   }
-  return vec4(qc + r * t, p9ParallaxFade(length(q - qc), fadeDistance));
+  return vec4(qc + r * t, p9ParallaxFade(nearest.w, fadeDistance));
 }
 
 // Mode "concave": the triangles of row `row` (vertices relative to the sample origin, any
-// winding). The nearest hit at t > tmin (which skips the surface the ray starts on) by
-// Moller-Trumbore with edge-inclusive barycentrics, so a ray through a shared edge hits one of
-// its triangles. No hit (the ray leaves through a gap): a far point along the ray. A concave
-// mesh has no cheap clamp (inside needs a parity count), so w is always 1.
-vec4 p9ParallaxConcave(vec3 worldPos, vec3 reflectWorld, vec3 origin, sampler2D geometry, vec2 geometrySize, int row) {
+// winding). The position is clamped to the nearest point of the volume's convex hull, row
+// `hullRow` (none when negative), and fades by its distance: inside a concave mesh needs a parity
+// count, so a point in a notch of the volume (inside its hull) keeps full strength. Then the
+// nearest hit at t > tmin (which skips the surface the ray starts on) by Moller-Trumbore with
+// edge-inclusive barycentrics, so a ray through a shared edge hits one of its triangles; a ray
+// along a triangle's plane (P9_PARALLAX_IN_PLANE) is not stopped by it. No hit (the ray leaves
+// through a gap): a far point along the ray.
+vec4 p9ParallaxConcave(vec3 worldPos, vec3 reflectWorld, vec3 origin, sampler2D geometry, vec2 geometrySize, int row, int hullRow,
+                       float fadeDistance) {
   vec3 r = p9ParallaxDirection(reflectWorld);
-  vec3 q = worldPos - origin;
+  vec4 nearest = vec4(worldPos - origin, 0.0);
+  if (hullRow >= 0) nearest = p9ParallaxConvexClamp(geometry, geometrySize, hullRow, nearest.xyz);
+  vec3 q = nearest.xyz;
   int count = p9GeometryHeader(geometry, geometrySize, row).x;
   float tmin = 1.0e-3 + 1.0e-5 * (abs(q.x) + abs(q.y) + abs(q.z));
   float t = P9_PARALLAX_FAR;
@@ -199,8 +268,11 @@ vec4 p9ParallaxConcave(vec3 worldPos, vec3 reflectWorld, vec3 origin, sampler2D 
       vec3 e2 = p9GeometryVertex(geometry, geometrySize, row, i, 2) - v0;
       vec3 pv = cross(r, e2);
       float det = dot(e1, pv);
-      // Parallel to the triangle (or a degenerate one): det ~ 0, skipped without dividing by it.
-      bool facing = abs(det) > 1.0e-12 * dot(e1, e1) + 1.0e-30;
+      // Along the triangle's plane (|det| = |e1 x e2| sin(angle to the plane)), or a degenerate
+      // triangle: skipped without dividing by det.
+      vec3 normal = cross(e1, e2);
+      bool facing = det * det > P9_PARALLAX_IN_PLANE * P9_PARALLAX_IN_PLANE * dot(normal, normal) +
+                                    1.0e-12 * dot(e1, e1) * dot(e2, e2) + 1.0e-30;
       float inv = 1.0 / (facing ? det : 1.0);
       vec3 tv = q - v0;
       vec3 qv = cross(tv, e1);
@@ -211,7 +283,7 @@ vec4 p9ParallaxConcave(vec3 worldPos, vec3 reflectWorld, vec3 origin, sampler2D 
       t = hit ? s : t;
     }
   }
-  return vec4(q + r * t, 1.0);
+  return vec4(q + r * t, p9ParallaxFade(nearest.w, fadeDistance));
 }
 #endif  // P9_PARALLAX_GEOMETRY
 

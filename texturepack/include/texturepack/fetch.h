@@ -26,11 +26,14 @@ struct GeometryRowHeader {
   int count = 0;
   int mode = 0;  // P9_GEOMETRY_MODE_CONVEX / P9_GEOMETRY_MODE_CONCAVE
   int flags = 0;
+  int edges = 0;  // a convex row's stored edges
 };
 // p9GeometryHeader: the header texel converted with int() (truncation, as GLSL's ivec3()).
 GeometryRowHeader FetchGeometryHeader(const GeometryTexture& texture, int row);
 // p9GeometryPlane: (unit normal, distance from the sample origin).
 glm::vec4 FetchGeometryPlane(const GeometryTexture& texture, int row, int plane);
+// p9GeometryEdge for ends 0 and 1 of `edge` of a convex row (its header gives the plane count).
+std::array<glm::vec3, 2> FetchGeometryEdge(const GeometryTexture& texture, int row, int edge);
 // p9GeometryVertex for vertices 0..2: the triangle relative to the sample origin.
 std::array<glm::vec3, 3> FetchGeometryTriangle(const GeometryTexture& texture, int row, int triangle);
 

@@ -29,6 +29,7 @@ enum class GeometryKind : std::uint8_t {
 
 inline constexpr int kGeometryTexelsPerPlane = P9_GEOMETRY_TEXELS_PER_PLANE;
 inline constexpr int kGeometryTexelsPerTriangle = P9_GEOMETRY_TEXELS_PER_TRIANGLE;
+inline constexpr int kGeometryTexelsPerEdge = P9_GEOMETRY_TEXELS_PER_EDGE;
 inline constexpr int kGeometryLayoutVersion = P9_GEOMETRY_VERSION;
 
 // Limits a packed texture must respect. Defaults: D3D9 hardware of the ps_3_0 generation reports
@@ -45,7 +46,7 @@ struct GeometryLimits {
 };
 
 // A packed geometry texture. Row r is the row of the r-th input; texel 0 of each row is the
-// header (count, mode, flags, 0), then count items; unused texels are 0.
+// header (count, mode, flags, edges), then count items (and a convex row's edges); unused texels are 0.
 struct GeometryTexture {
   int width = 0;
   int rows = 0;
@@ -66,6 +67,7 @@ struct GeometryTexture {
 struct GeometryRowLayout {
   GeometryKind kind = GeometryKind::kConvexPlanes;
   int count = 0;        // planes or triangles
+  int edges = 0;        // a convex row's edges (ConvexEdges of its planes), after the planes
   int first_texel = 1;  // texel index of item 0 (after the header)
   int texel_count = 1;  // header included
 };

@@ -52,6 +52,11 @@ struct GeometryPackResult {
 // packer and by the precision report.
 std::vector<glm::dvec4> RelativePlanes(const GeometryRowInput& row);
 std::vector<std::array<glm::dvec3, 3>> RelativeTriangles(const GeometryRowInput& row);
+// A convex row's edges relative to the origin (mathlib's ConvexEdges of RelativePlanes), which
+// the packer stores after the planes for the shaders' nearest-point clamp. With `stored`, the
+// edges of the planes as that precision stores them: the packer's, so a half row's edges lie on
+// its own (rounded) planes and the clamp's face and edge tests agree; without, the exact ones.
+std::vector<std::array<glm::dvec3, 2>> RelativeEdges(const GeometryRowInput& row, std::optional<GeometryPrecision> stored = std::nullopt);
 
 // The stored value of `value` in `precision` (half rounding for kRGBA16F, float rounding otherwise).
 float RoundToPrecision(double value, GeometryPrecision precision);
