@@ -10,3 +10,14 @@ p9_test(parallax_render_tests
 target_compile_definitions(parallax_render_tests PRIVATE
   P9_STDSHADERS_GLSL_DIR="${CMAKE_SOURCE_DIR}/stdshaders/shaders"
   P9_TEXTUREPACK_GLSL_DIR="${P9_TEXTUREPACK_GLSL_INCLUDE_DIR}")
+
+# Independent ground truth: the shipped lookup (common/envmap_lookup.inc, the registers of
+# stdshaders/envmapparallax.h, PackGeometry's texture) on the device against constructed answers
+# and Embree (reference's RayTracer). The truth calls nothing of mathlib, the shader's C++ port
+# (which texturepack loads for the edges it packs).
+p9_test(parallax_truth_tests
+  SOURCES truth_test.cpp
+  LIBS p9::stdshaders_headers p9::materialsystem p9::reference p9::texturepack p9::shaderapi p9::shadercompile)
+target_compile_definitions(parallax_truth_tests PRIVATE
+  P9_STDSHADERS_GLSL_DIR="${CMAKE_SOURCE_DIR}/stdshaders/shaders"
+  P9_TEXTUREPACK_GLSL_DIR="${P9_TEXTUREPACK_GLSL_INCLUDE_DIR}")
