@@ -143,7 +143,7 @@ ConvexClamp ClampToConvex(glm::dvec3 q, std::span<const RelativePlane> planes, s
   }
   const glm::dvec3 a = glm::abs(q);
   const double tolerance = kParallaxFaceTolerance * (1.0 + a.x + a.y + a.z);
-  if (worst <= tolerance) return {q, 0.0};  // within float noise of the boundary: inside
+  if (worst <= 0.0) return {q, 0.0};
   ConvexClamp nearest{q - normal * (worst / std::max(glm::dot(normal, normal), 1.0e-18)), 0.0};  // |n| != 1 in half
   double violation = -kParallaxFar;
   for (const RelativePlane& plane : planes) violation = std::max(violation, glm::dot(glm::dvec3(plane), nearest.point) - plane.w);

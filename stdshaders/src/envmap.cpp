@@ -49,7 +49,8 @@ std::vector<SpecConstant> LoopBoundConstants(int geometry_width, int mode, int c
   const int texels = std::max(geometry_width - 1, 1);
   int planes = texels, triangles = texels / 3;
   if (count > 0 && mode == static_cast<int>(ParallaxMode::kConvex)) planes = count, triangles = 1;
-  if (count > 0 && mode == static_cast<int>(ParallaxMode::kConcave)) planes = std::max(hull_count, 1), triangles = count;
+  if (count > 0 && mode == static_cast<int>(ParallaxMode::kConcave))
+    planes = hull_count <= kMaxConcaveHullPlanes ? std::max(hull_count, 1) : 1, triangles = count;
   return {{1, static_cast<std::uint32_t>(std::clamp(planes, 1, kMaxParallaxPlanes))},
           {2, static_cast<std::uint32_t>(std::clamp(triangles, 1, kMaxParallaxTriangles))}};
 }

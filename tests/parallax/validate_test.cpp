@@ -80,6 +80,21 @@ TEST(ParallaxProfiles, GeometryModesFitPs30WithTheirLoopBounds) {
   }
 }
 
+TEST(ParallaxProfiles, TheLargestConcaveRowFitsWithItsLargestHull) {
+  // kMaxParallaxTriangles triangles clamped with a hull of kMaxConcaveHullPlanes planes (the
+  // bounds stdshaders allows together) stay under ps_3_0's executed budget; a 255-plane hull does not.
+  ValidateOptions options;
+  options.profile = Profile::kPs30;
+  options.include_dirs = test::ParallaxIncludeDirs();
+  const std::string call = "p9ParallaxConcave(v_world, v_reflect, c21.xyz, Geometry, c25.xy, int(c25.z), int(c25.w), 8.0)";
+  options.defines = {{"P9_MAX_TRIANGLES", "768"}, {"P9_MAX_PLANES", "64"}};
+  const ValidationResult fits = ValidateShader(Wrapper(call, true), options);
+  EXPECT_TRUE(fits.ok()) << DescribeEstimate(fits.slots, Profile::kPs30);
+  std::cout << "concave, 768 triangles, 64-plane hull (ps_3_0): " << DescribeEstimate(fits.slots, Profile::kPs30) << "\n";
+  options.defines = {{"P9_MAX_TRIANGLES", "768"}, {"P9_MAX_PLANES", "255"}};
+  EXPECT_FALSE(ValidateShader(Wrapper(call, true), options).ok());
+}
+
 TEST(ParallaxProfiles, TheLargestConcaveBoundBreaksTheExecutedBudget) {
   // 1365 triangles (texturepack's row limit) x ~70 instructions exceeds ps_3_0's 65,535 executed
   // instructions: the bound must come from the scene, never the worst case.

@@ -26,10 +26,10 @@ inline constexpr double kParallaxEpsilon = 1.0e-8;       // smallest |denominato
 inline constexpr double kParallaxParallel = 1.0e-6;      // convex: |dot(n, r)| below this is parallel (P9_PARALLAX_PARALLEL)
 inline constexpr double kParallaxFar = 1.0e8;            // distance along the ray when nothing is hit
 inline constexpr double kParallaxFadeDistance = 8.0;     // default fade distance outside a volume
-// Convex clamp: float noise of a plane test, as a multiple of (1 + |q|_1), q the point being
-// clamped (P9_PARALLAX_FACE_TOLERANCE). A point outside by less is inside; the projection onto
-// the most violated plane is the nearest point when it is outside no plane by more.
-inline constexpr double kParallaxFaceTolerance = 4.0e-6;
+// Convex clamp: the projection onto the most violated plane is the nearest point when it is
+// outside no plane by more than this times (1 + |q|_1), q the point being clamped
+// (P9_PARALLAX_FACE_TOLERANCE).
+inline constexpr double kParallaxFaceTolerance = 4.0e-7;
 // Concave: a triangle whose plane the ray meets at a sine below this is parallel to it
 // (P9_PARALLAX_IN_PLANE); such a triangle never stops the ray.
 inline constexpr double kParallaxInPlane = 1.0e-5;

@@ -25,6 +25,15 @@ inline constexpr int kEnvmapParallaxFirstRegister = 21;
 inline constexpr int kMaxParallaxPlanes = 255;
 inline constexpr int kMaxParallaxTriangles = 768;
 inline constexpr int kEnvmapParallaxRegisterCount = 10;  // c21..c30
+// A concave volume is clamped to (and fades with) its convex hull only when the hull has at most
+// this many planes: 768 triangles and a 64-plane hull are ~58,000 executed ps_3_0 instructions,
+// under the 65,535 budget; a 255-plane hull on top would not be (docs/parallax.md, "Loop bounds").
+inline constexpr int kMaxConcaveHullPlanes = 64;
+
+// The hull row a concave sample's shader clamps with, -1 for none (no hull, or over the bound).
+inline int ConcaveHullRow(const CubemapParallaxParams& params) {
+  return params.hull_row >= 0 && params.hull_count > 0 && params.hull_count <= kMaxConcaveHullPlanes ? params.hull_row : -1;
+}
 
 struct EnvmapParallaxData {
   std::array<float, 4 * kEnvmapParallaxRegisterCount> registers{};  // c21..c30
@@ -68,7 +77,7 @@ inline EnvmapParallaxData MakeEnvmapParallaxData(const CubemapParallaxParams& pa
   const float width = geometry != nullptr ? static_cast<float>(geometry->GetActualWidth()) : 1.0f;
   const float rows = geometry != nullptr ? static_cast<float>(geometry->GetActualHeight()) : 1.0f;
   set(26, params.sphere_radius, static_cast<float>(params.geometry_row), width, rows);
-  set(27, params.aabb_min.x, params.aabb_min.y, params.aabb_min.z, static_cast<float>(params.hull_row));
+  set(27, params.aabb_min.x, params.aabb_min.y, params.aabb_min.z, static_cast<float>(ConcaveHullRow(params)));
   set(28, params.aabb_max.x, params.aabb_max.y, params.aabb_max.z, 0);
   const ObbShaderTerms obb = MakeObbShaderTerms(params.obb, params.origin);
   set(29, obb.unit_origin.x, obb.unit_origin.y, obb.unit_origin.z, 0);

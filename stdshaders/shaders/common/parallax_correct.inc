@@ -45,12 +45,13 @@
 // The distance along the ray when nothing is hit (an open volume): a far point, i.e. no parallax.
 // Both stay inside fp24 range (ps_2_0's minimum precision, about 1e-19..1e19).
 #define P9_PARALLAX_FAR 1.0e8
-// Convex clamp: float noise of the plane tests, as a multiple of (1 + |q|_1), q the shaded point
-// relative to the sample origin (the projection q - n s cancels digits of q, so its float error
-// grows with |q|; this is about 16 such roundings). A point outside by less is not moved, and the
-// projection onto the most violated plane is the nearest point when it is outside no plane by
-// more, so noise never sends a face point to the edge search (mathlib's kParallaxFaceTolerance).
-#define P9_PARALLAX_FACE_TOLERANCE 4.0e-6
+// Convex clamp: the projection onto the most violated plane is the nearest point when it is
+// outside no plane by more than this times (1 + |q|_1), q the shaded point relative to the sample
+// origin (the projection cancels digits of q, so its float error grows with |q|: about 7 roundings).
+// Noise beyond it only sends a face point near an edge to the edge search, which then finds the
+// same point; a larger tolerance would accept projections just past an edge (mathlib's
+// kParallaxFaceTolerance).
+#define P9_PARALLAX_FACE_TOLERANCE 4.0e-7
 // Concave: a ray within this sine of a triangle's plane runs along it and is not stopped by it.
 // Storing the vertices in float tilts a triangle's plane by about 1e-7 x |vertex| / |edge|, so a
 // smaller threshold let rounding decide whether a ray along a wall hits it (mathlib's
@@ -185,11 +186,11 @@ vec4 p9ParallaxConvexClamp(sampler2D geometry, vec2 geometrySize, int row, vec3 
     face = s > worst ? plane : face;
     worst = max(worst, s);
   }
-  // Within float noise of the boundary counts as inside: moving a point on a face by noise would
-  // make a ray along that face hit or miss it by chance.
+  // Every point outside is projected, however little: one left just outside a wall would see the
+  // wall itself beyond tmin and stop there.
   float tolerance = P9_PARALLAX_FACE_TOLERANCE * (1.0 + dot(abs(q), vec3(1.0)));
   vec3 nearest = q;
-  if (worst > tolerance) {
+  if (worst > 0.0) {
     // Divided by |n|^2: a half-precision normal is 1 +- 5e-4 long, and projecting with it as if
     // unit would leave the point off its own plane by more than the tolerance.
     nearest = q - face.xyz * (worst / max(dot(face.xyz, face.xyz), 1.0e-18));
