@@ -1,6 +1,7 @@
 // The double-precision reference on cases with known answers: a box room (centre, off-centre,
 // corners, faces, rays parallel to faces) in every box-capable mode, a sphere, far from the world
-// origin, the edge fade, and the dissertation prototype's plane choice against the fixed one.
+// origin, the edge fade, a turned box (IntersectLineObb) and an L room (IntersectRayTriangles),
+// and the dissertation prototype's plane choice against the fixed one.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -92,6 +93,99 @@ TEST(ParallaxReference, OffCentrePointsMatchTheExactExit) {
       if (HasFailure()) return;
     }
   }
+}
+
+// A box turned about two axes and scaled unevenly, as world -> unit rows and as relative planes.
+struct TurnedBox {
+  dvec3 centre{40, -25, 70}, half{180, 60, 35};
+  dvec3 axis[3];
+  TurnedBox() {
+    const double a = 0.6, b = 0.35;  // about z, then about the turned x
+    const dvec3 x(std::cos(a), std::sin(a), 0), y0(-std::sin(a), std::cos(a), 0), z0(0, 0, 1);
+    axis[0] = x;
+    axis[1] = y0 * std::cos(b) + z0 * std::sin(b);
+    axis[2] = -y0 * std::sin(b) + z0 * std::cos(b);
+  }
+  ObbRows Rows() const {
+    ObbRows rows;
+    for (int i = 0; i < 3; ++i) {
+      const dvec3 r = axis[i] / (2.0 * half[i]);
+      rows[static_cast<std::size_t>(i)] = glm::dvec4(r, 0.5 - glm::dot(r, centre));
+    }
+    return rows;
+  }
+  std::vector<RelativePlane> Planes(dvec3 origin) const {
+    std::vector<RelativePlane> planes;
+    for (int i = 0; i < 3; ++i)
+      for (double side : {1.0, -1.0}) planes.push_back(ToRelativePlane(glm::dvec4(side * axis[i], side * glm::dot(axis[i], centre) + half[i]), origin));
+    return planes;
+  }
+  dvec3 Inside(std::mt19937& rng) const {
+    std::uniform_real_distribution<double> d(-0.999, 0.999);
+    return centre + axis[0] * half.x * d(rng) + axis[1] * half.y * d(rng) + axis[2] * half.z * d(rng);
+  }
+};
+
+TEST(ParallaxReference, TurnedBoxMatchesTheExactObbExit) {
+  // IntersectLineObb on rows that are not diagonal (turned about two axes, uneven scale), against
+  // CorrectObb and CorrectConvex from points inside: the two exits agree with the exact one.
+  const TurnedBox box;
+  const dvec3 origin = box.centre + dvec3(10, 5, -3);
+  const auto planes = box.Planes(origin);
+  const auto edges = ConvexEdges(planes);
+  EXPECT_EQ(edges.size(), 12u);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> d(-1.0, 1.0);
+  for (int i = 0; i < 1000; ++i) {
+    const dvec3 p = box.Inside(rng), r(d(rng), d(rng), d(rng));
+    if (glm::length(r) < 1e-3) continue;
+    const auto hit = IntersectLineObb(p, glm::normalize(r), box.Rows());
+    ASSERT_TRUE(hit.has_value());
+    const dvec3 exact = p + glm::normalize(r) * hit->exit - origin;
+    ExpectNear(CorrectObb(p, r, origin, box.Rows()).direction, exact, 1e-8, "obb");
+    ExpectNear(CorrectConvex(p, r, origin, planes, edges).direction, exact, 1e-8, "convex");
+    if (HasFailure()) return;
+  }
+}
+
+TEST(ParallaxReference, LRoomMatchesTheExactTriangleHit) {
+  // An L room (the box minus its +x +y quarter): a ray from one arm can cross the notch's walls,
+  // so the nearest of several hits matters. IntersectRayTriangles (plane, then exact barycentrics)
+  // against CorrectConcave from points inside either arm.
+  const dvec3 origin(-100, -40, 60);
+  std::vector<RelativeTriangle> tris;
+  auto quad = [&](dvec3 a, dvec3 b, dvec3 c, dvec3 e) {
+    tris.push_back({a - origin, b - origin, c - origin});
+    tris.push_back({a - origin, c - origin, e - origin});
+  };
+  const double xs[3] = {-200, 0, 200}, ys[3] = {-100, 0, 100};
+  for (double z : {0.0, 128.0}) {
+    quad({xs[0], ys[0], z}, {xs[2], ys[0], z}, {xs[2], ys[1], z}, {xs[0], ys[1], z});
+    quad({xs[0], ys[1], z}, {xs[1], ys[1], z}, {xs[1], ys[2], z}, {xs[0], ys[2], z});
+  }
+  const double outline[6][2] = {{xs[0], ys[0]}, {xs[2], ys[0]}, {xs[2], ys[1]}, {xs[1], ys[1]}, {xs[1], ys[2]}, {xs[0], ys[2]}};
+  for (int i = 0; i < 6; ++i) {
+    const auto& a = outline[i];
+    const auto& b = outline[(i + 1) % 6];
+    quad({a[0], a[1], 0}, {b[0], b[1], 0}, {b[0], b[1], 128}, {a[0], a[1], 128});
+  }
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> x(-199, 199), y(-99, 99), z(1, 127), d(-1.0, 1.0);
+  int several = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const dvec3 p(x(rng), y(rng), z(rng));
+    if (p.x > 0 && p.y > 0) continue;  // the notch is outside the room
+    const dvec3 r = dvec3(d(rng), d(rng), d(rng));
+    if (glm::length(r) < 1e-3) continue;
+    const dvec3 q = p - origin, u = glm::normalize(r);
+    const auto t = IntersectRayTriangles(q, u, tris, 1e-3 + 1e-5 * (std::abs(q.x) + std::abs(q.y) + std::abs(q.z)));
+    ASSERT_TRUE(t.has_value());
+    // A ray whose line crosses the notch's walls has hits beyond the first.
+    if (IntersectRayTriangles(q, u, tris, *t + 1e-6)) ++several;
+    ExpectNear(CorrectConcave(p, r, origin, tris).direction, q + u * *t, 1e-7, "concave");
+    if (HasFailure()) return;
+  }
+  EXPECT_GT(several, 20);  // the case the nearest-hit choice decides (37 of ~1500 here)
 }
 
 TEST(ParallaxReference, CornersEdgesAndFaces) {

@@ -20,8 +20,9 @@ namespace p9 {
 
 inline constexpr int kEnvmapParallaxFirstRegister = 21;
 // The loop bounds the ps_3_0 convex/concave shaders are validated at (their P9_SPEC_CONSTANT
-// defaults): 255 planes is one ps_3_0 `loop`; 768 triangles are three nested blocks of 256. The
-// compile refuses volumes over them, since a shader would silently skip the rest.
+// defaults): 255 planes is one ps_3_0 `loop`; 768 triangles are four blocks of 192 (the fewest
+// equal blocks of at most 255, parallax_correct.inc). The compile refuses volumes over them,
+// since a shader would silently skip the rest.
 inline constexpr int kMaxParallaxPlanes = 255;
 inline constexpr int kMaxParallaxTriangles = 768;
 inline constexpr int kEnvmapParallaxRegisterCount = 10;  // c21..c30

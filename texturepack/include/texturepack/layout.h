@@ -21,7 +21,8 @@ enum class GeometryPrecision : std::uint8_t {
 std::string_view GeometryPrecisionName(GeometryPrecision precision);
 
 // What a row holds. The values are p9::ParallaxMode's (materialsystem/icubemaptexture.h), written
-// to the header texel so a shader can check a row against the mode it was specialised for.
+// to the header texel. No shader reads it (a shader's MODE combo already says what its row holds);
+// the EXR reader checks it, and tools and tests read it to decode a row.
 enum class GeometryKind : std::uint8_t {
   kConvexPlanes = P9_GEOMETRY_MODE_CONVEX,
   kConcaveTriangles = P9_GEOMETRY_MODE_CONCAVE,
