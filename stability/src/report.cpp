@@ -33,6 +33,7 @@ std::string ReportJson(const Report& report) {
     e["nan_or_inf"] = c.nan_or_inf;
     e["max_angle_error_rad"] = c.max_angle_error_rad;
     e["p99_angle_error_rad"] = c.p99_angle_error_rad;
+    e["p999_angle_error_rad"] = c.p999_angle_error_rad;
     e["max_ulp"] = c.max_ulp;
     e["compared"] = c.compared;
     e["faded_out"] = c.faded_out;
@@ -46,7 +47,15 @@ std::string ReportJson(const Report& report) {
     e["contrast"] = c.contrast;
     if (c.contrast) e["contrast_of"] = c.contrast_of;
     if (c.contrast) e["expected_p99_angle_above_rad"] = c.p99_angle_bound;
-    else e["bound_max_angle_rad"] = c.max_angle_bound, e["bound_p99_angle_rad"] = c.p99_angle_bound;
+    else {
+      // Regression bounds (null: the max is not asserted), and the spec bound on its statistic.
+      if (c.MaxAsserted()) e["bound_max_angle_rad"] = c.max_angle_bound;
+      else e["bound_max_angle_rad"] = nullptr;
+      e["bound_p99_angle_rad"] = c.p99_angle_bound;
+      e["bound_p999_angle_rad"] = c.p999_angle_bound;
+      e["spec"] = {{"statistic", c.spec_statistic}, {"measured_rad", c.SpecStatistic()}, {"bound_rad", c.spec_angle_bound},
+                   {"range", c.spec_range}, {"distance", c.spec_distance}};
+    }
     e["description"] = c.description;
     j["cases"].push_back(std::move(e));
   }
@@ -64,17 +73,25 @@ std::string ReportMarkdown(const Report& report, std::string_view command_line) 
         "double-precision reference of `mathlib/parallax.h` runs on the same float inputs. *angle* = the angle between "
         "the two directions; *ulp* = the largest component difference in ulps of the reference's largest component "
         "(float-rounded); reference *stored* = the geometry as the device reads it (the function's own arithmetic), "
-        "*exact* = the unrounded geometry (storage precision included). Contrast cases are not shipped code.\n\n";
-  md << "| case | function | ref | inputs | NaN/Inf | max angle (rad) | p99 angle (rad) | max ulp | max fade error | bound (max / p99) |\n";
-  md << "|---|---|---|---|---|---|---|---|---|---|\n";
+        "*exact* = the unrounded geometry (storage precision included). Contrast cases are not shipped code. *Regression "
+        "bound*: about twice this machine's full-grid figure (`-`: the max is not asserted, its grid holds inputs where "
+        "the true answer jumps). *Spec bound*: derived from float precision over the case's range R (largest |q|) and D "
+        "(nearest face from the sample origin), on the statistic named (docs/accuracy.md, \"Spec bounds\").\n\n";
+  md << "| case | function | ref | inputs | NaN/Inf | max angle (rad) | p99 angle (rad) | p99.9 angle (rad) | max ulp | max fade error | "
+        "regression bound (max / p99 / p99.9) | spec bound (statistic: bound; R / D) |\n";
+  md << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const CaseResult& c : report.cases) {
     md << "| `" << c.name << "` | " << c.function << " | " << c.reference << " | " << c.inputs << " | " << c.nan_or_inf << " | "
-       << Sci(c.max_angle_error_rad) << " | " << Sci(c.p99_angle_error_rad) << " | " << Sci(c.max_ulp) << " | "
-       << Sci(c.max_fade_error) << " | ";
-    if (c.contrast && c.p99_angle_bound > 0.0) md << "contrast: p99 > " << Sci(c.p99_angle_bound) << " and > 5x `" << c.contrast_of << "`";
-    else if (c.contrast) md << "comparison with `" << c.contrast_of << "`";
-    else md << Sci(c.max_angle_bound) << " / " << Sci(c.p99_angle_bound);
-    md << " |\n";
+       << Sci(c.max_angle_error_rad) << " | " << Sci(c.p99_angle_error_rad) << " | " << Sci(c.p999_angle_error_rad) << " | "
+       << Sci(c.max_ulp) << " | " << Sci(c.max_fade_error) << " | ";
+    if (c.contrast && c.p99_angle_bound > 0.0) md << "contrast: p99 > " << Sci(c.p99_angle_bound) << " and > 5x `" << c.contrast_of << "` | |";
+    else if (c.contrast) md << "comparison with `" << c.contrast_of << "` | |";
+    else {
+      md << (c.MaxAsserted() ? Sci(c.max_angle_bound) : std::string("-")) << " / " << Sci(c.p99_angle_bound) << " / "
+         << Sci(c.p999_angle_bound) << " | " << c.spec_statistic << ": " << Sci(c.spec_angle_bound) << "; " << Sci(c.spec_range)
+         << " / " << Sci(c.spec_distance) << " |";
+    }
+    md << "\n";
   }
   md << "\n## Cases\n\n";
   for (const CaseResult& c : report.cases) md << "* `" << c.name << "`: " << c.description << "\n";

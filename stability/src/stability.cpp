@@ -11,6 +11,7 @@
 #include <random>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -67,7 +68,14 @@ struct Case {
   bool contrast = false;
   std::string contrast_of;
   bool exact_reference = false;
-  double max_bound = 0.0, p99_bound = 0.0;
+  double max_bound = 0.0, p99_bound = 0.0, p999_bound = 0.0;
+  std::string spec_statistic = "max";
+  double spec_bound = 0.0;
+  // The case's geometry for its spec bound (SpecBound): the largest |q| compared (the volume's
+  // farthest corner from the sample origin plus the fade distance), the smallest distance from the
+  // sample origin to a face the ray can leave through, and the geometry's storage precision.
+  double range = 0.0, distance = 0.0;
+  bool half_geometry = false;
   // Volume as the device reads it.
   glm::vec3 box_lo{0.0f}, box_hi{0.0f};
   std::array<glm::vec4, 3> rows{};
@@ -400,8 +408,56 @@ GeometryRowInput ConvexRow(const Volume& v) {
   return row;
 }
 
+// The geometry of a case's spec bound (SpecBound, docs/accuracy.md "Spec bounds"): R, the largest
+// coordinate magnitude relative to the sample origin that the arithmetic meets (the volume's
+// farthest corner plus the fade distance: points farther out are faded out and not compared), and
+// D, the smallest distance from the sample origin to a face a ray can leave through. A position
+// error e at the hit turns into an angle of at most e / |hit| <= e / D. Unrotated volumes (aabb,
+// concave, an unrotated box) round per axis: the error on axis a is at most u R_a, and
+// the hit on a face of axis a is at least D_a away, so rho = max_a R_a / D_a (R_a without the fade
+// distance: clamping onto an axis plane is exact); rotated planes and bevels mix
+// the components (dot(n, q)), so rho = R / D. Returned as (range, distance) with range / distance
+// = rho (per axis: the worst axis's R_a and D_a).
+std::pair<double, double> RangeAndDistance(const Volume& v, double fade_distance) {
+  if (v.shape == Shape::kSphere) return {v.half.x, v.half.x};  // |q| <= radius after the clamp; |hit| = radius
+  std::vector<std::pair<dvec3, double>> faces;  // (unit normal, distance from the sample origin)
+  if (v.shape == Shape::kL) {
+    for (const auto& t : v.WorldTriangles()) {
+      const dvec3 n = glm::normalize(glm::cross(t[1] - t[0], t[2] - t[0]));
+      faces.emplace_back(n, std::abs(glm::dot(n, t[0] - v.origin)));
+    }
+  } else {
+    for (const dvec4& plane : v.WorldPlanes()) faces.emplace_back(dvec3(plane), plane.w - glm::dot(dvec3(plane), v.origin));
+  }
+  dvec3 extent(0.0);  // per axis, the largest |corner - origin|
+  double range = 0.0;
+  for (int k = 0; k < 8; ++k) {
+    const dvec3 corner(k & 1 ? v.half.x : -v.half.x, k & 2 ? v.half.y : -v.half.y, k & 4 ? v.half.z : -v.half.z);
+    const dvec3 q = v.World(corner) - v.origin;
+    extent = glm::max(extent, glm::abs(q));
+    range = std::max(range, glm::length(q));
+  }
+  const bool axis_aligned = v.rot == glm::dmat3(1.0) && v.shape != Shape::kConvex;  // bevels are not axis planes
+  if (!axis_aligned) {
+    double distance = std::numeric_limits<double>::infinity();
+    for (const auto& f : faces) distance = std::min(distance, f.second);
+    return {range + fade_distance, distance};
+  }
+  std::pair<double, double> worst{0.0, 1.0};
+  for (int a = 0; a < 3; ++a) {
+    double distance = std::numeric_limits<double>::infinity();
+    for (const auto& f : faces)
+      if (std::abs(f.first[a]) > 0.5) distance = std::min(distance, f.second);
+    const double r = extent[a];  // the per-axis clamp is exact (min/max, or an axis plane's projection): no fade term
+    if (r / distance > worst.first / worst.second) worst = {r, distance};
+  }
+  return worst;
+}
+
 // Sets the case's volume data (as the device reads it) and the reference geometry.
 void SetVolume(Case& c, const Volume& v, GeometryPrecision precision = GeometryPrecision::kRGBA32F) {
+  std::tie(c.range, c.distance) = RangeAndDistance(v, c.fade_distance);
+  c.half_geometry = precision == GeometryPrecision::kRGBA16F;
   const dvec3 lo = v.center - v.half, hi = v.center + v.half;
   c.box_lo = F(lo);
   c.box_hi = F(hi);
@@ -483,77 +539,84 @@ std::string Fmt(double x) {
 
 // Documented bounds (docs/accuracy.md): {max, p99} per shipped case family, radians.
 struct Bound {
-  double max, p99;
+  double max, p99, p999 = 0.0;
 };
 
-// Documented bounds (docs/accuracy.md) of the shipped cases, radians: about twice the largest
-// error measured over the full 16384-input grids on llvmpipe, rounded up to 1-2-5 (the test's
-// reduced grids are prefixes of the same grids). Max bounds of 1 rad and more are the grids with
-// true discontinuities (a ray along a concave triangle's edge) or half-precision planes; their p99
-// is the meaningful bound there (docs/accuracy.md, "What the numbers mean").
+// No regression bound on the max: the case's grid holds inputs where the true answer jumps (a ray
+// along a face from a point on it, along a concave triangle's edge, a point on a half-precision
+// plane's wrong side), so its max measures those inputs; p99.9 is asserted instead.
+constexpr double kMaxNotAsserted = 3.141592653589793;
+
+// Regression bounds (docs/accuracy.md) of the shipped cases, radians, {max, p99, p99.9}: about
+// twice the figure measured over the full 16384-input grids on llvmpipe (GCC build), rounded up to
+// 1-2-5; tests/stability runs the same grids. kMaxNotAsserted: the max is dominated by inputs where
+// the true answer jumps (rays along a face from a point on it, along a concave triangle's edge, a
+// point on the wrong side of a half-precision plane), so the p99.9 is the asserted statistic
+// (docs/accuracy.md, "What the numbers mean"). The a-priori bound each case must also meet is
+// SpecBound's, computed from the case's parameters.
 Bound ShippedBound(const std::string& name) {
   static const std::vector<std::pair<std::string, Bound>> bounds = {
-      {"sphere_parallel_rays", {1e-03, 2e-05}},
-      {"sphere_faces_edges_corners", {5e-04, 5e-06}},
-      {"sphere_outside", {1e-03, 1e-05}},
-      {"aabb_parallel_rays", {5e-06, 5e-07}},
-      {"aabb_faces_edges_corners", {2e-06, 5e-07}},
-      {"aabb_outside", {5e-06, 5e-07}},
-      {"obb_parallel_rays", {5e-02, 5e-07}},
-      {"obb_faces_edges_corners", {5e-03, 2e-06}},
-      {"obb_outside", {5e-05, 1e-05}},
-      {"convex_parallel_rays", {5e-02, 5e-07}},  // max: grazing rays off a rotated face edge
-      {"convex_faces_edges_corners", {5e-04, 2e-06}},
-      {"convex_outside", {5e-04, 1e-05}},
-      {"concave_parallel_rays", {3e+00, 5e-07}},
-      {"concave_faces_edges_corners", {5e-06, 5e-07}},
-      {"concave_outside", {1e-05, 5e-07}},
-      {"sphere_at_16384", {5e-04, 5e-06}},
-      {"sphere_at_32768", {5e-04, 5e-06}},
-      {"sphere_at_100000", {5e-04, 5e-06}},
-      {"aabb_at_16384", {5e-07, 2e-07}},
-      {"aabb_at_32768", {1e-06, 2e-07}},
-      {"aabb_at_100000", {5e-07, 2e-07}},
-      {"obb_at_16384", {1e-04, 5e-06}},
-      {"obb_at_32768", {5e-04, 5e-06}},
-      {"obb_at_100000", {2e-03, 5e-06}},
-      {"convex_at_16384", {5e-04, 5e-06}},
-      {"convex_at_32768", {5e-04, 5e-06}},
-      {"convex_at_100000", {2e-04, 5e-06}},
-      {"concave_at_16384", {2e-06, 5e-07}},
-      {"concave_at_32768", {5e-06, 5e-07}},
-      {"concave_at_100000", {1e-06, 5e-07}},
-      {"none_extreme", {1e-10, 1e-10}},
-      {"sphere_extreme", {2e-03, 1e-03}},
-      {"aabb_extreme", {1e-06, 2e-07}},
-      {"obb_extreme", {5e-03, 2e-03}},
-      {"convex_extreme", {1e-01, 2e-03}},
-      {"concave_extreme", {3e+00, 5e-05}},
-      {"sphere_under_1_unit", {5e-04, 5e-06}},
-      {"sphere_over_10000", {5e-04, 5e-06}},
-      {"aabb_under_1_unit", {5e-07, 2e-07}},
-      {"aabb_over_10000", {2e-05, 5e-07}},
-      {"obb_under_1_unit", {1e-02, 2e-03}},
-      {"obb_over_10000", {5e-04, 1e-06}},
-      {"convex_under_1_unit", {2e+00, 2e-03}},
-      {"convex_over_10000", {1e-03, 1e-06}},
-      {"concave_under_1_unit", {1e-02, 5e-07}},
-      {"concave_over_10000", {5e-05, 5e-07}},
-      {"aabb_flat", {2e-07, 1e-07}},
-      {"aabb_needle", {5e-08, 5e-11}},
-      {"obb_flat", {2e-03, 5e-06}},
-      {"convex_flat", {2e-03, 5e-06}},
-      {"convex_rgba32f_relative_at_origin", {2e-04, 2e-06}},
-      {"convex_rgba16f_relative_at_origin", {2e+00, 1e-02}},
-      {"convex_rgba32f_relative_at_16384", {5e-04, 2e-06}},
-      {"convex_rgba16f_relative_at_16384", {2e+00, 1e-02}},
-      {"convex_rgba32f_relative_at_32768", {1e-03, 2e-06}},
-      {"convex_rgba16f_relative_at_32768", {1e+00, 1e-02}},
-      {"convex_rgba32f_relative_size_100", {5e-03, 2e-05}},
-      {"convex_rgba16f_relative_size_100", {3.2e+00, 1e-01}},
-      {"convex_rgba32f_relative_size_10000", {5e-04, 2e-06}},
-      {"convex_rgba16f_relative_size_10000", {1e+00, 5e-03}},
-      {"convex_2048_rows_texel_centres", {5e-03, 2e-06}},
+      {"sphere_parallel_rays", {1e-03, 5e-06, 2e-05}},
+      {"sphere_faces_edges_corners", {5e-04, 2e-06, 2e-05}},
+      {"sphere_outside", {2e-04, 2e-06, 2e-05}},
+      {"aabb_parallel_rays", {5e-06, 5e-07, 1e-06}},
+      {"aabb_faces_edges_corners", {2e-06, 5e-07, 1e-06}},
+      {"aabb_outside", {5e-06, 5e-07, 1e-06}},
+      {"obb_parallel_rays", {kMaxNotAsserted, 5e-07, 2e-06}},
+      {"obb_faces_edges_corners", {1e-02, 2e-06, 2e-05}},
+      {"obb_outside", {1e-05, 1e-06, 2e-06}},
+      {"convex_parallel_rays", {kMaxNotAsserted, 5e-07, 5e-06}},
+      {"convex_faces_edges_corners", {2e-04, 1e-06, 1e-05}},
+      {"convex_outside", {5e-05, 2e-06, 1e-05}},
+      {"concave_parallel_rays", {5e-06, 5e-07, 1e-06}},
+      {"concave_faces_edges_corners", {5e-06, 5e-07, 1e-06}},
+      {"concave_outside", {2e-05, 5e-07, 1e-06}},
+      {"sphere_at_16384", {5e-05, 1e-06, 1e-05}},
+      {"sphere_at_32768", {1e-04, 1e-06, 5e-06}},
+      {"sphere_at_100000", {5e-04, 1e-06, 1e-05}},
+      {"aabb_at_16384", {1e-06, 2e-07, 5e-07}},
+      {"aabb_at_32768", {5e-07, 2e-07, 5e-07}},
+      {"aabb_at_100000", {1e-06, 2e-07, 5e-07}},
+      {"obb_at_16384", {5e-05, 1e-06, 5e-06}},
+      {"obb_at_32768", {5e-05, 1e-06, 5e-06}},
+      {"obb_at_100000", {2e-03, 1e-06, 1e-05}},
+      {"convex_at_16384", {2e-04, 1e-06, 1e-05}},
+      {"convex_at_32768", {1e-04, 1e-06, 1e-05}},
+      {"convex_at_100000", {1e-04, 2e-06, 1e-05}},
+      {"concave_at_16384", {1e-06, 5e-07, 5e-07}},
+      {"concave_at_32768", {1e-06, 5e-07, 5e-07}},
+      {"concave_at_100000", {1e-06, 5e-07, 5e-07}},
+      {"none_extreme", {1e-10, 1e-10, 1e-10}},
+      {"sphere_extreme", {2e-04, 5e-07, 1e-05}},
+      {"aabb_extreme", {5e-07, 2e-07, 5e-07}},
+      {"obb_extreme", {5e-05, 5e-07, 2e-05}},
+      {"convex_extreme", {1e-04, 5e-07, 1e-04}},
+      {"concave_extreme", {kMaxNotAsserted, 2e-07, 5e-07}},
+      {"sphere_under_1_unit", {5e-04, 5e-06, 5e-05}},
+      {"sphere_over_10000", {2e-06, 5e-07, 1e-06}},
+      {"aabb_under_1_unit", {5e-07, 2e-07, 5e-07}},
+      {"aabb_over_10000", {2e-05, 5e-07, 2e-06}},
+      {"obb_under_1_unit", {5e-03, 2e-06, 1e-05}},
+      {"obb_over_10000", {5e-04, 1e-06, 5e-06}},
+      {"convex_under_1_unit", {5e-04, 2e-06, 2e-05}},
+      {"convex_over_10000", {2e-03, 1e-06, 5e-06}},
+      {"concave_under_1_unit", {1e-02, 5e-07, 2e-06}},
+      {"concave_over_10000", {2e-06, 5e-07, 1e-06}},
+      {"aabb_flat", {2e-07, 1e-07, 2e-07}},
+      {"aabb_needle", {2e-08, 5e-11, 5e-10}},
+      {"obb_flat", {2e-04, 2e-06, 2e-05}},
+      {"convex_flat", {1e-04, 2e-06, 2e-05}},
+      {"convex_rgba32f_relative_at_origin", {5e-04, 1e-06, 1e-05}},
+      {"convex_rgba16f_relative_at_origin", {kMaxNotAsserted, 5e-03, 2e-02}},
+      {"convex_rgba32f_relative_at_16384", {5e-04, 1e-06, 5e-06}},
+      {"convex_rgba16f_relative_at_16384", {kMaxNotAsserted, 5e-03, 2e-02}},
+      {"convex_rgba32f_relative_at_32768", {2e-04, 1e-06, 1e-05}},
+      {"convex_rgba16f_relative_at_32768", {kMaxNotAsserted, 5e-03, 2e-02}},
+      {"convex_rgba32f_relative_size_100", {5e-05, 1e-06, 5e-06}},
+      {"convex_rgba16f_relative_size_100", {kMaxNotAsserted, 5e-03, 2e-02}},
+      {"convex_rgba32f_relative_size_10000", {1e-04, 1e-06, 5e-06}},
+      {"convex_rgba16f_relative_size_10000", {kMaxNotAsserted, 5e-03, 5e-02}},
+      {"convex_2048_rows_texel_centres", {2e-04, 1e-06, 5e-06}},
   };
   for (const auto& [n, b] : bounds)
     if (n == name) return b;
@@ -565,6 +628,36 @@ double ContrastP99Floor(const std::string& name) {
   if (name == "convex_rgba16f_absolute_at_16384" || name == "convex_rgba16f_absolute_at_32768") return 0.02;
   if (name == "convex_2048_rows_edge_sampling" || name == "convex_prototype") return 0.1;
   return 0.0;
+}
+
+// The spec bound of a shipped case (docs/accuracy.md, "Spec bounds"): an a-priori bound on the
+// angle error derived from float precision, computed from the case's parameters (mode, R and D of
+// RangeAndDistance, storage precision, reference), not measured.
+//   sphere (max):             sqrt(K u) + K u,            K = 8
+//   aabb, obb, convex, concave (p99.9):
+//                             (K u + S u_g) (R / D) / c,  K = 2 / 4 / 6 / 8, S = 3, c = sqrt(0.001)
+// u = 2^-24 (float arithmetic), u_g = the storage roundoff of the geometry when the reference reads
+// the exact (unrounded) planes: 2^-24 in RGBA32F, 2^-11 in RGBA16F (0 with the stored reference),
+// c = the exit incidence |dot(n, r)| above which 99.9% of exits lie (cosine-distributed: a fraction
+// c^2 is below).
+struct Spec {
+  const char* statistic;  // "max" or "p99.9"
+  double bound;
+};
+Spec SpecBound(const Case& c) {
+  constexpr double u = 0x1p-24, half = 0x1p-11;
+  const double incidence = std::sqrt(1.0e-3);
+  const double rho = c.distance > 0.0 ? c.range / c.distance : 0.0;
+  const double ug = c.half_geometry ? half : c.exact_reference ? u : 0.0;
+  auto planes = [&](double k) { return Spec{"p99.9", (k * u + 3.0 * ug) * rho / incidence}; };
+  switch (c.mode) {
+    case kNone: return {"max", 0.0};  // the reflection itself, unchanged
+    case kSphere: return {"max", std::sqrt(8.0 * u) + 8.0 * u};
+    case kAabb: return planes(2.0);
+    case kObb: return planes(4.0);
+    case kConcave: return planes(8.0);
+    default: return planes(6.0);
+  }
 }
 
 std::vector<CaseMaker> Makers() {
@@ -684,6 +777,9 @@ std::vector<CaseMaker> Makers() {
                           v.origin = FloatExact(v.World(0.3 * (u3() - 0.5) * half));
                           volumes.push_back(v);
                           rows.push_back(ConvexRow(v));
+                          // The spec bound takes the row with the largest R / D.
+                          const auto [range, distance] = RangeAndDistance(v, c.fade_distance);
+                          if (c.distance == 0.0 || range / distance > c.range / c.distance) c.range = range, c.distance = distance;
                         }
                         // The width (>= 9) at which edge addressing misreads the most plane texels.
                         int best_width = 9, best_wrong = -1;
@@ -724,7 +820,9 @@ std::vector<CaseMaker> Makers() {
 // Contrast cases and the shipped case each is compared with.
 void MarkContrast(Case& c) {
   const Bound b = ShippedBound(c.name);
-  c.max_bound = b.max, c.p99_bound = b.p99;
+  c.max_bound = b.max, c.p99_bound = b.p99, c.p999_bound = b.p999;
+  const Spec spec = SpecBound(c);
+  c.spec_statistic = spec.statistic, c.spec_bound = spec.bound;
   if (c.mode == kConvexAbsolute) {
     c.contrast = true;
     std::string shipped = c.name;
@@ -736,7 +834,7 @@ void MarkContrast(Case& c) {
     c.contrast = true;
     c.contrast_of = "convex_faces_edges_corners";
   }
-  if (c.contrast) c.max_bound = 0.0, c.p99_bound = ContrastP99Floor(c.name);
+  if (c.contrast) c.max_bound = 0.0, c.p99_bound = ContrastP99Floor(c.name), c.p999_bound = 0.0, c.spec_bound = 0.0;
 }
 
 // ---- the device ----
@@ -861,6 +959,11 @@ CaseResult Measure(const Case& c, const std::vector<glm::vec4>& device) {
   result.contrast_of = c.contrast_of;
   result.max_angle_bound = c.max_bound;
   result.p99_angle_bound = c.p99_bound;
+  result.p999_angle_bound = c.p999_bound;
+  result.spec_statistic = c.spec_statistic;
+  result.spec_angle_bound = c.spec_bound;
+  result.spec_range = c.range;
+  result.spec_distance = c.distance;
   result.inputs = static_cast<std::int64_t>(c.inputs.size());
   std::vector<double> angles;
   angles.reserve(c.inputs.size());
@@ -903,6 +1006,7 @@ CaseResult Measure(const Case& c, const std::vector<glm::vec4>& device) {
     std::sort(angles.begin(), angles.end());
     result.max_angle_error_rad = angles.back();
     result.p99_angle_error_rad = angles[std::min(angles.size() - 1, angles.size() * 99 / 100)];
+    result.p999_angle_error_rad = angles[std::min(angles.size() - 1, angles.size() * 999 / 1000)];
   }
   return result;
 }
@@ -937,9 +1041,18 @@ Report RunStability(const Options& options) {
     CaseResult result = Measure(c, out);
     report.total_inputs += result.inputs;
     report.total_nan_or_inf += result.nan_or_inf;
-    say("[" + std::to_string(++index) + "/" + std::to_string(makers.size()) + "] " + result.name + ": " +
-        std::to_string(result.inputs) + " inputs, " + std::to_string(result.nan_or_inf) + " NaN/Inf, max " +
-        Fmt(result.max_angle_error_rad) + " rad, p99 " + Fmt(result.p99_angle_error_rad) + " rad, " + Fmt(result.max_ulp) + " ulp");
+    std::string line = "[" + std::to_string(++index) + "/" + std::to_string(makers.size()) + "] " + result.name + ": " +
+                       std::to_string(result.inputs) + " inputs, " + std::to_string(result.nan_or_inf) + " NaN/Inf, max " +
+                       Fmt(result.max_angle_error_rad) + " rad, p99 " + Fmt(result.p99_angle_error_rad) + " rad, p99.9 " +
+                       Fmt(result.p999_angle_error_rad) + " rad, " + Fmt(result.max_ulp) + " ulp";
+    if (result.contrast) {
+      line += "; contrast";
+    } else {
+      line += "; regression bound max " + (result.max_angle_bound >= kMaxNotAsserted ? std::string("-") : Fmt(result.max_angle_bound)) +
+              " / p99 " + Fmt(result.p99_angle_bound) + " / p99.9 " + Fmt(result.p999_angle_bound) + "; spec bound " +
+              result.spec_statistic + " " + Fmt(result.spec_angle_bound);
+    }
+    say(line);
     report.cases.push_back(std::move(result));
   }
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

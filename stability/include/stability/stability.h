@@ -27,6 +27,7 @@ struct CaseResult {
   std::int64_t faded_out = 0;             // inputs with fade 0 on both sides (black whatever the direction): fade compared, angle not
   double max_angle_error_rad = 0.0;       // angle between device and reference directions
   double p99_angle_error_rad = 0.0;
+  double p999_angle_error_rad = 0.0;  // the 99.9th percentile
   // Largest |device_i - float(reference_i)| over the three components, in ulps of the largest
   // reference component |float(reference)|_inf (a per-component ulp would count the rounding of a
   // component that is ~0 as millions of ulps).
@@ -38,8 +39,21 @@ struct CaseResult {
   std::array<double, 4> worst_device{}, worst_reference{};
   // The documented bounds (docs/accuracy.md), asserted by tests/stability for shipped cases. For
   // contrast cases: p99_angle_bound is the floor their p99 must exceed (0: shown for comparison only).
+  // Regression bounds: about twice the full grid's figure on llvmpipe, rounded up to 1-2-5.
+  // max_angle_bound >= pi: the max is not asserted (its grid holds inputs where the true answer
+  // jumps; p99.9 is asserted instead).
   double max_angle_bound = 0.0;
   double p99_angle_bound = 0.0;
+  double p999_angle_bound = 0.0;
+  // The spec bound: derived from float precision over the case's coordinate range (SpecBound,
+  // docs/accuracy.md "Spec bounds"), on the statistic it holds for ("max" or "p99.9"), with its
+  // geometry: R = spec_range, D = spec_distance.
+  std::string spec_statistic;
+  double spec_angle_bound = 0.0;
+  double spec_range = 0.0, spec_distance = 0.0;
+  // The measured value of spec_statistic.
+  double SpecStatistic() const { return spec_statistic == "p99.9" ? p999_angle_error_rad : max_angle_error_rad; }
+  bool MaxAsserted() const { return max_angle_bound < 3.141592653589793; }
 };
 
 struct Report {
