@@ -1,7 +1,8 @@
 // `parallax9 stability [--out DIR]`: the parallax-correction shader functions on OSMesa over grids
 // of extreme inputs against the double-precision reference (stability/, docs/accuracy.md).
 // Writes DIR/report.json and DIR/report.md (atomically). Exit 0: no NaN/Inf in the shipped
-// functions and every shipped case within its documented bound; 1: a check failed; 2: usage or I/O.
+// functions and every shipped case within its regression bounds (max, p99, p99.9) and its spec bound; 1: a check
+// failed; 2: usage or I/O.
 #include <exception>
 #include <filesystem>
 #include <iostream>
@@ -61,7 +62,8 @@ int RunStabilityCommand(const StabilityArgs& args) {
   for (const auto& c : report.cases) {
     const bool bad = c.contrast ? c.p99_angle_error_rad <= c.p99_angle_bound
                                 : (c.nan_or_inf != 0 || c.max_angle_error_rad > c.max_angle_bound ||
-                                   c.p99_angle_error_rad > c.p99_angle_bound);
+                                   c.p99_angle_error_rad > c.p99_angle_bound || c.p999_angle_error_rad > c.p999_angle_bound ||
+                                   c.SpecStatistic() > c.spec_angle_bound);
     if (bad) {
       ++failed;
       CommandError("stability", "case " + QuoteValue(c.name) + ": " +
