@@ -11,13 +11,7 @@ namespace p9::stability {
 //     world space, the sample origin subtracted at the end),
 //   7 convex with the dissertation's texel-EDGE addressing (u = i / width, v = row / rows),
 //   8 the dissertation's convex prototype, line for line (mathlib's CorrectConvexPrototype).
-inline constexpr const char* kStabilityVs = R"(#version 450
-layout(location = 0) in vec3 in_position;
-layout(location = 4) in vec2 in_texcoord0;
-layout(location = 0) out vec2 v_texcoord;
-void main() { gl_Position = vec4(in_position, 1.0); v_texcoord = in_texcoord0; }
-)";
-
+// The vertex shader is shaderapi's kFullscreenQuadVs.
 inline constexpr const char* kStabilityPs = R"(#version 450
 #define P9_PARALLAX_GEOMETRY
 #include "common/parallax_correct.inc"

@@ -844,7 +844,7 @@ class Device {
   Device() {
     api_ = CreateShaderAPIOSMesa();
     api_->SetErrorHandler([this](std::string_view message) { errors_.emplace_back(message); });
-    vs_ = CreateShaderFromGlsl(*api_, "stability_vs", ShaderStage::kVertex, kStabilityVs);
+    vs_ = CreateShaderFromGlsl(*api_, "stability_vs", ShaderStage::kVertex, kFullscreenQuadVs);
     quad_ = CreateFullscreenQuad(*api_);
     for (int mode = 0; mode < kModeCount; ++mode) {
       GlslCompileOptions options;

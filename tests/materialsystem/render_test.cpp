@@ -7,18 +7,12 @@
 namespace p9 {
 namespace {
 
-constexpr const char* kPassThroughVs = R"(#version 450
-layout(location = 0) in vec3 in_position;
-layout(location = 4) in vec2 in_texcoord0;
-layout(location = 0) out vec2 v_texcoord;
-void main() { gl_Position = vec4(in_position, 1.0); v_texcoord = in_texcoord0; }
-)";
 
 class RenderTest : public MaterialSystemTest {
  protected:
   Image Render(const std::string& ps_glsl, ShaderAPITextureHandle_t texture, int size) {
     const auto ps = CreateShaderFromGlsl(*api, "ps", ShaderStage::kPixel, ps_glsl);
-    const auto vs = CreateShaderFromGlsl(*api, "vs", ShaderStage::kVertex, kPassThroughVs);
+    const auto vs = CreateShaderFromGlsl(*api, "vs", ShaderStage::kVertex, kFullscreenQuadVs);
     const auto quad = CreateFullscreenQuad(*api);
     ITexture* target = materials->CreateNamedRenderTargetTextureEx("_rt_test", size, size, RT_SIZE_NO_CHANGE, ImageFormat::kRGBA32F,
                                                                    MATERIAL_RT_DEPTH_NONE);

@@ -25,14 +25,6 @@
 
 namespace p9::test {
 
-// Passes the quad's position and uv through (CreateFullscreenQuad's layout).
-inline constexpr const char* kFullscreenVs = R"(#version 450
-layout(location = 0) in vec3 in_position;
-layout(location = 4) in vec2 in_texcoord0;
-layout(location = 0) out vec2 v_texcoord;
-void main() { gl_Position = vec4(in_position, 1.0); v_texcoord = in_texcoord0; }
-)";
-
 // An RGBA32F texture a draw reads at `sampler` (point filtering, clamped).
 struct FloatTextureInput {
   Sampler_t sampler = SHADER_SAMPLER0;
@@ -62,7 +54,7 @@ class DeviceTest : public ::testing::Test {
   void SetUp() override {
     api = CreateShaderAPIOSMesa();
     api->SetErrorHandler([this](std::string_view message) { device_errors.emplace_back(message); });
-    vs = CreateShaderFromGlsl(*api, "fullscreen_vs", ShaderStage::kVertex, kFullscreenVs);
+    vs = CreateShaderFromGlsl(*api, "fullscreen_vs", ShaderStage::kVertex, kFullscreenQuadVs);
     quad = CreateFullscreenQuad(*api);
   }
   void TearDown() override { EXPECT_TRUE(device_errors.empty()) << device_errors.front(); }

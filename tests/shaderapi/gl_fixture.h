@@ -29,7 +29,7 @@ class GlTest : public ::testing::Test {
   Image RenderQuad(ShaderHandle ps, ImageFormat format = ImageFormat::kRGBA8, int size = 4) {
     if (quad == kInvalidHandle) {
       quad = CreateFullscreenQuad(*api);
-      passthrough = Vs(kPassThroughVs);
+      passthrough = Vs(kFullscreenQuadVs);
     }
     const auto target = api->CreateTexture({"test_rt", TextureType::k2D, format, size, size, 1, true});
     const float clear[4] = {0, 0, 0, 0};
@@ -43,13 +43,6 @@ class GlTest : public ::testing::Test {
     api->Draw(quad);
     return api->ReadRenderTarget(target, 0);
   }
-
-  static constexpr const char* kPassThroughVs = R"(#version 450
-layout(location = 0) in vec3 in_position;
-layout(location = 4) in vec2 in_texcoord0;
-layout(location = 0) out vec2 v_texcoord;
-void main() { gl_Position = vec4(in_position, 1.0); v_texcoord = in_texcoord0; }
-)";
 
   std::unique_ptr<IShaderAPI> api;
   std::vector<std::string> errors;

@@ -16,12 +16,6 @@
 namespace p9 {
 namespace {
 
-constexpr const char* kPassThroughVs = R"(#version 450
-layout(location = 0) in vec3 in_position;
-layout(location = 4) in vec2 in_texcoord0;
-layout(location = 0) out vec2 v_texcoord;
-void main() { gl_Position = vec4(in_position, 1.0); v_texcoord = in_texcoord0; }
-)";
 
 // Pixel (x, y) of the target shows texel x of row y; c0 = (width, rows).
 constexpr const char* kTexelPs = R"(#version 450
@@ -81,7 +75,7 @@ class GeometryRender : public ::testing::Test {
     api->UploadTexture(geometry, 0, 0, pixels);
     const auto target = api->CreateTexture({"rt", TextureType::k2D, ImageFormat::kRGBA32F, target_width, texture.rows, 1, true});
     const auto ps = CreateShaderFromGlsl(*api, "geometry_ps", ShaderStage::kPixel, InlineGeometryGlslInclude(ps_glsl));
-    const auto vs = CreateShaderFromGlsl(*api, "geometry_vs", ShaderStage::kVertex, kPassThroughVs);
+    const auto vs = CreateShaderFromGlsl(*api, "geometry_vs", ShaderStage::kVertex, kFullscreenQuadVs);
     api->SetRenderTarget(target, 0, INVALID_SHADERAPI_TEXTURE_HANDLE);
     const float clear[4] = {0, 0, 0, 0};
     api->ClearBuffers(true, false, clear, 1.0f);

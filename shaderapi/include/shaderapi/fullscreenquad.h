@@ -10,4 +10,12 @@ namespace p9 {
 // clockwise on screen (D3D9's front face).
 [[nodiscard]] MeshHandle CreateFullscreenQuad(IShaderAPI& api);
 
+// The vertex shader for it (GLSL 450): the position through, texcoord0 as v_texcoord (location 0).
+inline constexpr const char* kFullscreenQuadVs = R"(#version 450
+layout(location = 0) in vec3 in_position;
+layout(location = 4) in vec2 in_texcoord0;
+layout(location = 0) out vec2 v_texcoord;
+void main() { gl_Position = vec4(in_position, 1.0); v_texcoord = in_texcoord0; }
+)";
+
 }  // namespace p9
