@@ -10,4 +10,14 @@ MeshHandle CreateFullscreenQuad(IShaderAPI& api) {
   return api.CreateMesh(desc);
 }
 
+void BeginFullscreenPass(IShaderAPI& api, ShaderAPITextureHandle_t target) {
+  api.SetRenderTarget(target, 0, INVALID_SHADERAPI_TEXTURE_HANDLE);
+  const float clear[4] = {0, 0, 0, 0};
+  api.ClearBuffers(true, false, clear, 1.0f);
+  ShadowState state;
+  state.depth_test = false;
+  state.depth_write = false;
+  api.SetShadowState(state);
+}
+
 }  // namespace p9

@@ -888,14 +888,8 @@ class Device {
     const auto geometry = Texture(
         "geometry", c.geometry.precision == GeometryPrecision::kRGBA16F ? ImageFormat::kRGBA16F : ImageFormat::kRGBA32F, geo);
     const auto target = api_->CreateTexture({"stability_rt", TextureType::k2D, ImageFormat::kRGBA32F, width, height, 1, true});
-    api_->SetRenderTarget(target, 0, INVALID_SHADERAPI_TEXTURE_HANDLE);
+    BeginFullscreenPass(*api_, target);
     api_->SetViewport(0, 0, width, height);
-    const float clear[4] = {0, 0, 0, 0};
-    api_->ClearBuffers(true, false, clear, 1.0f);
-    ShadowState state;
-    state.depth_test = false;
-    state.depth_write = false;
-    api_->SetShadowState(state);
     SamplerState point;
     point.min_filter = point.mag_filter = TextureFilter::kPoint;
     point.mip_filter = TextureFilter::kNone;

@@ -16,12 +16,7 @@ class RenderTest : public MaterialSystemTest {
     const auto quad = CreateFullscreenQuad(*api);
     ITexture* target = materials->CreateNamedRenderTargetTextureEx("_rt_test", size, size, RT_SIZE_NO_CHANGE, ImageFormat::kRGBA32F,
                                                                    MATERIAL_RT_DEPTH_NONE);
-    api->SetRenderTarget(target->GetTextureHandle(), 0, INVALID_SHADERAPI_TEXTURE_HANDLE);
-    const float clear[4] = {0, 0, 0, 0};
-    api->ClearBuffers(true, false, clear, 1.0f);
-    ShadowState state;
-    state.depth_test = false;
-    api->SetShadowState(state);
+    BeginFullscreenPass(*api, target->GetTextureHandle());
     SamplerState point;
     point.min_filter = point.mag_filter = point.mip_filter = TextureFilter::kPoint;
     api->SetSamplerState(SHADER_SAMPLER0, point);

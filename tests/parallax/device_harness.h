@@ -71,13 +71,7 @@ class DeviceTest : public ::testing::Test {
   std::vector<glm::vec4> Draw(ShaderHandle ps, int width, int height, std::span<const FloatTextureInput> textures,
                               const PixelConstants& constants) {
     const ShaderAPITextureHandle_t target = Target(width, height);
-    api->SetRenderTarget(target, 0, INVALID_SHADERAPI_TEXTURE_HANDLE);
-    const float clear[4] = {0, 0, 0, 0};
-    api->ClearBuffers(true, false, clear, 1.0f);
-    ShadowState state;
-    state.depth_test = false;
-    state.depth_write = false;
-    api->SetShadowState(state);
+    BeginFullscreenPass(*api, target);
     std::vector<ShaderAPITextureHandle_t> bound;
     for (const FloatTextureInput& t : textures) {
       bound.push_back(Upload(t));

@@ -32,12 +32,7 @@ class GlTest : public ::testing::Test {
       passthrough = Vs(kFullscreenQuadVs);
     }
     const auto target = api->CreateTexture({"test_rt", TextureType::k2D, format, size, size, 1, true});
-    const float clear[4] = {0, 0, 0, 0};
-    api->SetRenderTarget(target, 0, INVALID_SHADERAPI_TEXTURE_HANDLE);
-    api->ClearBuffers(true, false, clear, 1.0f);
-    ShadowState state;
-    state.depth_test = false;
-    api->SetShadowState(state);
+    BeginFullscreenPass(*api, target);
     api->SetVertexShader(passthrough);
     api->SetPixelShader(ps);
     api->Draw(quad);

@@ -76,13 +76,7 @@ class GeometryRender : public ::testing::Test {
     const auto target = api->CreateTexture({"rt", TextureType::k2D, ImageFormat::kRGBA32F, target_width, texture.rows, 1, true});
     const auto ps = CreateShaderFromGlsl(*api, "geometry_ps", ShaderStage::kPixel, InlineGeometryGlslInclude(ps_glsl));
     const auto vs = CreateShaderFromGlsl(*api, "geometry_vs", ShaderStage::kVertex, kFullscreenQuadVs);
-    api->SetRenderTarget(target, 0, INVALID_SHADERAPI_TEXTURE_HANDLE);
-    const float clear[4] = {0, 0, 0, 0};
-    api->ClearBuffers(true, false, clear, 1.0f);
-    ShadowState state;
-    state.depth_test = false;
-    state.depth_write = false;
-    api->SetShadowState(state);
+    BeginFullscreenPass(*api, target);
     SamplerState sampler;
     sampler.min_filter = sampler.mag_filter = filter;
     sampler.mip_filter = TextureFilter::kNone;

@@ -10,6 +10,10 @@ namespace p9 {
 // clockwise on screen (D3D9's front face).
 [[nodiscard]] MeshHandle CreateFullscreenQuad(IShaderAPI& api);
 
+// Starts a pass that shades every pixel of `target` once: binds it (no depth buffer), clears it to
+// 0 and turns depth test and write off, so draw order and depth never decide a pixel.
+void BeginFullscreenPass(IShaderAPI& api, ShaderAPITextureHandle_t target);
+
 // The vertex shader for it (GLSL 450): the position through, texcoord0 as v_texcoord (location 0).
 inline constexpr const char* kFullscreenQuadVs = R"(#version 450
 layout(location = 0) in vec3 in_position;
