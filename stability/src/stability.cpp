@@ -581,7 +581,7 @@ Bound ShippedBound(const std::string& name) {
       {"obb_at_32768", {5e-05, 1e-06, 5e-06}},
       {"obb_at_100000", {2e-03, 1e-06, 1e-05}},
       {"convex_at_16384", {2e-04, 1e-06, 1e-05}},
-      {"convex_at_32768", {1e-04, 1e-06, 1e-05}},
+      {"convex_at_32768", {5e-03, 1e-06, 1e-05}},  // max: clang's grid has a grazing exit just past an edge (1.4e-3)
       {"convex_at_100000", {1e-04, 2e-06, 1e-05}},
       {"concave_at_16384", {1e-06, 5e-07, 5e-07}},
       {"concave_at_32768", {1e-06, 5e-07, 5e-07}},

@@ -51,9 +51,9 @@ constexpr int kSide = 64;              // inputs per draw: kSide x kSide
 constexpr std::size_t kInputs = kSide * kSide;
 // Outside points, this far from their nearest volume point.
 constexpr double kOutsideDistances[] = {0.01, 0.1, 1.0, 4.0, 7.9, 8.0, 20.0, 100.0};
-// Rays leave their exit face at most acos(0.05) = 87 degrees from its normal: a grazing exit
+// Rays leave their exit face at most acos(0.002) = 89.9 degrees from its normal: a grazing exit
 // multiplies every position error by 1 / cos (the bounds' condition number, docs/parallax.md).
-constexpr double kMinExitCosine = 0.05;
+constexpr double kMinExitCosine = 0.002;
 // Truth points lie on the volume within this (double rounding at |x| < 3e4 is ~1e-11).
 constexpr double kOnPlane = 1e-7;
 // A room sits this far from the world origin in the map-edge cases (Source's +-16384 limit).
@@ -463,8 +463,29 @@ std::optional<Case> AlongFaceCase(const Polytope& v, dvec3 origin, Random& rng) 
   return TruthForFloats(v, origin, x0, (x - x0) * rng.Scale(), x0, exit, face, "along a face");
 }
 
-// kInputs cases: 20% inside, 10% each on a face, an edge, a corner; 5% along a face; 45% outside
-// (a face's, an edge's or a corner's normal cone, at every kOutsideDistances).
+// A grazing exit: from inside, a ray that leaves face `exit` at a cosine in [kMinExitCosine, 0.0095]
+// to its normal (0.1 to 0.5 degrees off the face). The shader must still count the face as an exit
+// plane: its parallel threshold (P9_PARALLAX_PARALLEL, 1e-6) is far below these cosines, and a
+// threshold wrongly raised to 1e-2 sends the ray on to another face.
+std::optional<Case> GrazingCase(const Polytope& v, dvec3 origin, Random& rng) {
+  const int exit = static_cast<int>(rng.Index(v.planes.size()));
+  const dvec3 n = v.planes[static_cast<std::size_t>(exit)].n;
+  const dvec3 x = InFace(v, exit, rng);
+  // A direction in the face's plane, then tilted out of it by the chosen cosine.
+  const dvec3 any = std::abs(n.x) < 0.9 ? dvec3(1, 0, 0) : dvec3(0, 1, 0);
+  const dvec3 u = glm::normalize(glm::cross(n, any)), w = glm::cross(n, u);
+  const double angle = rng.Uniform(0.0, 2.0 * M_PI), cosine = rng.Uniform(kMinExitCosine * 1.01, 0.0095);
+  const dvec3 dir = cosine * n + std::sqrt(1.0 - cosine * cosine) * (std::cos(angle) * u + std::sin(angle) * w);
+  // Back along the ray until the start is inside, at least 1e-3 below the face.
+  for (double d = 400.0; d > 0.2; d *= 0.5) {
+    const dvec3 start = x - dir * d;
+    if (Depth(v, start) > 1e-3) return TruthForFloats(v, origin, start, dir * rng.Scale(), start, exit, -1, "grazing exit");
+  }
+  return std::nullopt;
+}
+
+// kInputs cases: 20% inside, 10% each on a face, an edge, a corner; 5% along a face; 5% grazing
+// exits; 40% outside (a face's, an edge's or a corner's normal cone, at every kOutsideDistances).
 std::vector<Case> PolytopeCases(const Polytope& v, dvec3 origin, std::uint32_t seed) {
   Random rng(seed);
   std::vector<Case> cases;
@@ -473,6 +494,8 @@ std::vector<Case> PolytopeCases(const Polytope& v, dvec3 origin, std::uint32_t s
     std::optional<Case> c;
     if (slot == 10) {
       c = AlongFaceCase(v, origin, rng);
+    } else if (slot == 11) {
+      c = GrazingCase(v, origin, rng);
     } else if (slot < 10) {
       const auto s = RandomStart(v, slot < 4 ? 0 : 1 + (slot - 4) / 2, rng);
       if (s) c = ThroughCase(v, origin, *s, 0.0, rng);
@@ -918,7 +941,7 @@ test::PixelConstants Registers(const DeviceVolume& v) {
 //   angle       <= kOutputRoundings u + |hit error| / |hit - origin|,
 //   fade error  <= kOutputRoundings u + (kRoundings u L + e) / 8   (fade = 1 - distance / 8),
 // where kOutputRoundings covers the rounding of the normalised reflection and of the output.
-// kappa <= 20 (kMinExitCosine) and |hit - origin| >= 20 (every origin is 20 units inside).
+// kappa <= 500 (kMinExitCosine) and |hit - origin| >= 20 (every origin is 20 units inside).
 constexpr double kUnitRoundoff = 0x1p-24;
 constexpr double kRoundings = 8.0;
 constexpr double kOutputRoundings = 4.0;
