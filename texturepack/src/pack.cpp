@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <span>
 
 #include <glm/geometric.hpp>
 
@@ -63,7 +64,9 @@ void CheckInput(int r, const GeometryRowInput& row, const GeometryLimits& limits
 }
 
 // Storage overflows to infinity: refuse values it cannot hold, naming the first one per row.
-void CheckStorageRange(int r, const GeometryRowInput& row, GeometryPrecision precision, std::vector<std::string>& errors) {
+// `edges`: the row's RelativeEdges (computed once by the caller: O(planes^3)).
+void CheckStorageRange(int r, const GeometryRowInput& row, std::span<const std::array<glm::dvec3, 2>> edges, GeometryPrecision precision,
+                       std::vector<std::string>& errors) {
   const double max = StorageMax(precision);
   auto check = [&](double value, const std::string& what) {
     if (!(std::abs(value) <= max)) {
@@ -77,8 +80,7 @@ void CheckStorageRange(int r, const GeometryRowInput& row, GeometryPrecision pre
     const auto planes = RelativePlanes(row);
     for (std::size_t i = 0; i < planes.size(); ++i)
       if (!check(planes[i].w, Cat("plane ", i, " distance"))) return;
-    // An open volume's edges run to +-kParallaxFar, which a half texture cannot hold.
-    const auto edges = RelativeEdges(row, precision);
+    // An open volume's edges run to the extent cube, which a half texture may not hold.
     for (std::size_t e = 0; e < edges.size(); ++e)
       for (int k = 0; k < 2; ++k)
         for (int c = 0; c < 3; ++c)
@@ -144,6 +146,7 @@ GeometryPackResult PackGeometry(std::span<const GeometryRowInput> rows, const Ge
     result.errors.push_back(Cat(rows.size(), " rows; at most ", limits.max_rows, " (one per cubemap sample)"));
 
   int width = std::max(1, options.min_width);
+  std::vector<std::vector<std::array<glm::dvec3, 2>>> edges(rows.size());  // per convex row, stored after its planes
   for (std::size_t r = 0; r < rows.size(); ++r) {
     const GeometryRowInput& row = rows[r];
     GeometryRowLayout layout;
@@ -151,9 +154,9 @@ GeometryPackResult PackGeometry(std::span<const GeometryRowInput> rows, const Ge
     layout.count = ItemCount(row);
     const std::size_t before = result.errors.size();
     CheckInput(static_cast<int>(r), row, limits, result.errors);
-    if (result.errors.size() == before) CheckStorageRange(static_cast<int>(r), row, options.precision, result.errors);
-    if (result.errors.size() == before && row.kind == GeometryKind::kConvexPlanes)
-      layout.edges = static_cast<int>(RelativeEdges(row, options.precision).size());
+    if (result.errors.size() == before && row.kind == GeometryKind::kConvexPlanes) edges[r] = RelativeEdges(row, options.precision);
+    if (result.errors.size() == before) CheckStorageRange(static_cast<int>(r), row, edges[r], options.precision, result.errors);
+    layout.edges = static_cast<int>(edges[r].size());
     layout.texel_count = 1 + layout.count * TexelsPerItem(row.kind) + layout.edges * kGeometryTexelsPerEdge;
     result.layout.push_back(layout);
     width = std::max(width, layout.texel_count);
@@ -175,11 +178,11 @@ GeometryPackResult PackGeometry(std::span<const GeometryRowInput> rows, const Ge
     if (row.kind == GeometryKind::kConvexPlanes) {
       const auto planes = RelativePlanes(row);
       for (int i = 0; i < layout.count; ++i) Store(texture.Texel(r, P9_GEOMETRY_PLANE_TEXEL(i)), planes[static_cast<std::size_t>(i)], options.precision);
-      const auto edges = RelativeEdges(row, options.precision);
+      const auto& row_edges = edges[static_cast<std::size_t>(r)];
       for (int e = 0; e < layout.edges; ++e)
         for (int k = 0; k < 2; ++k)
           Store(texture.Texel(r, P9_GEOMETRY_EDGE_TEXEL(layout.count, e, k)),
-                glm::dvec4(edges[static_cast<std::size_t>(e)][static_cast<std::size_t>(k)], 0.0), options.precision);
+                glm::dvec4(row_edges[static_cast<std::size_t>(e)][static_cast<std::size_t>(k)], 0.0), options.precision);
     } else {
       const auto triangles = RelativeTriangles(row);
       for (int i = 0; i < layout.count; ++i)
