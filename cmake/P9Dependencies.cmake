@@ -32,6 +32,10 @@ find_package(embree 3 REQUIRED)
 # libqhull-dev ships QhullConfig.cmake (Qhull::qhull_r, the reentrant C library), for the convex
 # hull a concave parallax volume is also corrected by in convex mode.
 find_package(Qhull CONFIG REQUIRED)
+# liblzma-dev (LZMA-compressed BSP lumps, bspfile/) and libzip-dev (BSP pakfile lumps and zip
+# archives, filesystem/): both ship pkg-config files only.
+pkg_check_modules(LZMA REQUIRED IMPORTED_TARGET liblzma)
+pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
 if(P9_BUILD_TESTS)
   find_package(GTest CONFIG REQUIRED)
 endif()
