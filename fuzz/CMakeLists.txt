@@ -7,7 +7,7 @@ endif()
 
 # The libraries the fuzzers reach get coverage instrumentation (-fsanitize=fuzzer-no-link); they
 # are otherwise built as usual. shaderapi is linked (materialsystem needs it) but not fuzzed.
-set(P9_FUZZED_LIBRARIES tier1 engine materialsystem texturepack shadercompile)
+set(P9_FUZZED_LIBRARIES tier1 vmf vbsp engine materialsystem texturepack shadercompile)
 foreach(lib ${P9_FUZZED_LIBRARIES})
   target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link)
 endforeach()
@@ -27,9 +27,9 @@ endfunction()
 
 p9_fuzzer(keyvalues LIBS p9::tier1)
 p9_fuzzer(keyvalues2 LIBS p9::tier1)
-p9_fuzzer(vmf LIBS p9::engine)
+p9_fuzzer(vmf LIBS p9::vmf)
 p9_fuzzer(obj LIBS p9::engine)
-p9_fuzzer(vpd LIBS p9::engine)
+p9_fuzzer(vpd LIBS p9::vbsp)
 p9_fuzzer(manifest LIBS p9::engine p9::materialsystem p9::shaderapi)
 p9_fuzzer(vmt LIBS p9::materialsystem)
 p9_fuzzer(vtf LIBS p9::materialsystem)

@@ -4,9 +4,9 @@
 #include <cstdint>
 #include <string>
 
-#include "engine/brush.h"
-#include "engine/cubemaps.h"
-#include "engine/vmf.h"
+#include "vbsp/brush.h"
+#include "vbsp/cubemaps.h"
+#include "vmf/vmf.h"
 #include "fuzz_util.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -5,7 +5,7 @@
 #include <cstdint>
 
 #include "engine/mapload.h"
-#include "engine/vpd.h"
+#include "vbsp/vpd.h"
 #include "fuzz_util.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

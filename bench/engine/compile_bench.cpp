@@ -6,7 +6,7 @@
 #include <cmath>
 #include <fstream>
 
-#include "engine/mapcompile.h"
+#include "vbsp/mapcompile.h"
 
 namespace p9 {
 namespace {

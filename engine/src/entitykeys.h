@@ -8,7 +8,7 @@
 
 #include <glm/vec3.hpp>
 
-#include "engine/vmf.h"
+#include "vmf/vmf.h"
 
 namespace p9::detail {
 

@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <fstream>
 
-#include "engine/mapcompile.h"
+#include "vbsp/mapcompile.h"
 #include "texturepack/exr.h"
 #include "tier1/atomicfile.h"
 

@@ -15,7 +15,7 @@
 #include <tiny_obj_loader.h>
 
 #include "engine/camera.h"  // AngleMatrix
-#include "engine/winding.h"  // kMaxMapCoord
+#include "vbsp/winding.h"  // kMaxMapCoord
 #include "entitykeys.h"
 #include "materialsystem/icubemaptexture.h"
 

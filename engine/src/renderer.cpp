@@ -10,7 +10,7 @@
 #include <sstream>
 
 #include "engine/buildcubemaps.h"
-#include "engine/mapcompile.h"
+#include "vbsp/mapcompile.h"
 #include "engine/mapload.h"
 #include "materialsystem/vmt.h"
 #include "shaderapi/queuedshaderapi.h"

@@ -2,9 +2,9 @@
 
 #include <map>
 
-#include "engine/brush.h"
+#include "vbsp/brush.h"
 #include "engine/cubemapselect.h"
-#include "engine/worldmesh.h"
+#include "vbsp/worldmesh.h"
 #include "scenelights.h"
 #include "shaderapi/commandbuffer.h"
 #include "stdshaders/envmapparallax.h"

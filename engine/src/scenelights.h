@@ -4,7 +4,7 @@
 #include <array>
 #include <vector>
 
-#include "engine/vmf.h"
+#include "vmf/vmf.h"
 #include "shaderapi/instancecontext.h"
 
 namespace p9 {

@@ -1,4 +1,4 @@
-#include "engine/brush.h"
+#include "vbsp/brush.h"
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // ConvexHullPlanes: the convex proxy of a concave parallax volume (qhull).
-#include "engine/convexhull.h"
+#include "vbsp/convexhull.h"
 
 #include <gtest/gtest.h>
 

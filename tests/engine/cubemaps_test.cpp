@@ -1,4 +1,4 @@
-#include "engine/cubemaps.h"
+#include "vbsp/cubemaps.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "engine/displacement.h"
+#include "vbsp/displacement.h"
 
 #include <gtest/gtest.h>
 
@@ -7,8 +7,8 @@
 
 #include <glm/geometric.hpp>
 
-#include "engine/brush.h"
-#include "engine/worldmesh.h"
+#include "vbsp/brush.h"
+#include "vbsp/worldmesh.h"
 
 namespace p9 {
 namespace {

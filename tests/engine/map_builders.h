@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "engine/vmf.h"
+#include "vmf/vmf.h"
 
 namespace p9::test {
 

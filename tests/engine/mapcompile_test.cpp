@@ -1,6 +1,6 @@
 // The compile step end to end: face assignment, patched materials, the geometry texture, staged
 // outputs, and map load reading it all back into CCubemapTextures.
-#include "engine/mapcompile.h"
+#include "vbsp/mapcompile.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "engine/worldmesh.h"
+#include "vbsp/worldmesh.h"
 
 #include <gtest/gtest.h>
 

@@ -18,11 +18,11 @@
 #include <vector>
 
 #include "bitmap/imageio.h"
-#include "engine/brush.h"
-#include "engine/cubemaps.h"
-#include "engine/mapcompile.h"
+#include "vbsp/brush.h"
+#include "vbsp/cubemaps.h"
+#include "vbsp/mapcompile.h"
 #include "engine/props.h"
-#include "engine/vmf.h"
+#include "vmf/vmf.h"
 #include "materialsystem/imaterialsystem.h"
 #include "materialsystem/itexture.h"
 #include "shaderapi/ishaderapi.h"

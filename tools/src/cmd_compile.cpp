@@ -1,12 +1,12 @@
 // `parallax9 compile MAP.vmf [--game DIR]... -o OUTDIR [--precision rgba32f|rgba16f]`: the vbsp
 // step — brushes, cubemap samples and their modes, VPD files, the geometry texture, patched
-// materials and the manifest map load reads (engine/mapcompile.h), replaced together at the end.
+// materials and the manifest map load reads (vbsp/mapcompile.h), replaced together at the end.
 #include <cstdio>
 #include <filesystem>
 
 #include "command.h"
 #include "error_style.h"
-#include "engine/mapcompile.h"
+#include "vbsp/mapcompile.h"
 
 namespace p9::tools {
 namespace {

@@ -4,8 +4,8 @@
 #include <nlohmann/json.hpp>
 
 #include "command.h"
-#include "engine/brush.h"
-#include "engine/cubemaps.h"
+#include "vbsp/brush.h"
+#include "vbsp/cubemaps.h"
 
 namespace p9::tools {
 namespace {

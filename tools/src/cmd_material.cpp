@@ -7,7 +7,7 @@
 
 #include "command.h"
 #include "error_style.h"
-#include "engine/vmf.h"  // EqualsIgnoreCase
+#include "vmf/vmf.h"  // EqualsIgnoreCase
 #include "materialsystem/imaterialsystem.h"
 #include "materialsystem/vmt.h"
 

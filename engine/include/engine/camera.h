@@ -18,7 +18,7 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
-#include "engine/vmf.h"
+#include "vmf/vmf.h"
 #include "tier1/diagnostic.h"
 
 namespace p9 {

@@ -10,8 +10,8 @@
 #include <string_view>
 #include <vector>
 
-#include "engine/facecubemaps.h"
-#include "engine/vpd.h"
+#include "vbsp/facecubemaps.h"
+#include "vbsp/vpd.h"
 #include "materialsystem/imaterialsystem.h"
 #include "texturepack/layout.h"
 

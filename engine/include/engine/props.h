@@ -21,7 +21,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
-#include "engine/vmf.h"
+#include "vmf/vmf.h"
 #include "tier1/diagnostic.h"
 
 namespace p9 {

@@ -12,7 +12,7 @@
 
 #include "engine/mapload.h"
 #include "engine/props.h"
-#include "engine/vmf.h"
+#include "vmf/vmf.h"
 #include "materialsystem/imaterialsystem.h"
 
 namespace p9 {

@@ -8,9 +8,9 @@
 #include <string_view>
 #include <vector>
 
-#include "engine/brush.h"
-#include "engine/cubemaps.h"
-#include "engine/vpd.h"
+#include "vbsp/brush.h"
+#include "vbsp/cubemaps.h"
+#include "vbsp/vpd.h"
 
 namespace p9 {
 

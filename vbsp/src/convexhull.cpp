@@ -1,4 +1,4 @@
-#include "engine/convexhull.h"
+#include "vbsp/convexhull.h"
 
 #include <cstdio>
 #include <cstdlib>

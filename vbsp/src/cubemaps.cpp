@@ -1,4 +1,4 @@
-#include "engine/cubemaps.h"
+#include "vbsp/cubemaps.h"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +9,7 @@
 #include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
 
-#include "engine/convexhull.h"
+#include "vbsp/convexhull.h"
 
 namespace p9 {
 namespace {

@@ -1,4 +1,4 @@
-#include "engine/mapcompile.h"
+#include "vbsp/mapcompile.h"
 
 #include <nlohmann/json.hpp>
 

@@ -11,7 +11,7 @@
 #include <glm/ext/vector_int2.hpp>
 #include <glm/vec3.hpp>
 
-#include "engine/brush.h"
+#include "vbsp/brush.h"
 
 namespace p9 {
 

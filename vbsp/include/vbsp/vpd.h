@@ -6,7 +6,7 @@
 #include <optional>
 #include <string>
 
-#include "engine/cubemaps.h"
+#include "vbsp/cubemaps.h"
 #include "tier1/diagnostic.h"
 
 namespace p9 {

@@ -9,8 +9,8 @@
 
 #include <glm/vec3.hpp>
 
-#include "engine/vmf.h"
-#include "engine/winding.h"
+#include "vmf/vmf.h"
+#include "vbsp/winding.h"
 
 namespace p9 {
 

@@ -1,4 +1,4 @@
-#include "engine/vmf.h"
+#include "vmf/vmf.h"
 
 #include <algorithm>
 #include <cctype>

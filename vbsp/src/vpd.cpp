@@ -1,4 +1,4 @@
-#include "engine/vpd.h"
+#include "vbsp/vpd.h"
 
 #include <algorithm>
 #include <cmath>

@@ -7,7 +7,7 @@
 
 #include <glm/vec3.hpp>
 
-#include "engine/winding.h"
+#include "vbsp/winding.h"
 
 namespace p9 {
 

@@ -1,4 +1,4 @@
-#include "engine/worldmesh.h"
+#include "vbsp/worldmesh.h"
 
 #include <cctype>
 #include <unordered_map>
@@ -6,7 +6,7 @@
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 
-#include "engine/displacement.h"
+#include "vbsp/displacement.h"
 
 namespace p9 {
 namespace {

@@ -1,4 +1,4 @@
-#include "engine/facecubemaps.h"
+#include "vbsp/facecubemaps.h"
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +7,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "engine/worldmesh.h"
+#include "vbsp/worldmesh.h"
 
 namespace p9 {
 namespace {

@@ -16,11 +16,11 @@
 #include <string>
 #include <vector>
 
-#include "engine/brush.h"
-#include "engine/cubemaps.h"
-#include "engine/facecubemaps.h"
-#include "engine/vmf.h"
-#include "engine/vpd.h"
+#include "vbsp/brush.h"
+#include "vbsp/cubemaps.h"
+#include "vbsp/facecubemaps.h"
+#include "vmf/vmf.h"
+#include "vbsp/vpd.h"
 #include "texturepack/layout.h"
 
 namespace p9 {

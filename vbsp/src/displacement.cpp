@@ -1,4 +1,4 @@
-#include "engine/displacement.h"
+#include "vbsp/displacement.h"
 
 #include <cstddef>
 

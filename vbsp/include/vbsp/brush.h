@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "engine/vmf.h"
-#include "engine/winding.h"
+#include "vmf/vmf.h"
+#include "vbsp/winding.h"
 
 namespace p9 {
 

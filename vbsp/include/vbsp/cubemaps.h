@@ -12,7 +12,7 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
-#include "engine/brush.h"
+#include "vbsp/brush.h"
 #include "materialsystem/icubemaptexture.h"  // ParallaxMode
 
 namespace p9 {

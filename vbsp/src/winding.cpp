@@ -1,4 +1,4 @@
-#include "engine/winding.h"
+#include "vbsp/winding.h"
 
 #include <cmath>
 
