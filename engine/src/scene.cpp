@@ -2,7 +2,6 @@
 
 #include <map>
 
-#include "vbsp/brush.h"
 #include "engine/cubemapselect.h"
 #include "vbsp/worldmesh.h"
 #include "scenelights.h"
@@ -89,7 +88,7 @@ struct Scene::Impl {
   std::vector<PropDraw> props;
   ITexture* geometry = nullptr;
 
-  void BuildWorld(Diagnostics& diagnostics);
+  void BuildWorld(std::vector<WorldPart> parts);
   void BuildProps(const std::vector<std::filesystem::path>& games, Diagnostics& diagnostics);
   void UploadGeometry();
   void UpdatePropInstances();
@@ -100,32 +99,16 @@ struct Scene::Impl {
   }
 };
 
-void Scene::Impl::BuildWorld(Diagnostics& diagnostics) {
-  std::vector<CompiledBrush> brushes = BuildMapBrushes(map, diagnostics);
-  for (CompiledBrush& b : brushes)
-    for (BrushSide& side : b.sides)
-      if (auto it = compiled.side_materials.find(side.id); it != compiled.side_materials.end()) side.material = it->second;
-  std::map<int, std::vector<CompiledBrush>> by_owner;  // one mesh set per entity, for per-draw ownership
-  std::map<int, DrawOwner> owners;
-  for (CompiledBrush& b : brushes) {
-    owners[b.owner.id] = {b.owner.classname, b.owner.targetname, b.owner.id};
-    by_owner[b.owner.id].push_back(std::move(b));
-  }
-  const MaterialSizeFn sizes = [this](std::string_view name) -> glm::ivec2 {
-    bool found = false;
-    IMaterialVar* base = materials.FindMaterial(name, TEXTURE_GROUP_WORLD)->FindVar("$basetexture", &found, false);
-    if (!found || !base->IsTexture()) return {0, 0};
-    return {base->GetTextureValue()->GetMappingWidth(), base->GetTextureValue()->GetMappingHeight()};
-  };
-  for (const auto& [owner, group] : by_owner) {
-    const WorldMesh mesh = BuildWorldMesh(group, sizes);
+void Scene::Impl::BuildWorld(std::vector<WorldPart> parts) {
+  for (WorldPart& part : parts) {
+    const WorldMesh& mesh = part.mesh;
     for (const MeshBatch& batch : mesh.batches) {
       std::vector<std::array<glm::vec3, 3>> triangles;
       for (std::uint32_t i = batch.first_index; i + 2 < batch.first_index + batch.index_count; i += 3)
         triangles.push_back({mesh.vertices[mesh.indices[i]].position, mesh.vertices[mesh.indices[i + 1]].position,
                              mesh.vertices[mesh.indices[i + 2]].position});
       world.push_back({std::move(triangles), UploadBatch(api, mesh.vertices, mesh.indices, batch.first_index, batch.index_count, EmitWorldVertex),
-                       Material(batch.material, TEXTURE_GROUP_WORLD), batch.material, owners[owner]});
+                       Material(batch.material, TEXTURE_GROUP_WORLD), batch.material, part.owner});
     }
   }
   world_instance.lights = StrongestLights(lights.lights, glm::dvec3(0.0), static_cast<std::size_t>(kMaxInstanceLights));
@@ -199,19 +182,22 @@ Scene::~Scene() = default;
 
 std::unique_ptr<Scene> Scene::Load(const std::filesystem::path& vmf, const SceneOptions& options, IMaterialSystem& materials,
                                    IShaderAPI& api, Diagnostics& diagnostics) {
-  auto impl = std::make_unique<Impl>(materials, api);
-  auto map = LoadVmf(vmf, diagnostics);
-  if (!map) return nullptr;
-  impl->map = std::move(*map);
   materials.AddSearchPath(options.compiled.string());  // patched materials and built cubemaps
   for (const auto& game : options.games) materials.AddSearchPath(game.string());
-  auto compiled = LoadCompiledMap(options.compiled, vmf.stem().string(), materials, diagnostics);
-  if (!compiled) return nullptr;
-  impl->compiled = std::move(*compiled);
+  auto source = LoadVmfMapSource(vmf, options.compiled, materials, diagnostics);
+  if (!source) return nullptr;
+  return FromSource(std::move(*source), options.games, materials, api, diagnostics);
+}
+
+std::unique_ptr<Scene> Scene::FromSource(MapSource source, const std::vector<std::filesystem::path>& games, IMaterialSystem& materials,
+                                         IShaderAPI& api, Diagnostics& diagnostics) {
+  auto impl = std::make_unique<Impl>(materials, api);
+  impl->map = std::move(source.map);
+  impl->compiled = std::move(source.compiled);
   impl->lights = CollectLights(impl->map, diagnostics);
   impl->UploadGeometry();
-  impl->BuildWorld(diagnostics);
-  impl->BuildProps(options.games, diagnostics);
+  impl->BuildWorld(std::move(source.world));
+  impl->BuildProps(games, diagnostics);
   impl->UpdatePropInstances();
   return std::unique_ptr<Scene>(new Scene(std::move(impl)));
 }

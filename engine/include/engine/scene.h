@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "engine/mapload.h"
+#include "engine/mapsource.h"
 #include "engine/props.h"
 #include "vmf/vmf.h"
 #include "materialsystem/imaterialsystem.h"
@@ -20,13 +21,6 @@ namespace p9 {
 struct SceneOptions {
   std::vector<std::filesystem::path> games;  // content (materials/, models/), searched after the compile output
   std::filesystem::path compiled;            // the compile step's OUTDIR for this map
-};
-
-// Who a draw belongs to, for the per-draw trace.
-struct DrawOwner {
-  std::string classname;
-  std::string targetname;
-  int id = 0;
 };
 
 // One device draw the scene issued: what material and entity it was for.
@@ -40,13 +34,19 @@ struct SceneDraw {
 // buildcubemaps has run, the cubemaps (OUTDIR/materials/maps/<map>/c*.exr).
 class Scene {
  public:
-  // Loads everything; errors (unreadable map, missing compile output) are reported and give
-  // nullptr. Missing materials, textures and models are warnings (one per name).
+  // Loads a VMF with its compile output (options.compiled) through LoadVmfMapSource; errors
+  // (unreadable map, missing compile output) are reported and give nullptr. Missing materials,
+  // textures and models are warnings (one per name).
   [[nodiscard]] static std::unique_ptr<Scene> Load(const std::filesystem::path& vmf, const SceneOptions& options, IMaterialSystem& materials,
                                                    IShaderAPI& api, Diagnostics& diagnostics);
   ~Scene();
   Scene(const Scene&) = delete;
   Scene& operator=(const Scene&) = delete;
+
+  // A map from either source (mapsource.h), drawn the same way. The material system must already
+  // search what the source's materials come from.
+  [[nodiscard]] static std::unique_ptr<Scene> FromSource(MapSource source, const std::vector<std::filesystem::path>& games,
+                                                         IMaterialSystem& materials, IShaderAPI& api, Diagnostics& diagnostics);
 
   const VmfMap& Map() const;
   const LoadedMap& Compiled() const;

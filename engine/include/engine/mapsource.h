@@ -1,0 +1,48 @@
+// The map a Scene draws, whichever file it came from: parallax9's own compile of a VMF, or a BSP
+// that VBSP compiled (docs/bsp.md). Both become the same MapSource — entities, the world's meshes
+// per owning entity, and every cubemap sample's CCubemapTexture — so the renderer, the trace and
+// `tradeoff` have one path (Source: the engine's world model, filled by Mod_LoadBrushModel).
+#pragma once
+
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "engine/mapload.h"
+#include "materialsystem/imaterialsystem.h"
+#include "vbsp/worldmesh.h"
+#include "vmf/vmf.h"
+
+namespace p9 {
+
+// Who a draw belongs to, for the per-draw trace.
+struct DrawOwner {
+  std::string classname;
+  std::string targetname;
+  int id = 0;
+};
+
+// One entity's drawn faces (the world's, or a brush entity's).
+struct WorldPart {
+  DrawOwner owner;
+  WorldMesh mesh;
+};
+
+struct MapSource {
+  VmfMap map;          // entities (worldspawn's keys, lights, props, cameras); solids only from a VMF
+  LoadedMap compiled;  // cubemap samples with their textures and parallax data
+  std::vector<WorldPart> world;
+};
+
+// A VMF and its compile output: brushes rebuilt from the VMF (the compile output keeps no mesh),
+// sides given their patched materials, then map load (LoadCompiledMap). Materials must already
+// search `compiled` first. Errors give nullopt.
+[[nodiscard]] std::optional<MapSource> LoadVmfMapSource(const std::filesystem::path& vmf, const std::filesystem::path& compiled,
+                                                        IMaterialSystem& materials, Diagnostics& diagnostics);
+
+// The drawn faces of `brushes`, one part per owning entity (ids ascending), sized by their
+// materials' base textures.
+std::vector<WorldPart> BuildWorldParts(std::vector<CompiledBrush> brushes, IMaterialSystem& materials);
+
+}  // namespace p9
