@@ -7,7 +7,7 @@ endif()
 
 # The libraries the fuzzers reach get coverage instrumentation (-fsanitize=fuzzer-no-link); they
 # are otherwise built as usual. shaderapi is linked (materialsystem needs it) but not fuzzed.
-set(P9_FUZZED_LIBRARIES tier1 vmf vbsp engine materialsystem texturepack shadercompile)
+set(P9_FUZZED_LIBRARIES tier1 vmf vbsp engine filesystem materialsystem texturepack shadercompile)
 foreach(lib ${P9_FUZZED_LIBRARIES})
   target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link)
 endforeach()
@@ -36,6 +36,9 @@ p9_fuzzer(vtf LIBS p9::materialsystem)
 p9_fuzzer(exr LIBS p9::texturepack)
 p9_fuzzer(combo LIBS p9::shadercompile)
 p9_fuzzer(validator LIBS p9::shadercompile)
+p9_fuzzer(vpk LIBS p9::filesystem)
+p9_fuzzer(zip LIBS p9::filesystem)
+p9_fuzzer(gameinfo LIBS p9::filesystem)
 
 # Writes the binary seeds (VTF, EXR) with the project's own writers: run by hand when the formats
 # change (`build-fuzz/bin/p9_fuzz_make_seeds fuzz/corpus`); the output is committed.
