@@ -1,0 +1,256 @@
+// Compiled Source maps (.bsp, versions 19-21): the lump directory, LZMA-compressed lumps and the
+// lumps a renderer needs, decoded into plain structs and checked (Source: public/bspfile.h,
+// public/gamebspfile.h, utils/common/bsplib.cpp). Layouts, the L4D2 header rule, the LZMA format
+// and every error: docs/bspfile.md.
+//
+// The element structs mirror the file's records field for field (Source's names in snake case)
+// so a file read and written again keeps its bytes; sizes are those of Source SDK 2013
+// public/bspfile.h compiled for x86 (checked in src/layout.h).
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <set>
+#include <span>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+#include <glm/ext/vector_int3.hpp>
+
+#include "tier1/diagnostic.h"
+
+namespace p9 {
+
+inline constexpr int kBspLumpCount = 64;          // HEADER_LUMPS
+inline constexpr std::size_t kBspHeaderSize = 1036;  // ident, version, 64 x lump_t (16), mapRevision
+inline constexpr int kBspMinVersion = 19;
+inline constexpr int kBspMaxVersion = 21;
+
+// The lumps this library decodes (bspfile.h's LUMP_* numbers).
+enum BspLump : int {
+  kLumpEntities = 0,
+  kLumpPlanes = 1,
+  kLumpTexdata = 2,
+  kLumpVertexes = 3,
+  kLumpTexinfo = 6,
+  kLumpFaces = 7,
+  kLumpEdges = 12,
+  kLumpSurfedges = 13,
+  kLumpDispinfo = 26,
+  kLumpDispVerts = 33,
+  kLumpGameLump = 35,
+  kLumpPakfile = 40,
+  kLumpCubemaps = 42,
+  kLumpTexdataStringData = 43,
+  kLumpTexdataStringTable = 44,
+  kLumpDispTris = 48,
+};
+
+// bspfile.h's name for a lump without the LUMP_ prefix, lower case ("faces", "unused0"...).
+std::string_view BspLumpName(int lump);
+
+// texinfo_t::flags bits (public/bspflags.h) that decide whether a face is drawn.
+inline constexpr std::int32_t kSurfSky2D = 0x2;
+inline constexpr std::int32_t kSurfSky = 0x4;
+inline constexpr std::int32_t kSurfNoDraw = 0x80;
+inline constexpr std::int32_t kSurfHint = 0x100;
+inline constexpr std::int32_t kSurfSkip = 0x200;
+
+// One entry of the lump directory as the file gave it (lump_t), after order detection.
+struct BspLumpInfo {
+  std::int32_t offset = 0;   // fileofs
+  std::int32_t length = 0;   // filelen (compressed length when compressed)
+  std::int32_t version = 0;
+  std::uint32_t four_cc = 0;  // fourCC; SDK 2013 stores the uncompressed size there
+  bool compressed = false;    // the lump starts with Source's lzma_header_t
+};
+
+struct BspEntity {
+  std::vector<std::pair<std::string, std::string>> keys;  // in file order, duplicates kept
+  // The first value of `key` (ASCII case-insensitive), empty when absent.
+  std::string_view Get(std::string_view key) const;
+};
+
+struct BspPlane {  // dplane_t, 20 bytes
+  glm::vec3 normal{0.0f};
+  float dist = 0.0f;
+  std::int32_t type = 0;
+};
+
+struct BspTexdata {  // dtexdata_t, 32 bytes
+  glm::vec3 reflectivity{0.0f};
+  std::int32_t name_string_table_id = 0;
+  std::int32_t width = 0, height = 0;
+  std::int32_t view_width = 0, view_height = 0;
+  std::string material;  // resolved through the string table (not stored in the record)
+};
+
+struct BspTexinfo {  // texinfo_t, 72 bytes
+  // textureVecsTexelsPerWorldUnits[s/t] = (x, y, z, offset): u = dot(p, xyz) + w, in texels.
+  std::array<glm::vec4, 2> texture_vecs{};
+  std::array<glm::vec4, 2> lightmap_vecs{};
+  std::int32_t flags = 0;
+  std::int32_t texdata = -1;
+};
+
+struct BspFace {  // dface_t, 56 bytes (the same in versions 19, 20 and 21)
+  std::uint16_t planenum = 0;
+  std::uint8_t side = 0;  // 1: the face looks along -plane.normal
+  std::uint8_t on_node = 0;
+  std::int32_t firstedge = 0;
+  std::int16_t numedges = 0;
+  std::int16_t texinfo = -1;
+  std::int16_t dispinfo = -1;
+  std::int16_t surface_fog_volume_id = -1;
+  std::array<std::uint8_t, 4> styles{};
+  std::int32_t lightofs = -1;
+  float area = 0.0f;
+  std::array<std::int32_t, 2> lightmap_texture_mins_in_luxels{};
+  std::array<std::int32_t, 2> lightmap_texture_size_in_luxels{};
+  std::int32_t orig_face = 0;
+  std::uint16_t num_prims = 0;  // top bit: dynamic shadows disabled
+  std::uint16_t first_prim_id = 0;
+  std::uint32_t smoothing_groups = 0;
+};
+
+struct BspEdge {  // dedge_t, 4 bytes
+  std::array<std::uint16_t, 2> v{};
+};
+
+struct BspDispInfo {  // ddispinfo_t, 176 bytes
+  glm::vec3 start_position{0.0f};
+  std::int32_t disp_vert_start = 0;  // m_iDispVertStart
+  std::int32_t disp_tri_start = 0;   // m_iDispTriStart
+  std::int32_t power = 0;
+  std::int32_t min_tess = 0;
+  float smoothing_angle = 0.0f;
+  std::int32_t contents = 0;
+  std::uint16_t map_face = 0;  // m_iMapFace
+  std::int32_t lightmap_alpha_start = 0;
+  std::int32_t lightmap_sample_position_start = 0;
+  // m_EdgeNeighbors[4], m_CornerNeighbors[4], m_AllowedVerts[10]: bytes 48..175, kept as read.
+  std::array<std::uint8_t, 128> neighbors{};
+
+  int VertsPerSide() const { return (1 << power) + 1; }
+  int VertCount() const { return VertsPerSide() * VertsPerSide(); }  // NUM_DISP_POWER_VERTS
+  int TriCount() const { return 2 * (1 << power) * (1 << power); }   // NUM_DISP_POWER_TRIS
+};
+
+struct BspDispVert {  // CDispVert, 20 bytes
+  glm::vec3 vec{0.0f};  // m_vVector: unit direction
+  float dist = 0.0f;
+  float alpha = 0.0f;
+};
+
+struct BspDispTri {  // CDispTri, 2 bytes
+  std::uint16_t tags = 0;
+};
+
+struct BspCubemap {  // dcubemapsample_t, 16 bytes (int origin[3]; unsigned char size; 3 padding)
+  glm::ivec3 origin{0};
+  int size = 0;  // 0: default; otherwise the faces are 1 << (size - 1) pixels
+  // Face size in pixels: 32 (Source's default) for size 0, else 1 << (size - 1).
+  int Pixels() const { return size <= 0 ? 32 : 1 << (size - 1); }
+};
+
+// One entry of the game lump (dgamelump_t) with its data decompressed.
+struct BspGameLump {
+  std::uint32_t id = 0;  // GAMELUMP_MAKE_CODE: 'sprp' is 0x73707270
+  std::uint16_t flags = 0;
+  std::uint16_t version = 0;
+  std::vector<std::byte> data;
+};
+
+inline constexpr std::uint32_t kGameLumpStaticProps = 0x73707270;  // 'sprp'
+
+struct BspStaticProp {  // StaticPropLump_t, the fields of every version 4..11 (absent ones keep the default)
+  glm::vec3 origin{0.0f};
+  glm::vec3 angles{0.0f};  // pitch, yaw, roll in degrees
+  std::uint16_t prop_type = 0;  // index into BspStaticProps::models
+  std::string model;            // models[prop_type]
+  std::uint16_t first_leaf = 0, leaf_count = 0;
+  std::uint8_t solid = 0;
+  std::uint32_t flags = 0;  // 8 bits before version 10 (and in CS:GO's v10), 32 bits in Source 2013's v10
+  std::int32_t skin = 0;
+  float fade_min_dist = 0.0f, fade_max_dist = 0.0f;
+  glm::vec3 lighting_origin{0.0f};
+  float forced_fade_scale = 1.0f;                        // v5+
+  std::uint16_t min_dx_level = 0, max_dx_level = 0;      // v6, v7, Source 2013's v10
+  std::array<std::uint8_t, 4> cpu_gpu_levels{};          // v8+ (not Source 2013's v10): min/max CPU, min/max GPU
+  std::array<std::uint8_t, 4> diffuse_modulation{255, 255, 255, 255};  // v7+ (not Source 2013's v10)
+  bool disable_x360 = false;                             // v9, CS:GO's v10
+  std::uint32_t flags_ex = 0;                            // CS:GO's v10, v11
+  std::uint16_t lightmap_resolution_x = 0, lightmap_resolution_y = 0;  // Source 2013's v10
+  float uniform_scale = 1.0f;                            // v11
+};
+
+// Which of the two 76/72-byte layouts numbered 10 (docs/bspfile.md, "Static props").
+enum class StaticPropV10Layout { kSource2013, kCsgo };
+
+struct BspStaticProps {
+  int version = 0;  // the sprp game lump's version; 0: the map has no sprp game lump
+  StaticPropV10Layout v10_layout = StaticPropV10Layout::kSource2013;
+  std::vector<std::string> models;  // StaticPropDictLump_t (128-byte names)
+  std::vector<std::uint16_t> leaves;  // StaticPropLeafLump_t
+  std::vector<BspStaticProp> props;
+};
+
+struct BspFile {
+  int version = 20;
+  std::int32_t map_revision = 0;
+  bool l4d2_header = false;  // the directory was in Left 4 Dead 2's {version, fileofs, filelen, fourCC} order
+  std::array<BspLumpInfo, kBspLumpCount> lumps{};  // as read; the writer takes only `version` from it
+
+  std::vector<BspEntity> entities;
+  std::vector<BspPlane> planes;
+  std::vector<BspTexdata> texdata;
+  std::vector<glm::vec3> vertexes;
+  std::vector<BspTexinfo> texinfo;
+  std::vector<BspFace> faces;
+  std::vector<BspEdge> edges;
+  std::vector<std::int32_t> surfedges;  // > 0: edge v[0] -> v[1]; < 0: edge -n reversed
+  std::vector<BspDispInfo> dispinfo;
+  std::vector<BspDispVert> disp_verts;
+  std::vector<BspDispTri> disp_tris;
+  std::vector<BspCubemap> cubemaps;
+  std::string texdata_string_data;            // NUL-separated material names, as stored
+  std::vector<std::int32_t> texdata_string_table;  // byte offsets into texdata_string_data
+  std::vector<BspGameLump> game_lumps;        // every game lump except sprp, which is `static_props`
+  BspStaticProps static_props;
+  std::vector<std::byte> pakfile;             // a zip archive, raw
+  // Every other non-empty lump, decompressed and undecoded, so a write keeps it.
+  std::vector<std::pair<int, std::vector<std::byte>>> other_lumps;
+};
+
+// Reads a whole map from memory. Problems are diagnostics naming `name`, the lump (number and
+// name) and the element; an element that breaks a rule is dropped or neutralised (see
+// docs/bspfile.md) and the rest is kept. nullopt only when the file is unusable (not a VBSP,
+// an unsupported version, a truncated header).
+[[nodiscard]] std::optional<BspFile> ParseBsp(std::span<const std::byte> data, const std::string& name,
+                                              Diagnostics& diagnostics);
+// ParseBsp on a file's bytes; a file that cannot be read is an error naming the path.
+[[nodiscard]] std::optional<BspFile> ReadBspFile(const std::filesystem::path& path, Diagnostics& diagnostics);
+
+struct BspWriteOptions {
+  int version = 20;            // 19, 20 or 21 (written as given; the reader accepts only these)
+  bool l4d2_header = false;    // write lump_t as {version, fileofs, filelen, fourCC} (Left 4 Dead 2)
+  std::set<int> compress;      // lumps to LZMA-compress; kLumpGameLump compresses each game lump
+};
+
+// Writes `file` as a .bsp: the header, then the lumps in number order, each 4-byte aligned
+// (bsplib's LUMP_ALIGNMENT). The string lumps are written from texdata_string_data/table as
+// they are (BuildTexdataStrings fills them from the texdata materials).
+std::vector<std::byte> WriteBsp(const BspFile& file, const BspWriteOptions& options = {});
+
+// Rebuilds texdata_string_data and texdata_string_table from each texdata's `material` (one
+// entry per distinct name, in first-use order) and points name_string_table_id at them.
+void BuildTexdataStrings(BspFile& file);
+
+}  // namespace p9

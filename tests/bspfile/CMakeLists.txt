@@ -1,0 +1,3 @@
+p9_test(bspfile_tests
+  SOURCES roundtrip_test.cpp layout_test.cpp faces_test.cpp errors_test.cpp
+  LIBS p9::bspfile)
