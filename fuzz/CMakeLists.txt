@@ -7,7 +7,7 @@ endif()
 
 # The libraries the fuzzers reach get coverage instrumentation (-fsanitize=fuzzer-no-link); they
 # are otherwise built as usual. shaderapi is linked (materialsystem needs it) but not fuzzed.
-set(P9_FUZZED_LIBRARIES tier1 vmf vbsp engine filesystem materialsystem texturepack shadercompile)
+set(P9_FUZZED_LIBRARIES tier1 vmf vbsp engine filesystem bspfile materialsystem texturepack shadercompile)
 foreach(lib ${P9_FUZZED_LIBRARIES})
   target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link)
 endforeach()
@@ -39,6 +39,7 @@ p9_fuzzer(validator LIBS p9::shadercompile)
 p9_fuzzer(vpk LIBS p9::filesystem)
 p9_fuzzer(zip LIBS p9::filesystem)
 p9_fuzzer(gameinfo LIBS p9::filesystem)
+p9_fuzzer(bsp LIBS p9::bspfile)
 
 # Writes the binary seeds (VTF, EXR) with the project's own writers: run by hand when the formats
 # change (`build-fuzz/bin/p9_fuzz_make_seeds fuzz/corpus`); the output is committed.
@@ -46,3 +47,9 @@ add_executable(p9_fuzz_make_seeds ${CMAKE_CURRENT_SOURCE_DIR}/make_seeds.cpp)
 target_link_libraries(p9_fuzz_make_seeds PRIVATE p9::materialsystem p9::texturepack)
 target_include_directories(p9_fuzz_make_seeds PRIVATE ${CMAKE_SOURCE_DIR}/tests/materialsystem)
 p9_warnings(p9_fuzz_make_seeds)
+
+# The BSP seeds, written with bspfile's writer from the test maps (`build-fuzz/bin/p9_fuzz_make_bsp_seeds fuzz/corpus`).
+add_executable(p9_fuzz_make_bsp_seeds ${CMAKE_CURRENT_SOURCE_DIR}/make_bsp_seeds.cpp)
+target_link_libraries(p9_fuzz_make_bsp_seeds PRIVATE p9::bspfile)
+target_include_directories(p9_fuzz_make_bsp_seeds PRIVATE ${CMAKE_SOURCE_DIR}/tests/bspfile)
+p9_warnings(p9_fuzz_make_bsp_seeds)

@@ -1,6 +1,7 @@
 // The entity lump: `{ "key" "value" ... }` blocks, NUL-terminated (Source's MapEntity_ParseAllEntities).
-// tier1's KeyValues reader wants a name before each block, so one ("entity") is inserted before
-// every top-level '{' on its own line position; line numbers in its messages stay the lump's.
+// tier1's KeyValues reader wants a name before each block, so "entity" is inserted before every
+// top-level '{' on the same line: line numbers in its messages are the lump's (columns on a
+// line with a '{' shift by 9).
 #include <optional>
 
 #include "context.h"

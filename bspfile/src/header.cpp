@@ -87,14 +87,17 @@ void CheckOverlaps(const ParseContext& context) {
   for (std::size_t i = 0; i < info.size(); ++i)
     if (!context.lumps[i].empty() || info[i].compressed) order.push_back(i);
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return info[a].offset < info[b].offset; });
+  // Compared with the lump reaching furthest so far, so one long lump over several is seen.
+  std::size_t reach = 0;
   for (std::size_t k = 1; k < order.size(); ++k) {
-    const BspLumpInfo& a = info[order[k - 1]];
+    const BspLumpInfo& a = info[order[reach]];
     const BspLumpInfo& b = info[order[k]];
     const std::int64_t a_end = std::int64_t{a.offset} + a.length, b_end = std::int64_t{b.offset} + b.length;
     if (a_end > b.offset)
       context.Warning(static_cast<int>(order[k]), "bytes " + std::to_string(b.offset) + ".." + std::to_string(b_end) + " overlap " +
-                                                      ParseContext::Where(static_cast<int>(order[k - 1])) + " (bytes " +
+                                                      ParseContext::Where(static_cast<int>(order[reach])) + " (bytes " +
                                                       std::to_string(a.offset) + ".." + std::to_string(a_end) + "); both are read");
+    if (b_end > a_end) reach = k;
   }
 }
 

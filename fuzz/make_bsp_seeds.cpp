@@ -1,0 +1,41 @@
+// Writes the BSP seeds of the fuzz corpus with bspfile's own writer, from the test maps in
+// tests/bspfile/bsp_builders.h: every version and header order, LZMA lumps, a displacement,
+// static props. Usage: p9_fuzz_make_bsp_seeds CORPUS_DIR (writes bsp/).
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "bsp_builders.h"
+
+namespace {
+
+bool Save(const std::filesystem::path& path, const std::vector<std::byte>& bytes) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  return static_cast<bool>(out);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 2) {
+    std::fprintf(stderr, "usage: %s CORPUS_DIR\n", argv[0]);
+    return 2;
+  }
+  const std::filesystem::path dir = std::filesystem::path(argv[1]) / "bsp";
+  std::filesystem::create_directories(dir);
+  p9::BspFile room = p9::test::BoxRoom();
+  room.cubemaps = {{{0, 0, 64}, 0}, {{16, 16, 64}, 7}};
+  room.static_props = p9::test::Props(10);
+  p9::BspFile disp = p9::test::Displacement();
+  disp.static_props = p9::test::Props(11, p9::StaticPropV10Layout::kCsgo);
+  const std::set<int> lzma = {p9::kLumpEntities, p9::kLumpPlanes, p9::kLumpFaces, p9::kLumpGameLump, p9::kLumpTexdataStringData};
+  bool ok = true;
+  ok &= Save(dir / "room_v19.bsp", p9::WriteBsp(room, {.version = 19, .l4d2_header = false, .compress = {}}));
+  ok &= Save(dir / "room_v20_lzma.bsp", p9::WriteBsp(room, {.version = 20, .l4d2_header = false, .compress = lzma}));
+  ok &= Save(dir / "room_v21_l4d2.bsp", p9::WriteBsp(room, {.version = 21, .l4d2_header = true, .compress = {}}));
+  ok &= Save(dir / "disp_v21.bsp", p9::WriteBsp(disp, {.version = 21, .l4d2_header = false, .compress = {}}));
+  ok &= Save(dir / "disp_v20_lzma.bsp", p9::WriteBsp(disp, {.version = 20, .l4d2_header = false, .compress = {p9::kLumpDispVerts, p9::kLumpGameLump}}));
+  if (!ok) std::fprintf(stderr, "make_bsp_seeds: cannot write into %s\n", dir.string().c_str());
+  return ok ? 0 : 1;
+}
