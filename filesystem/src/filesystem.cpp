@@ -49,17 +49,17 @@ FileSystem::~FileSystem() = default;
 FileSystem::FileSystem(FileSystem&&) noexcept = default;
 FileSystem& FileSystem::operator=(FileSystem&&) noexcept = default;
 
-std::string FileSystem::AddDirectory(const std::filesystem::path& directory) {
+std::string FileSystem::AddDirectory(const std::filesystem::path& directory, Position where) {
   std::error_code code;
   if (std::filesystem::exists(directory, code) && !std::filesystem::is_directory(directory, code))
     return directory.string() + ": not a folder";
   auto path = std::make_unique<Path>();
   path->directory = directory;
-  paths_.push_back(std::move(path));
+  paths_.insert(where == kHead ? paths_.begin() : paths_.end(), std::move(path));
   return "";
 }
 
-std::string FileSystem::AddVpk(const std::filesystem::path& vpk_path) {
+std::string FileSystem::AddVpk(const std::filesystem::path& vpk_path, Position where) {
   std::filesystem::path chosen = vpk_path;
   const std::string text = vpk_path.string();
   std::error_code code;
@@ -71,7 +71,7 @@ std::string FileSystem::AddVpk(const std::filesystem::path& vpk_path) {
   auto path = std::make_unique<Path>();
   path->vpk = VpkArchive::Open(chosen, error);
   if (!path->vpk) return error;
-  paths_.push_back(std::move(path));
+  paths_.insert(where == kHead ? paths_.begin() : paths_.end(), std::move(path));
   return "";
 }
 

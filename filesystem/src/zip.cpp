@@ -23,6 +23,19 @@ FileData Failed(std::string origin, std::string error) {
   return data;
 }
 
+// The size an entry claims is allocated before it is read, so a claim the compressed bytes
+// cannot hold is refused first: stored data is as long as it is, and deflate expands at most
+// 1032:1 (other methods are held to the same bound). Empty, or what is wrong.
+std::string ImplausibleSize(const zip_stat_t& stat, std::size_t archive_size) {
+  if ((stat.valid & ZIP_STAT_COMP_SIZE) == 0) return "";
+  const std::string claim = "claims " + std::to_string(stat.size) + " bytes from " + std::to_string(stat.comp_size) + " compressed";
+  if (stat.comp_size > archive_size) return claim + ", more than the whole archive (" + std::to_string(archive_size) + " bytes)";
+  const bool stored = (stat.valid & ZIP_STAT_COMP_METHOD) != 0 && stat.comp_method == ZIP_CM_STORE;
+  if (stored ? stat.size != stat.comp_size : stat.size > stat.comp_size * 1032 + 1024)
+    return claim + (stored ? " (stored: the two must be equal)" : ", more than deflate can expand to");
+  return "";
+}
+
 }  // namespace
 
 std::unique_ptr<ZipArchive> ZipArchive::Open(std::vector<std::byte> bytes, std::string name, std::string& error) {
@@ -68,6 +81,8 @@ FileData ZipArchive::Read(std::string_view entry) const {
     return Failed(origin, name_ + ": entry '" + stored + "': no size (libzip: " + zip_strerror(archive_) + ")");
   if (stat.size > static_cast<zip_uint64_t>(std::numeric_limits<std::int32_t>::max()))
     return Failed(origin, name_ + ": entry '" + stored + "': size " + std::to_string(stat.size) + " is over 2 GiB");
+  if (std::string problem = ImplausibleSize(stat, bytes_.size()); !problem.empty())
+    return Failed(origin, name_ + ": entry '" + stored + "': " + problem);
   zip_file_t* file = zip_fopen_index(archive_, index, 0);
   if (file == nullptr)
     return Failed(origin, name_ + ": entry '" + stored + "': cannot open (libzip: " + zip_strerror(archive_) + ")");

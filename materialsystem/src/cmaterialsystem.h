@@ -21,7 +21,8 @@ class CMaterialSystem final : public IMaterialSystem, public IShaderInit {
  public:
   explicit CMaterialSystem(IShaderAPI& api) : api_(api) {}
 
-  void AddSearchPath(const std::string& game_directory) override { paths_.emplace_back(game_directory); }
+  void AddSearchPath(const std::string& game_directory) override;
+  FileSystem& GetFileSystem() override { return filesystem_; }
 
   ITexture* FindTexture(std::string_view name, std::string_view group, bool complain, int additional_creation_flags) override;
   bool IsTextureLoaded(std::string_view name) const override {
@@ -68,10 +69,9 @@ class CMaterialSystem final : public IMaterialSystem, public IShaderInit {
 
   std::unique_ptr<CMaterial> CreateMaterial(const std::string& name, std::string_view group, const VmtMaterial& vmt, bool is_error);
   [[nodiscard]] ShaderHandle ResolveProgram(IShader& shader, const ProgramRef& ref, ShaderStage stage, std::string& error);
-  std::optional<std::filesystem::path> ResolveMaterialFile(std::string_view name) const;
 
   IShaderAPI& api_;
-  std::vector<std::filesystem::path> paths_;
+  FileSystem filesystem_;
   std::map<std::string, std::unique_ptr<CTexture>> textures_;  // by lowercase normalised name
   std::unique_ptr<CTexture> error_texture_;
   std::set<std::string> warned_;  // names already reported missing or malformed

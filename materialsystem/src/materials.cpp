@@ -7,8 +7,11 @@
 
 namespace p9 {
 
-std::optional<std::filesystem::path> CMaterialSystem::ResolveMaterialFile(std::string_view name) const {
-  return GameDirectoryResolver(paths_)(name);
+void CMaterialSystem::AddSearchPath(const std::string& game_directory) {
+  const std::string lower = Lowercase(game_directory);
+  const bool vpk = lower.size() > 4 && lower.ends_with(".vpk");
+  if (std::string error = vpk ? filesystem_.AddVpk(game_directory) : filesystem_.AddDirectory(game_directory); !error.empty())
+    Warning("search path '" + game_directory + "': " + error);
 }
 
 std::unique_ptr<CMaterial> CMaterialSystem::CreateMaterial(const std::string& name, std::string_view group, const VmtMaterial& vmt,
@@ -24,7 +27,7 @@ IMaterial* CMaterialSystem::FindMaterial(std::string_view name, std::string_view
   if (const auto it = materials_.find(key); it != materials_.end()) return it->second.get();
   Diagnostics diagnostics;
   const std::optional<VmtMaterial> vmt =
-      LoadVmt(normalized, [this](std::string_view n) { return ResolveMaterialFile(n); }, diagnostics);
+      LoadVmt(normalized, FileSystemVmtReader(filesystem_), diagnostics);
   if (!vmt) {
     if (complain && warned_.insert("material:" + key).second)
       Warning("material '" + normalized + "' (" + std::string(group) + "): " + diagnostics.ToString() + "; using the error material");

@@ -54,7 +54,7 @@ ITexture* CMaterialSystem::FindTexture(std::string_view name, std::string_view g
   const std::string normalized = NormalizeTextureName(name);
   const std::string key = Lowercase(normalized) + (parallax ? kParallaxSuffix : "");
   if (const auto it = textures_.find(key); it != textures_.end()) return it->second.get();
-  LoadResult loaded = p9::LoadTexture(paths_, normalized, flags);  // the loader, not IShaderInit::LoadTexture
+  LoadResult loaded = p9::LoadTexture(filesystem_, normalized, flags);  // the loader, not IShaderInit::LoadTexture
   if (loaded.status != LoadStatus::kOk) {
     if (complain && warned_.insert(key).second)
       Warning(loaded.status == LoadStatus::kError
@@ -78,7 +78,7 @@ ITexture* CMaterialSystem::FindTexture(std::string_view name, std::string_view g
 bool CMaterialSystem::ReloadTexture(ITexture* texture) {
   auto* ctexture = dynamic_cast<CTexture*>(texture);
   if (ctexture == nullptr || texture->IsRenderTarget() || texture->IsProcedural() || texture == error_texture_.get()) return false;
-  LoadResult loaded = p9::LoadTexture(paths_, texture->GetName(), texture->GetFlags() & ~TEXTUREFLAGS_EIGHTBITALPHA);
+  LoadResult loaded = p9::LoadTexture(filesystem_, texture->GetName(), texture->GetFlags() & ~TEXTUREFLAGS_EIGHTBITALPHA);
   if (loaded.status != LoadStatus::kOk) {
     Warning("texture '" + std::string(texture->GetName()) + "' could not be reloaded: " +
             (loaded.status == LoadStatus::kError ? loaded.error : std::string("not found in any search path")));

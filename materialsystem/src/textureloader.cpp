@@ -30,19 +30,25 @@ std::vector<Image> ImagesFor(ImageFile& file, std::uint32_t flags) {
   return {std::move(file.image)};
 }
 
+LoadResult LoadVtf(const FileData& data) {
+  if (!data.Ok()) return Failed(data.error);
+  LoadResult result;
+  result.path = data.origin;
+  VtfFile vtf;
+  if (std::string error = ParseVtf(data.bytes, data.origin, vtf); !error.empty()) return Failed(error);
+  result.bits = BitsFromVtf(std::move(vtf));
+  result.status = LoadStatus::kOk;
+  return result;
+}
+
+// An image file OpenImageIO reads from disk (loose only).
 LoadResult LoadFile(const std::filesystem::path& path, std::uint32_t flags) {
   LoadResult result;
   result.path = path.string();
-  if (Lowercase(path.extension().string()) == ".vtf") {
-    VtfFile vtf;
-    if (std::string error = ReadVtfFile(result.path, vtf); !error.empty()) return Failed(error);
-    result.bits = BitsFromVtf(std::move(vtf));
-  } else {
-    ImageFile file;
-    if (std::string error = ReadImage(result.path, file); !error.empty()) return Failed(error);
-    const ImageFormat format = file.is_float ? ImageFormat::kRGBA16F : ImageFormat::kRGBA8;
-    result.bits = BitsFromImages(ImagesFor(file, flags), (flags & TEXTUREFLAGS_NOMIP) != 0, format);
-  }
+  ImageFile file;
+  if (std::string error = ReadImage(result.path, file); !error.empty()) return Failed(error);
+  const ImageFormat format = file.is_float ? ImageFormat::kRGBA16F : ImageFormat::kRGBA8;
+  result.bits = BitsFromImages(ImagesFor(file, flags), (flags & TEXTUREFLAGS_NOMIP) != 0, format);
   result.status = LoadStatus::kOk;
   return result;
 }
@@ -72,13 +78,26 @@ LoadResult CombineFaces(std::vector<LoadResult> faces) {
   return cube;
 }
 
-LoadResult LoadFaces(const std::filesystem::path& root, const std::string& name, std::uint32_t flags) {
+// One file of search path `index`: a VTF read through the file system, an image file only when
+// it is loose. kNotFound when the path does not have it.
+LoadResult LoadOne(const FileSystem& filesystem, std::size_t index, const std::string& relative, std::uint32_t flags) {
+  if (Lowercase(relative).ends_with(".vtf")) {
+    const FileData data = filesystem.ReadFileFrom(index, relative);
+    return data.status == ReadStatus::kNotFound ? LoadResult{} : LoadVtf(data);
+  }
+  const std::optional<FileLocation> found = filesystem.FindIn(index, relative);
+  if (!found || !found->loose) return {};
+  return LoadFile(*found->loose, flags);
+}
+
+LoadResult LoadFaces(const FileSystem& filesystem, std::size_t index, const std::string& name, std::uint32_t flags) {
   for (const char* ext : kExtensions) {
     std::vector<LoadResult> faces;
     for (const char* suffix : kCubeFaceSuffixes) {
-      const auto path = ResolveCaseInsensitive(root, name + suffix + "." + ext);
-      if (!path) break;
-      faces.push_back(LoadFile(*path, flags & ~std::uint32_t{TEXTUREFLAGS_ENVMAP | TEXTUREFLAGS_PARALLAX_CUBEMAP}));
+      LoadResult face = LoadOne(filesystem, index, "materials/" + name + suffix + "." + ext,
+                                flags & ~std::uint32_t{TEXTUREFLAGS_ENVMAP | TEXTUREFLAGS_PARALLAX_CUBEMAP});
+      if (face.status == LoadStatus::kNotFound) break;
+      faces.push_back(std::move(face));
       if (faces.back().status != LoadStatus::kOk) return faces.back();
     }
     if (faces.size() == 6) return CombineFaces(std::move(faces));
@@ -88,12 +107,12 @@ LoadResult LoadFaces(const std::filesystem::path& root, const std::string& name,
 
 }  // namespace
 
-LoadResult LoadTexture(const std::vector<std::filesystem::path>& game_directories, const std::string& name, std::uint32_t flags) {
-  for (const auto& game : game_directories) {
-    const std::filesystem::path root = game / "materials";
+LoadResult LoadTexture(const FileSystem& filesystem, const std::string& name, std::uint32_t flags) {
+  for (std::size_t index = 0; index < filesystem.SearchPathCount(); ++index) {
     for (const char* ext : kExtensions)
-      if (const auto path = ResolveCaseInsensitive(root, name + "." + ext)) return LoadFile(*path, flags);
-    if (LoadResult faces = LoadFaces(root, name, flags); faces.status != LoadStatus::kNotFound) return faces;
+      if (LoadResult one = LoadOne(filesystem, index, "materials/" + name + "." + ext, flags); one.status != LoadStatus::kNotFound)
+        return one;
+    if (LoadResult faces = LoadFaces(filesystem, index, name, flags); faces.status != LoadStatus::kNotFound) return faces;
   }
   return {};
 }

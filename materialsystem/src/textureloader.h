@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "filesystem/filesystem.h"
 #include "texture.h"
 
 namespace p9 {
@@ -22,6 +23,8 @@ struct LoadResult {
 // up = +Z, dn = -Z (Source's world is Z-up; VTF cube faces use the same order).
 inline constexpr const char* kCubeFaceSuffixes[6] = {"rt", "lf", "bk", "ft", "up", "dn"};
 
-[[nodiscard]] LoadResult LoadTexture(const std::vector<std::filesystem::path>& game_directories, const std::string& name, std::uint32_t flags);
+// Each search path in order: materials/NAME.vtf (from a loose folder, VPK or pakfile), then the
+// image formats and six faces (loose folders only: OpenImageIO reads files).
+[[nodiscard]] LoadResult LoadTexture(const FileSystem& filesystem, const std::string& name, std::uint32_t flags);
 
 }  // namespace p9

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cctype>
-#include <system_error>
 
 namespace p9 {
 
@@ -19,37 +18,6 @@ std::string NormalizeTextureName(std::string_view name) {
   if (Lowercase(out).rfind("materials/", 0) == 0) out.erase(0, 10);
   if (out.size() > 4 && Lowercase(out.substr(out.size() - 4)) == ".vtf") out.resize(out.size() - 4);
   return out;
-}
-
-namespace {
-
-std::optional<std::filesystem::path> FindEntry(const std::filesystem::path& directory, const std::string& component) {
-  std::error_code error;
-  if (std::filesystem::exists(directory / component, error)) return directory / component;
-  const std::string wanted = Lowercase(component);
-  for (const auto& entry : std::filesystem::directory_iterator(directory, error))
-    if (Lowercase(entry.path().filename().string()) == wanted) return entry.path();
-  return std::nullopt;
-}
-
-}  // namespace
-
-std::optional<std::filesystem::path> ResolveCaseInsensitive(const std::filesystem::path& root, std::string_view relative) {
-  std::filesystem::path current = root;
-  std::size_t start = 0;
-  while (start <= relative.size()) {
-    const std::size_t end = std::min(relative.find('/', start), relative.size());
-    const std::string component(relative.substr(start, end - start));
-    start = end + 1;
-    if (component.empty() || component == ".") continue;
-    if (component == "..") return std::nullopt;  // names stay inside materials/
-    auto next = FindEntry(current, component);
-    if (!next) return std::nullopt;
-    current = *next;
-  }
-  std::error_code error;
-  if (!std::filesystem::is_regular_file(current, error)) return std::nullopt;
-  return current;
 }
 
 }  // namespace p9

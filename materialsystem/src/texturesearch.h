@@ -6,6 +6,8 @@
 #include <string>
 #include <string_view>
 
+#include "filesystem/filesystem.h"
+
 namespace p9 {
 
 // "DEV\\Dev_Foo.VTF" -> "dev/dev_foo.vtf"-style key parts: backslashes to slashes, no leading
@@ -13,8 +15,6 @@ namespace p9 {
 std::string NormalizeTextureName(std::string_view name);
 std::string Lowercase(std::string_view text);
 
-// `relative` (slash separated) under `root`, matching each component exactly first, then
-// case-insensitively. Returns the regular file's path, or nothing.
-std::optional<std::filesystem::path> ResolveCaseInsensitive(const std::filesystem::path& root, std::string_view relative);
+// ResolveCaseInsensitive (loose-file lookup) lives in the filesystem library now.
 
 }  // namespace p9

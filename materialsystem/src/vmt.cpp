@@ -4,6 +4,10 @@
 #include <algorithm>
 #include <array>
 #include <charconv>
+#include <fstream>
+#include <iterator>
+
+#include "filesystem/filesystem.h"
 
 #include "texturesearch.h"
 #include "tier1/keyvalues.h"
@@ -104,7 +108,7 @@ std::optional<bool> EvaluateKeyCondition(std::string_view condition, const VmtHa
 }
 
 struct Reader {
-  const VmtFileResolver& resolve;
+  const VmtFileReader& read;
   Diagnostics& diagnostics;
   const VmtHardware& hardware;
   VmtMaterial& out;
@@ -163,23 +167,27 @@ void Reader::ApplyPatch(KeyValues& base, const KeyValues& patch, const std::stri
 
 std::unique_ptr<KeyValues> Reader::LoadTree(std::string_view name, const std::string& from, int depth) {
   const std::string normalized = NormalizeMaterialName(name);
-  const std::optional<std::filesystem::path> path = resolve(normalized);
-  if (!path) {
+  const FileData data = read(normalized);
+  if (data.status == ReadStatus::kNotFound) {
     diagnostics.Error({from.empty() ? "materials/" + normalized + ".vmt" : from, 0, 0},
                       "material " + QuoteForMessage(normalized) + " not found in any search path");
     return nullptr;
   }
-  const std::string file = path->string();
+  if (data.status == ReadStatus::kError) {
+    diagnostics.Error({data.origin, 0, 0}, data.error);
+    return nullptr;
+  }
+  const std::string& file = data.origin;
   const std::string key = Lowercase(file);
   if (std::find(chain.begin(), chain.end(), key) != chain.end()) {
     diagnostics.Error({file, 0, 0}, "patch include cycle: " + QuoteForMessage(normalized) + " includes itself");
     return nullptr;
   }
-  out.files.push_back(*path);
+  out.files.emplace_back(file);
   KeyValuesOptions options;
   options.escapes = false;  // VMTs hold Windows paths; Source reads them without escapes
   KeyValues document;
-  if (!document.LoadFromFile(*path, &diagnostics, options)) return nullptr;
+  if (!document.LoadFromBuffer(file, data.Text(), &diagnostics, options)) return nullptr;
   KeyValues* root = document.GetSubKeyCount() > 0 ? document.GetSubKey(0) : nullptr;
   if (root == nullptr || !root->IsBlock()) {
     diagnostics.Error({file, 1, 1}, "expected a shader name followed by a { } block, found " +
@@ -265,10 +273,37 @@ VmtFileResolver GameDirectoryResolver(std::vector<std::filesystem::path> game_di
   };
 }
 
+VmtFileReader FileSystemVmtReader(const FileSystem& filesystem) {
+  return [&filesystem](std::string_view name) { return filesystem.ReadFile("materials/" + std::string(name) + ".vmt"); };
+}
+
 std::optional<VmtMaterial> LoadVmt(std::string_view name, const VmtFileResolver& resolve, Diagnostics& diagnostics,
                                    const VmtHardware& hardware) {
+  // A resolved path is read as a loose file; its origin is the path, as before.
+  const VmtFileReader read = [&resolve](std::string_view material) {
+    FileData data;
+    const std::optional<std::filesystem::path> path = resolve(material);
+    if (!path) return data;
+    data.origin = path->string();
+    std::ifstream in(*path, std::ios::binary);
+    if (!in) {
+      data.status = ReadStatus::kError;
+      data.error = "cannot open file";
+      return data;
+    }
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    data.bytes.resize(text.size());
+    std::transform(text.begin(), text.end(), data.bytes.begin(), [](char c) { return static_cast<std::byte>(c); });
+    data.status = ReadStatus::kOk;
+    return data;
+  };
+  return LoadVmt(name, read, diagnostics, hardware);
+}
+
+std::optional<VmtMaterial> LoadVmt(std::string_view name, const VmtFileReader& read, Diagnostics& diagnostics,
+                                   const VmtHardware& hardware) {
   VmtMaterial material;
-  Reader reader{resolve, diagnostics, hardware, material, {}};
+  Reader reader{read, diagnostics, hardware, material, {}};
   std::unique_ptr<KeyValues> root = reader.LoadTree(name, "", 0);
   if (!root) return std::nullopt;
   material.shader = root->GetName();

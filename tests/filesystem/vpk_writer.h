@@ -82,6 +82,7 @@ inline void WriteVpk(const std::filesystem::path& dir_file, int version, const s
     PutLe(header, static_cast<std::uint32_t>(embedded.size()), 4);
     for (int i = 0; i < 3; ++i) PutLe(header, 0, 4);
   }
+  std::filesystem::create_directories(dir_file.parent_path());
   std::ofstream(dir_file, std::ios::binary) << header << body << embedded;
   std::string base = dir_file.string();
   base = base.substr(0, base.size() - (base.ends_with("_dir.vpk") ? 8 : 4));

@@ -96,5 +96,23 @@ TEST(ZipErrors, CorruptEntryNamesArchiveAndEntry) {
   EXPECT_NE(read.error.find("pak.zip: entry 'maps/readme.txt': CRC error"), std::string::npos) << read.error;
 }
 
+TEST(ZipErrors, ClaimedSizeBeyondTheDataIsRefusedBeforeAllocating) {
+  const std::vector<std::byte> bytes = ToBytes("tiny");
+  const std::vector<ZipInput> files = {{"a.txt", bytes}};
+  std::vector<std::byte> zip;
+  ASSERT_EQ(BuildZip(files, ZipCompression::kStore, zip), "");
+  // The central directory's uncompressed size of a.txt (offset 24 of its "PK\1\2" record) set to 1 GiB.
+  std::string data = ToText(zip);
+  const std::size_t central = data.find("PK\x01\x02");
+  ASSERT_NE(central, std::string::npos);
+  data.replace(central + 24, 4, std::string("\x00\x00\x00\x40", 4));
+  auto archive = MustOpen(ToBytes(data), "big.zip");
+  ASSERT_TRUE(archive);
+  const FileData read = archive->Read("a.txt");
+  EXPECT_EQ(read.status, ReadStatus::kError);
+  EXPECT_NE(read.error.find("big.zip: entry 'a.txt': claims 1073741824 bytes from 4 compressed (stored: the two must be equal)"), std::string::npos)
+      << read.error;
+}
+
 }  // namespace
 }  // namespace p9

@@ -41,13 +41,17 @@ class FileSystem {
   FileSystem(FileSystem&&) noexcept;
   FileSystem& operator=(FileSystem&&) noexcept;
 
-  // A loose folder at the tail (Source: AddSearchPath(path, "GAME", PATH_ADD_TO_TAIL)). A folder
-  // that does not exist yet is kept, as Source keeps it (a tool may write there later). Empty
-  // string, or the error (the path is a file).
-  [[nodiscard]] std::string AddDirectory(const std::filesystem::path& directory);
-  // A VPK at the tail: NAME_dir.vpk, NAME.vpk standing for NAME_dir.vpk when that exists (as
-  // gameinfo.txt writes them), or a single-file VPK. Empty string, or the error.
-  [[nodiscard]] std::string AddVpk(const std::filesystem::path& path);
+  // Where a path goes (Source: SearchPathAdd_t, PATH_ADD_TO_TAIL / PATH_ADD_TO_HEAD).
+  enum Position { kTail, kHead };
+
+  // A loose folder at the tail (Source: AddSearchPath(path, "GAME", PATH_ADD_TO_TAIL)), or at the
+  // head (a folder whose files must beat everything mounted so far, even a pakfile: parallax9's
+  // own rebuilt cubemaps of a BSP). A folder that does not exist yet is kept, as Source keeps it
+  // (a tool may write there later). Empty string, or the error (the path is a file).
+  [[nodiscard]] std::string AddDirectory(const std::filesystem::path& directory, Position where = kTail);
+  // A VPK at the tail (or the head): NAME_dir.vpk, NAME.vpk standing for NAME_dir.vpk when that
+  // exists (as gameinfo.txt writes them), or a single-file VPK. Empty string, or the error.
+  [[nodiscard]] std::string AddVpk(const std::filesystem::path& path, Position where = kTail);
   // A zip held in memory at the HEAD (Source: the BSP's pakfile lump, searched first).
   [[nodiscard]] std::string AddPakfile(std::vector<std::byte> zip, std::string name);
   // `--game DIR`: DIR/gameinfo.txt's content search paths in its order when it exists, else DIR

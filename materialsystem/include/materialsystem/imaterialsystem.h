@@ -1,8 +1,10 @@
 // IMaterialSystem, the texture part (Source 2013: public/materialsystem/imaterialsystem.h).
 //
-// Textures live in <game>/materials/ of each search path (Source's -game directories, searched
-// in the order added). Names resolve case-insensitively and with either slash, as Source does on
-// Windows: Hammer writes `DEV/DEV_MEASUREGENERIC01B` for materials/dev/dev_measuregeneric01b.vtf.
+// Textures and materials are materials/NAME.vtf and .vmt in the material system's FileSystem
+// (filesystem/filesystem.h; Source: g_pFullFileSystem), searched in order: a map's pakfile,
+// then loose folders and VPKs as added. Names resolve case-insensitively and with either slash, as
+// Source does on Windows: Hammer writes `DEV/DEV_MEASUREGENERIC01B` for
+// materials/dev/dev_measuregeneric01b.vtf.
 #pragma once
 
 #include <cstdint>
@@ -13,6 +15,7 @@
 #include <string_view>
 #include <vector>
 
+#include "filesystem/filesystem.h"
 #include "materialsystem/icubemaptexture.h"
 #include "materialsystem/imaterial.h"
 #include "materialsystem/ishader.h"
@@ -84,11 +87,17 @@ class IMaterialSystem {
  public:
   virtual ~IMaterialSystem() = default;
 
-  // Adds a game directory (Source: -game / gameinfo.txt SearchPaths); earlier paths win.
+  // Adds a game directory (Source: -game / gameinfo.txt SearchPaths), or a VPK when the path ends
+  // in .vpk, at the tail of GetFileSystem(); earlier paths win. A folder that does not exist yet
+  // is kept (files may be written there later); a VPK that cannot be read is one warning.
   virtual void AddSearchPath(const std::string& game_directory) = 0;
+  // The search paths every VMT and VTF is read through (Source: the material system reads through
+  // g_pFullFileSystem), for mounting a map's pakfile (AddPakfile) or a --game gameinfo (AddGame).
+  virtual FileSystem& GetFileSystem() = 0;
 
   // Source: FindTexture. Tries, in each search path, materials/NAME.vtf then .png .tga .jpg .hdr
-  // .exr; then six faces NAMErt NAMElf NAMEbk NAMEft NAMEup NAMEdn (any of those extensions),
+  // .exr (VTFs from any search path; the image formats, read by OpenImageIO, from loose folders
+  // only); then six faces NAMErt NAMElf NAMEbk NAMEft NAMEup NAMEdn (any of those extensions),
   // which become D3D cube faces +X -X +Y -Y +Z -Z. An EXR whose envmap attribute is "cube"
   // (a vertical strip) or "latlong", or a 2:1 image asked for with TEXTUREFLAGS_ENVMAP or
   // TEXTUREFLAGS_PARALLAX_CUBEMAP, becomes a cubemap. With TEXTUREFLAGS_PARALLAX_CUBEMAP the

@@ -23,6 +23,7 @@
 #include <string_view>
 #include <vector>
 
+#include "filesystem/filedata.h"
 #include "tier1/diagnostic.h"
 
 namespace p9 {
@@ -58,6 +59,15 @@ struct VmtMaterial {
 // there is none. Patch includes are given to it with "materials/" and ".vmt" removed.
 using VmtFileResolver = std::function<std::optional<std::filesystem::path>(std::string_view name)>;
 
+// Reads a material's file from its name (as VmtFileResolver is given it): kNotFound when there is
+// none, kError (with the file, entry and reason) when it is there but cannot be read.
+using VmtFileReader = std::function<FileData(std::string_view name)>;
+
+// materials/NAME.vmt through `filesystem`'s search paths (loose folders, VPKs, pakfiles); it must
+// outlive the reader.
+class FileSystem;
+VmtFileReader FileSystemVmtReader(const FileSystem& filesystem);
+
 // Looks in <game>/materials/ of each game directory in order (Source's -game search paths), each
 // path component matched exactly or else case-insensitively, as Source does on Windows.
 VmtFileResolver GameDirectoryResolver(std::vector<std::filesystem::path> game_directories);
@@ -66,6 +76,10 @@ VmtFileResolver GameDirectoryResolver(std::vector<std::filesystem::path> game_di
 // kMaxPatchDepth are reported to `diagnostics` (file:line:col where the text has one) and make
 // it return nullopt; a material that merely has odd blocks loads with notes.
 [[nodiscard]] std::optional<VmtMaterial> LoadVmt(std::string_view name, const VmtFileResolver& resolve, Diagnostics& diagnostics,
+                                                 const VmtHardware& hardware = {});
+// The same over file contents (VPKs and pakfiles have no path to open); `files` holds each
+// file's FileData::origin ("vpk:...:materials/x.vmt").
+[[nodiscard]] std::optional<VmtMaterial> LoadVmt(std::string_view name, const VmtFileReader& read, Diagnostics& diagnostics,
                                                  const VmtHardware& hardware = {});
 
 // "dev\\Foo.vmt", "materials/dev/foo" -> "dev/Foo": slashes forward, no leading slash, no
