@@ -2,7 +2,10 @@
 // name, element, value), and what is kept.
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <regex>
+
+#include "scratch_dir.h"
 
 #include "bsp_builders.h"
 
@@ -149,6 +152,11 @@ TEST(BspErrors, DispinfoRangesAndFace) {
   expect([](BspFile& f) { f.dispinfo[0].disp_tri_start = 1; }, "dispinfo 0: disp_tris 1\\+32 are out of range \\(32 disp_tris\\)");
   expect([](BspFile& f) { f.dispinfo[0].power = 5; }, "dispinfo 0: power 5 is not 2\\.\\.4");
   expect([](BspFile& f) { f.dispinfo[0].map_face = 3; }, "dispinfo 0: m_iMapFace 3 is out of range \\(1 faces\\)");
+  expect([](BspFile& f) {
+    f.dispinfo.push_back(f.dispinfo[0]);  // face 0 now names dispinfo 1 (itself bad), not dispinfo 0
+    f.dispinfo[1].power = 7;
+    f.faces[0].dispinfo = 1;
+  }, "dispinfo 0: m_iMapFace 0 names a face whose dispinfo is 1");
 }
 
 TEST(BspErrors, StaticPropModelIndexAndUnknownVersion) {
@@ -199,6 +207,19 @@ TEST(BspErrors, CorruptLzmaAndWrongActualSize) {
   std::vector<std::byte> short_stream = bytes;
   test::PutU32(short_stream, planes + 8, 100000);
   EXPECT_MESSAGE(Parse(short_stream), "lump 1 \\(planes\\): LZMA: lzmaSize 100000 runs past the lump");
+}
+
+TEST(BspErrors, ReadBspFileNamesThePath) {
+  const std::filesystem::path dir = test::ScratchDir("bspfile", "read_file");
+  Diagnostics diagnostics;
+  EXPECT_FALSE(ReadBspFile(dir / "missing.bsp", diagnostics));
+  EXPECT_TRUE(std::regex_search(diagnostics.ToString(), std::regex("missing\\.bsp: error: cannot open the file"))) << diagnostics.ToString();
+  const std::vector<std::byte> bytes = WriteBsp(test::BoxRoom());
+  std::ofstream(dir / "room.bsp", std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  Diagnostics read_diagnostics;
+  const std::optional<BspFile> file = ReadBspFile(dir / "room.bsp", read_diagnostics);
+  ASSERT_TRUE(file) << read_diagnostics.ToString();
+  EXPECT_EQ(file->faces.size(), 9u);
 }
 
 TEST(BspErrors, EntityLumpSyntaxIsLocated) {
