@@ -9,6 +9,10 @@
 #include <fstream>
 #include <sstream>
 
+#include <algorithm>
+#include <cctype>
+
+#include "engine/bspmap.h"
 #include "engine/buildcubemaps.h"
 #include "vbsp/mapcompile.h"
 #include "engine/mapload.h"
@@ -75,6 +79,10 @@ class CacheLock {
   int fd_ = -1;
 };
 
+void Note(const RenderSetup& setup, const std::string& line) {
+  if (setup.progress) setup.progress(line);
+}
+
 }  // namespace
 
 std::string BuildStamp(const std::filesystem::path& vmf, const RenderSetup& setup) {
@@ -87,11 +95,12 @@ std::string BuildStamp(const std::filesystem::path& vmf, const RenderSetup& setu
   Mix(h, std::to_string(setup.cubemap_size) + "/" + std::to_string(static_cast<int>(setup.precision)));
   Diagnostics ignored;
   if (const auto map = LoadVmfFromBuffer(vmf.string(), map_text, ignored)) {
-    const VmtFileResolver resolve = GameDirectoryResolver(setup.games);
+    FileSystem files;
+    for (const auto& game : setup.games) (void)files.AddGame(game, ignored);  // a bad gameinfo is reported by the compile
     auto material_files = [&](const VmfEntity& e) {
       for (const VmfSolid& solid : e.solids)
         for (const VmfSide& side : solid.sides)
-          if (auto path = resolve(NormalizeMaterialName(side.material))) Mix(h, ReadAll(*path));
+          if (const FileData data = files.ReadFile("materials/" + NormalizeMaterialName(side.material) + ".vmt"); data.Ok()) Mix(h, std::string(data.Text()));
     };
     material_files(map->world);
     for (const VmfEntity& e : map->entities) material_files(e);
@@ -103,6 +112,8 @@ std::string BuildStamp(const std::filesystem::path& vmf, const RenderSetup& setu
 
 struct Renderer::Impl {
   std::filesystem::path vmf, compiled;
+  bool build_cubemaps = false;
+  std::string stamp;  // the cache's build.stamp, written after a build (VMF inputs)
   std::unique_ptr<IShaderAPI> api;
   std::unique_ptr<IMaterialSystem> materials;
   std::unique_ptr<Scene> scene;
@@ -111,6 +122,10 @@ struct Renderer::Impl {
   ShaderAPITextureHandle_t color = INVALID_SHADERAPI_TEXTURE_HANDLE, depth = INVALID_SHADERAPI_TEXTURE_HANDLE;
   int width = 0, height = 0;
   ImageFormat format = ImageFormat::kRGBA8;
+
+  [[nodiscard]] bool PrepareVmf(const RenderSetup& setup, Diagnostics& diagnostics);
+  [[nodiscard]] bool OpenDevice(const RenderSetup& setup, Diagnostics& diagnostics);
+  [[nodiscard]] bool LoadBsp(const RenderSetup& setup, Diagnostics& diagnostics);
 
   void Targets(int w, int h, ImageFormat f) {
     if (color != INVALID_SHADERAPI_TEXTURE_HANDLE && w == width && h == height && f == format) return;
@@ -138,69 +153,110 @@ Renderer::~Renderer() {
 Scene& Renderer::GetScene() { return *impl_->scene; }
 const std::filesystem::path& Renderer::CompiledDir() const { return impl_->compiled; }
 
-std::unique_ptr<Renderer> Renderer::Open(const RenderSetup& setup, Diagnostics& diagnostics) {
-  auto impl = std::make_unique<Impl>();
-  const auto note = [&](const std::string& s) {
-    if (setup.progress) setup.progress(s);
-  };
-  bool build_cubemaps = false;
-  std::string stamp;
-  CacheLock lock;
-  if (!lock.Take(std::filesystem::is_directory(setup.input) ? setup.input : setup.cache, diagnostics)) return nullptr;
+bool IsBspPath(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](char c) { return static_cast<char>(std::tolower(static_cast<unsigned char>(c))); });
+  return ext == ".bsp";
+}
+
+// A VMF (compiled into the cache when stale) or a compile output folder: sets the VMF and compile
+// folder to load, and whether the cubemaps must be built (and the stamp to write after).
+bool Renderer::Impl::PrepareVmf(const RenderSetup& setup, Diagnostics& diagnostics) {
   if (std::filesystem::is_directory(setup.input)) {
-    impl->compiled = setup.input;
+    compiled = setup.input;
     const auto source = CompiledMapSource(setup.input, diagnostics);
-    if (!source) return nullptr;
-    impl->vmf = *source;
+    if (!source) return false;
+    vmf = *source;
     // A compile output without cubemaps yet (`parallax9 compile` only): build them there.
     std::error_code ec;
     for (const auto& entry : std::filesystem::directory_iterator(setup.input / "cubemaps", ec))
       if (entry.path().extension() == ".vpd" && !std::filesystem::exists(std::filesystem::path(entry.path()).replace_extension(".exr")))
         build_cubemaps = true;
-  } else {
-    impl->vmf = setup.input;
-    impl->compiled = setup.cache;
-    stamp = BuildStamp(setup.input, setup);
-    if (ReadAll(setup.cache / "build.stamp") != stamp) {
-      note("compiling " + setup.input.string() + " into " + setup.cache.string());
-      const auto map = LoadVmf(setup.input, diagnostics);
-      if (!map) return nullptr;
-      CompileOptions options{setup.games, setup.precision};
-      const CompiledMap compiled = CompileMap(*map, options, diagnostics);
-      if (const std::string e = WriteCompiledMap(compiled, setup.cache); !e.empty()) {
-        diagnostics.Error({setup.cache.string(), 0, 0}, e);
-        return nullptr;
-      }
-      build_cubemaps = true;
-    } else {
-      note("using the compiled map and cubemaps in " + setup.cache.string() + " (up to date)");
-    }
+    return true;
   }
-  impl->api = setup.queued ? CreateQueuedShaderAPI([] { return CreateShaderAPIOSMesa(); }) : CreateShaderAPIOSMesa();
-  impl->api->SetErrorHandler([&diagnostics](std::string_view m) { diagnostics.Error({"shaderapi", 0, 0}, std::string(m)); });
-  impl->materials = CreateMaterialSystem(*impl->api);
+  vmf = setup.input;
+  compiled = setup.cache;
+  stamp = BuildStamp(setup.input, setup);
+  if (ReadAll(setup.cache / "build.stamp") == stamp) {
+    Note(setup, "using the compiled map and cubemaps in " + setup.cache.string() + " (up to date)");
+    return true;
+  }
+  Note(setup, "compiling " + setup.input.string() + " into " + setup.cache.string());
+  const auto map = LoadVmf(setup.input, diagnostics);
+  if (!map) return false;
+  CompileOptions options{setup.games, setup.precision};
+  const CompiledMap compiled_map = CompileMap(*map, options, diagnostics);
+  if (const std::string e = WriteCompiledMap(compiled_map, setup.cache); !e.empty()) {
+    diagnostics.Error({setup.cache.string(), 0, 0}, e);
+    return false;
+  }
+  build_cubemaps = true;
+  return true;
+}
+
+bool Renderer::Impl::OpenDevice(const RenderSetup& setup, Diagnostics& diagnostics) {
+  api = setup.queued ? CreateQueuedShaderAPI([] { return CreateShaderAPIOSMesa(); }) : CreateShaderAPIOSMesa();
+  api->SetErrorHandler([&diagnostics](std::string_view m) { diagnostics.Error({"shaderapi", 0, 0}, std::string(m)); });
+  materials = CreateMaterialSystem(*api);
   // Before buildcubemaps has run, every sample's cubemap is missing by design: not worth a warning.
-  impl->materials->SetWarningHandler([&diagnostics, build_cubemaps](std::string_view m) {
-    if (build_cubemaps && m.find("(" + std::string(TEXTURE_GROUP_CUBE_MAP) + ") not found") != std::string_view::npos) return;
+  materials->SetWarningHandler([&diagnostics, quiet = build_cubemaps](std::string_view m) {
+    if (quiet && m.find("(" + std::string(TEXTURE_GROUP_CUBE_MAP) + ") not found") != std::string_view::npos) return;
     diagnostics.Warning({"materialsystem", 0, 0}, std::string(m));
   });
-  if (std::string error; !impl->materials->LoadShaderLibrary("stdshaders", &error)) {
+  if (std::string error; !materials->LoadShaderLibrary("stdshaders", &error)) {
     diagnostics.Error({"stdshaders", 0, 0}, error);
-    return nullptr;
+    return false;
   }
-  impl->scene = Scene::Load(impl->vmf, {setup.games, impl->compiled}, *impl->materials, *impl->api, diagnostics);
-  if (!impl->scene) return nullptr;
-  if (build_cubemaps) {
-    note("building cubemaps (2 passes)");
+  return true;
+}
+
+// MAP.bsp as VBSP compiled it: the pakfile's cubemaps, or parallax9's own with --rebuild-cubemaps.
+bool Renderer::Impl::LoadBsp(const RenderSetup& setup, Diagnostics& diagnostics) {
+  auto bsp = ReadBspMap(setup.input, diagnostics);
+  if (!bsp) return false;
+  compiled = setup.cache;
+  build_cubemaps = setup.rebuild_cubemaps;
+  if (!OpenDevice(setup, diagnostics)) return false;
+  for (const auto& game : setup.games)
+    if (!materials->GetFileSystem().AddGame(game, diagnostics)) return false;
+  if (const std::vector<std::string> placeholders = PlaceholderCubemaps(*bsp); !placeholders.empty() && !setup.rebuild_cubemaps) {
+    std::string names;
+    for (const std::string& n : placeholders) names += (names.empty() ? "" : ", ") + n;
+    diagnostics.Warning({setup.input.string(), 0, 0}, std::to_string(placeholders.size()) + " of " + std::to_string(bsp->cubemaps.size()) +
+                                                         " baked cubemaps are VBSP's black placeholders (buildcubemaps never ran): " + names +
+                                                         "; --rebuild-cubemaps builds them with parallax9's buildcubemaps");
+  }
+  BspLoadOptions options;
+  if (setup.rebuild_cubemaps) options.rebuilt = setup.cache;
+  auto source = LoadBspMapSource(*bsp, options, *materials, diagnostics);
+  if (!source) return false;
+  scene = Scene::FromSource(std::move(*source), setup.games, *materials, *api, diagnostics);
+  return scene != nullptr;
+}
+
+std::unique_ptr<Renderer> Renderer::Open(const RenderSetup& setup, Diagnostics& diagnostics) {
+  auto impl = std::make_unique<Impl>();
+  const bool bsp = IsBspPath(setup.input);
+  CacheLock lock;
+  if (!lock.Take(std::filesystem::is_directory(setup.input) ? setup.input : setup.cache, diagnostics)) return nullptr;
+  if (bsp) {
+    if (!impl->LoadBsp(setup, diagnostics)) return nullptr;
+  } else {
+    if (!impl->PrepareVmf(setup, diagnostics) || !impl->OpenDevice(setup, diagnostics)) return nullptr;
+    impl->scene = Scene::Load(impl->vmf, {setup.games, impl->compiled}, *impl->materials, *impl->api, diagnostics);
+    if (!impl->scene) return nullptr;
+  }
+  if (impl->build_cubemaps) {
+    Note(setup, "building cubemaps (2 passes)");
     BuildCubemapsOptions options;
     options.size_override = setup.cubemap_size;
-    options.progress = [&](const std::string& s) { note("  " + s); };
+    options.progress = [&](const std::string& s) { Note(setup, "  " + s); };
     if (const std::string e = BuildCubemaps(*impl->scene, *impl->api, impl->compiled, options); !e.empty()) {
       diagnostics.Error({impl->compiled.string(), 0, 0}, e);
       return nullptr;
     }
-    if (!stamp.empty())
-      if (const std::string e = WriteFileAtomically(setup.cache / "build.stamp", stamp); !e.empty())
+    if (!impl->stamp.empty())
+      if (const std::string e = WriteFileAtomically(setup.cache / "build.stamp", impl->stamp); !e.empty())
         diagnostics.Warning({setup.cache.string(), 0, 0}, e);
   }
   return std::unique_ptr<Renderer>(new Renderer(std::move(impl)));

@@ -183,7 +183,8 @@ Scene::~Scene() = default;
 std::unique_ptr<Scene> Scene::Load(const std::filesystem::path& vmf, const SceneOptions& options, IMaterialSystem& materials,
                                    IShaderAPI& api, Diagnostics& diagnostics) {
   materials.AddSearchPath(options.compiled.string());  // patched materials and built cubemaps
-  for (const auto& game : options.games) materials.AddSearchPath(game.string());
+  for (const auto& game : options.games)  // gameinfo.txt SearchPaths, or the folder itself
+    if (!materials.GetFileSystem().AddGame(game, diagnostics)) return nullptr;
   auto source = LoadVmfMapSource(vmf, options.compiled, materials, diagnostics);
   if (!source) return nullptr;
   return FromSource(std::move(*source), options.games, materials, api, diagnostics);

@@ -108,7 +108,12 @@ LoadResult LoadFaces(const FileSystem& filesystem, std::size_t index, const std:
 }  // namespace
 
 LoadResult LoadTexture(const FileSystem& filesystem, const std::string& name, std::uint32_t flags) {
+  // Source's CTexture reads an environment map's HDR file, NAME.hdr.vtf (buildcubemaps writes both
+  // in an HDR map), before NAME.vtf when the renderer is HDR, as parallax9's always is (RGBA16F).
+  const bool envmap = (flags & (TEXTUREFLAGS_ENVMAP | TEXTUREFLAGS_PARALLAX_CUBEMAP)) != 0;
   for (std::size_t index = 0; index < filesystem.SearchPathCount(); ++index) {
+    if (envmap)
+      if (LoadResult hdr = LoadOne(filesystem, index, "materials/" + name + ".hdr.vtf", flags); hdr.status != LoadStatus::kNotFound) return hdr;
     for (const char* ext : kExtensions)
       if (LoadResult one = LoadOne(filesystem, index, "materials/" + name + "." + ext, flags); one.status != LoadStatus::kNotFound)
         return one;

@@ -23,8 +23,9 @@ struct LoadResult {
 // up = +Z, dn = -Z (Source's world is Z-up; VTF cube faces use the same order).
 inline constexpr const char* kCubeFaceSuffixes[6] = {"rt", "lf", "bk", "ft", "up", "dn"};
 
-// Each search path in order: materials/NAME.vtf (from a loose folder, VPK or pakfile), then the
-// image formats and six faces (loose folders only: OpenImageIO reads files).
+// Each search path in order: for environment maps (TEXTUREFLAGS_ENVMAP or _PARALLAX_CUBEMAP)
+// materials/NAME.hdr.vtf first, then materials/NAME.vtf (from a loose folder, VPK or pakfile),
+// then the image formats and six faces (loose folders only: OpenImageIO reads files).
 [[nodiscard]] LoadResult LoadTexture(const FileSystem& filesystem, const std::string& name, std::uint32_t flags);
 
 }  // namespace p9

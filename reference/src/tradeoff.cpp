@@ -90,6 +90,77 @@ std::vector<std::filesystem::path> BundledScenes() {
 
 std::filesystem::path BundledGame() { return std::filesystem::path(P9_TRADEOFF_SCENES_DIR) / "game"; }
 
+namespace {
+
+// One renderer's rows: every applicable mode of every view against the reference traced with
+// `reference_cubes`; `keep_images` keeps the reflections for the contact sheet.
+void MeasureScene(Renderer& renderer, const std::string& scene, const std::string& cubemaps, int size, bool keep_images,
+                  const std::filesystem::path& reference_cubes, const TradeoffOptions& options, TradeoffReport& report, Diagnostics& diagnostics) {
+  auto progress = [&](const std::string& s) {
+    if (options.progress) options.progress(s);
+  };
+  // Which modes apply: ForceMode says which samples keep their own; a mode every sample refuses
+  // is not measured.
+  std::vector<ParallaxMode> modes;
+  std::map<ParallaxMode, std::vector<std::string>> notes;
+  const std::size_t samples = renderer.GetScene().Compiled().cubemaps.size();
+  for (ParallaxMode mode : options.modes) {
+    std::vector<std::string> kept = renderer.GetScene().ForceMode(mode);
+    renderer.GetScene().RestoreModes();
+    if (samples > 0 && kept.size() >= samples) {
+      const std::string skipped = scene + ": " + std::string(ParallaxModeName(mode)) + " not applicable (" + kept.front() + ")";
+      if (std::find(report.skipped.begin(), report.skipped.end(), skipped) == report.skipped.end()) report.skipped.push_back(skipped);
+      continue;
+    }
+    modes.push_back(mode);
+    notes[mode] = std::move(kept);
+  }
+  ReferenceTracer tracer(renderer, reference_cubes);
+  if (!tracer.Error().empty()) {
+    diagnostics.Error({scene, 0, 0}, tracer.Error());
+    return;
+  }
+  for (const std::string& view_name : options.views) {
+    std::optional<Camera> camera = CameraFromEntity(renderer.GetScene().Map(), view_name, diagnostics);
+    if (!camera) continue;
+    camera->width = options.width;
+    camera->height = options.height;
+    progress(scene + " " + view_name + " cubemap " + std::to_string(size) + ": tracing the reference");
+    ReferenceView reference = tracer.Trace(*camera);
+    TradeoffView images{scene, view_name, size, reference.reflection, reference.mask, {}};
+    for (ParallaxMode mode : modes) {
+      TradeoffResult r;
+      r.scene = scene;
+      r.view = view_name;
+      r.cubemaps = cubemaps;
+      r.mode = mode;
+      r.cubemap_size = size;
+      r.notes = notes[mode];
+      r.cost = ModeShaderCost(mode);
+      const Image raster = renderer.Render(*camera, mode, false, nullptr, RenderOutput::kReflection).image;
+      r.error = CompareReflection(raster, reference.reflection, reference.mask);
+      if (options.time_frames) {
+        std::vector<double> ms;
+        for (int i = 0; i < options.warmup_frames + options.frames; ++i) {
+          const auto start = std::chrono::steady_clock::now();
+          (void)renderer.Render(*camera, mode, false);
+          const auto end = std::chrono::steady_clock::now();
+          if (i >= options.warmup_frames) ms.push_back(std::chrono::duration<double, std::milli>(end - start).count());
+        }
+        r.frame_ms = Median(ms);
+      }
+      progress(scene + " " + view_name + " cubemap " + std::to_string(size) + " " + std::string(ParallaxModeName(mode)) + ": psnr " +
+               Fixed(r.error.psnr_db, 2) + " dB, rmse " + Fixed(r.error.rmse, 4) + ", median " + Fixed(r.frame_ms.median, 2) + " ms");
+      report.results.push_back(std::move(r));
+      if (keep_images) images.reflections.emplace_back(mode, raster);
+    }
+    if (keep_images) report.views.push_back(std::move(images));
+  }
+  renderer.GetScene().RestoreModes();
+}
+
+}  // namespace
+
 TradeoffReport RunTradeoff(const TradeoffOptions& options, Diagnostics& diagnostics) {
   TradeoffReport report;
   auto progress = [&](const std::string& s) {
@@ -98,80 +169,33 @@ TradeoffReport RunTradeoff(const TradeoffOptions& options, Diagnostics& diagnost
   const int largest = options.cubemap_sizes.empty() ? 0 : *std::max_element(options.cubemap_sizes.begin(), options.cubemap_sizes.end());
   report.reference_size = options.reference_size > 0 ? options.reference_size : largest;
   for (const std::filesystem::path& input : options.inputs) {
-    const std::string scene = SceneName(input);
-    auto open = [&](int size) {
+    const std::string name = SceneName(input);
+    const bool bsp = IsBspPath(input);
+    // A BSP is measured twice, as separate scenes: with parallax9's rebuilt cubemaps at every size,
+    // and with the cubemaps VBSP baked into its pakfile at their own size.
+    const std::string rebuilt_scene = bsp ? name + " (rebuilt)" : name;
+    auto open = [&](int size, bool rebuild) {
       RenderSetup setup;
       setup.input = input;
       setup.games = options.games;
-      setup.cache = options.cache / (scene + "_" + std::to_string(size));
+      setup.cache = options.cache / (name + "_" + (rebuild || !bsp ? std::to_string(size) : std::string("baked")));
       setup.cubemap_size = size;
-      setup.progress = [&, size](const std::string& s) { progress(scene + " " + std::to_string(size) + ": " + s); };
+      setup.rebuild_cubemaps = bsp && rebuild;
+      setup.progress = [&, size](const std::string& s) { progress(name + " " + std::to_string(size) + ": " + s); };
       return Renderer::Open(setup, diagnostics);
     };
     // The reference cubemaps: built (when stale) before any size is measured.
     std::filesystem::path reference_cubes;
-    if (std::unique_ptr<Renderer> r = open(report.reference_size)) reference_cubes = r->CompiledDir() / "cubemaps";
+    if (std::unique_ptr<Renderer> r = open(report.reference_size, true)) reference_cubes = r->CompiledDir() / "cubemaps";
     else continue;
-    for (int size : options.cubemap_sizes) {
-      std::unique_ptr<Renderer> renderer = open(size);
-      if (!renderer) continue;
-      // Which modes apply: ForceMode says which samples keep their own; a mode every sample refuses
-      // is not measured.
-      std::vector<ParallaxMode> modes;
-      std::map<ParallaxMode, std::vector<std::string>> notes;
-      const std::size_t samples = renderer->GetScene().Compiled().cubemaps.size();
-      for (ParallaxMode mode : options.modes) {
-        std::vector<std::string> kept = renderer->GetScene().ForceMode(mode);
-        renderer->GetScene().RestoreModes();
-        if (samples > 0 && kept.size() >= samples) {
-          if (size == options.cubemap_sizes.front())
-            report.skipped.push_back(scene + ": " + std::string(ParallaxModeName(mode)) + " not applicable (" + kept.front() + ")");
-          continue;
-        }
-        modes.push_back(mode);
-        notes[mode] = std::move(kept);
-      }
-      ReferenceTracer tracer(*renderer, reference_cubes);
-      if (!tracer.Error().empty()) {
-        diagnostics.Error({input.string(), 0, 0}, tracer.Error());
-        continue;
-      }
-      for (const std::string& view_name : options.views) {
-        std::optional<Camera> camera = CameraFromEntity(renderer->GetScene().Map(), view_name, diagnostics);
-        if (!camera) continue;
-        camera->width = options.width;
-        camera->height = options.height;
-        progress(scene + " " + view_name + " cubemap " + std::to_string(size) + ": tracing the reference");
-        ReferenceView reference = tracer.Trace(*camera);
-        TradeoffView images{scene, view_name, size, reference.reflection, reference.mask, {}};
-        for (ParallaxMode mode : modes) {
-          TradeoffResult r;
-          r.scene = scene;
-          r.view = view_name;
-          r.mode = mode;
-          r.cubemap_size = size;
-          r.notes = notes[mode];
-          r.cost = ModeShaderCost(mode);
-          const Image raster = renderer->Render(*camera, mode, false, nullptr, RenderOutput::kReflection).image;
-          r.error = CompareReflection(raster, reference.reflection, reference.mask);
-          if (options.time_frames) {
-            std::vector<double> ms;
-            for (int i = 0; i < options.warmup_frames + options.frames; ++i) {
-              const auto start = std::chrono::steady_clock::now();
-              (void)renderer->Render(*camera, mode, false);
-              const auto end = std::chrono::steady_clock::now();
-              if (i >= options.warmup_frames) ms.push_back(std::chrono::duration<double, std::milli>(end - start).count());
-            }
-            r.frame_ms = Median(ms);
-          }
-          progress(scene + " " + view_name + " cubemap " + std::to_string(size) + " " + std::string(ParallaxModeName(mode)) + ": psnr " +
-                   Fixed(r.error.psnr_db, 2) + " dB, rmse " + Fixed(r.error.rmse, 4) + ", median " + Fixed(r.frame_ms.median, 2) + " ms");
-          report.results.push_back(std::move(r));
-          if (size == largest) images.reflections.emplace_back(mode, raster);
-        }
-        if (size == largest) report.views.push_back(std::move(images));
-      }
-      renderer->GetScene().RestoreModes();
+    for (int size : options.cubemap_sizes)
+      if (std::unique_ptr<Renderer> renderer = open(size, true))
+        MeasureScene(*renderer, rebuilt_scene, bsp ? "rebuilt" : "compiled", size, size == largest, reference_cubes, options, report, diagnostics);
+    if (!bsp) continue;
+    if (std::unique_ptr<Renderer> renderer = open(0, false)) {
+      const auto& cubemaps = renderer->GetScene().Compiled().cubemaps;
+      const int baked = cubemaps.empty() ? 0 : cubemaps.front().vpd.size;
+      MeasureScene(*renderer, name + " (baked)", "baked", baked, true, reference_cubes, options, report, diagnostics);
     }
   }
   return report;
@@ -189,6 +213,7 @@ nlohmann::json TradeoffJson(const TradeoffReport& report) {
   for (const TradeoffResult& r : report.results) {
     results.push_back({{"scene", r.scene},
                        {"view", r.view},
+                       {"cubemaps", r.cubemaps},
                        {"mode", std::string(ParallaxModeName(r.mode))},
                        {"cubemap_size", r.cubemap_size},
                        {"frame_ms", {{"min", r.frame_ms.min}, {"median", r.frame_ms.median}, {"max", r.frame_ms.max}}},

@@ -1,9 +1,12 @@
-// `parallax9 inspect MAP.vmf [--windings] [--json]`: what the compile step sees in a map.
+// `parallax9 inspect MAP.vmf [--windings] [--json]`: what the compile step sees in a map; MAP.bsp:
+// what VBSP left in a compiled one (inspect_bsp.cpp).
 #include <cstdio>
 
 #include <nlohmann/json.hpp>
 
 #include "command.h"
+#include "engine/renderer.h"  // IsBspPath
+#include "inspect_bsp.h"
 #include "vbsp/brush.h"
 #include "vbsp/cubemaps.h"
 
@@ -58,6 +61,7 @@ Summary Summarise(const VmfMap& map, const std::vector<CompiledBrush>& brushes) 
 }
 
 int RunInspect(const std::string& path, bool windings, bool json) {
+  if (IsBspPath(path)) return RunInspectBsp(path, json);
   Diagnostics diagnostics;
   const auto map = LoadVmf(path, diagnostics);
   std::vector<CompiledBrush> brushes;
@@ -94,11 +98,11 @@ int RunInspect(const std::string& path, bool windings, bool json) {
 }
 
 const bool registered = RegisterCommand({[](CLI::App& app) {
-  auto* sub = app.add_subcommand("inspect", "Show what the compile step sees in a VMF map (solids, windings, cubemaps)");
+  auto* sub = app.add_subcommand("inspect", "Show what the compile step sees in a VMF map (solids, windings, cubemaps), or what VBSP left in a BSP");
   auto path = std::make_shared<std::string>();
   auto windings = std::make_shared<bool>(false);
   auto json = std::make_shared<bool>(false);
-  sub->add_option("map", *path, "Hammer map (.vmf)")->required();
+  sub->add_option("map", *path, "Hammer map (.vmf) or compiled map (.bsp)")->required();
   sub->add_flag("--windings", *windings, "List every compiled solid with its sides' planes and winding vertices");
   sub->add_flag("--json", *json, "Machine-readable output");
   return std::function<int()>([=] { return RunInspect(*path, *windings, *json); });

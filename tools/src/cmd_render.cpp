@@ -1,7 +1,8 @@
-// `parallax9 render MAP.vmf|OUTDIR [--game DIR]... [--camera X,Y,Z --angles P,Y,R | --camera-entity
+// `parallax9 render MAP.vmf|MAP.bsp|OUTDIR [--game DIR]... [--camera X,Y,Z --angles P,Y,R | --camera-entity
 // NAME] [--fov DEG] [--size WxH] [--mode auto|none|sphere|aabb|obb|convex|concave] [--cubemap-size N]
-// [--queued] -o OUT.png|OUT.exr [--trace TRACE.json]`: one view of a map, compiling it and building
-// its cubemaps into a cache first when they are stale.
+// [--queued] [--rebuild-cubemaps] -o OUT.png|OUT.exr [--trace TRACE.json]`: one view of a map,
+// compiling it and building its cubemaps into a cache first when they are stale; a BSP is drawn as
+// VBSP compiled it, with its pakfile's cubemaps and patched materials.
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -22,6 +23,7 @@ struct RenderArgs {
   double fov = 90;
   int cubemap_size = 0;
   bool queued = false;
+  bool rebuild_cubemaps = false;
 };
 
 bool ParseSize(const std::string& text, int& w, int& h) {
@@ -91,6 +93,11 @@ int RunRender(const RenderArgs& a) {
   }
   setup.cubemap_size = a.cubemap_size;
   setup.queued = a.queued;
+  if (a.rebuild_cubemaps && !IsBspPath(a.input)) {
+    CommandError("render", "--rebuild-cubemaps is for compiled maps (.bsp); a VMF's cubemaps are always parallax9's own");
+    return kExitUsage;
+  }
+  setup.rebuild_cubemaps = a.rebuild_cubemaps;
   setup.progress = [](const std::string& s) { std::printf("parallax9 render: %s\n", s.c_str()); };
   Diagnostics d;
   std::unique_ptr<Renderer> renderer = Renderer::Open(setup, d);
@@ -125,8 +132,9 @@ int RunRender(const RenderArgs& a) {
 const bool registered = RegisterCommand({[](CLI::App& app) {
   auto* sub = app.add_subcommand("render", "Render a view of a map (compiling it and building its cubemaps first when stale)");
   auto a = std::make_shared<RenderArgs>();
-  sub->add_option("input", a->input, "Hammer map (.vmf) or a `parallax9 compile` output folder")->required();
-  sub->add_option("--game", a->games, "Game directory with materials/ and models/ (repeatable)")->check(CLI::ExistingDirectory);
+  sub->add_option("input", a->input, "Hammer map (.vmf), compiled map (.bsp) or a `parallax9 compile` output folder")->required();
+  sub->add_option("--game", a->games, "Game directory: its gameinfo.txt SearchPaths (loose folders and VPKs), else the folder itself (repeatable)")
+      ->check(CLI::ExistingDirectory);
   auto* camera = sub->add_option("--camera", a->camera, "Camera position X,Y,Z (Source units, Z up)");
   sub->add_option("--angles", a->angles, "Camera angles P,Y,R in degrees (positive pitch looks down)")->needs(camera)->capture_default_str();
   sub->add_option("--camera-entity", a->camera_entity, "Use the point_camera/info_player_start/info_observer_point/info_target with this targetname")
@@ -138,6 +146,7 @@ const bool registered = RegisterCommand({[](CLI::App& app) {
   sub->add_option("--cubemap-size", a->cubemap_size, "Cubemap face size for every sample (0: each sample's cubemapsize)")->check(CLI::Range(0, 2048));
   sub->add_option("--cache", a->cache, "Where a VMF is compiled and its cubemaps built (default: next to -o, .p9cache/<map>)");
   sub->add_flag("--queued", a->queued, "Draw through the queued shader API (a render thread)");
+  sub->add_flag("--rebuild-cubemaps", a->rebuild_cubemaps, "MAP.bsp: build the cubemaps with parallax9's buildcubemaps instead of the baked ones");
   sub->add_option("-o,--out", a->out, "Image to write (.png 8-bit or .exr half float)")->required();
   sub->add_option("--trace", a->trace, "Write the per-draw trace (JSON) here");
   return std::function<int()>([a] { return RunRender(*a); });

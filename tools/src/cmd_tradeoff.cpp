@@ -1,4 +1,4 @@
-// `parallax9 tradeoff [MAP.vmf|OUTDIR]... [--game DIR]... [--camera-entity NAME]... [--cubemap-sizes
+// `parallax9 tradeoff [MAP.vmf|MAP.bsp|OUTDIR]... [--game DIR]... [--camera-entity NAME]... [--cubemap-sizes
 // 16,32,64,128] [--size WxH] [--frames N] --out DIR`: every applicable correction mode at every
 // cubemap size on each view — frame time on llvmpipe, error against the ray-traced reference, the
 // validator's slot estimate — written as DIR/report.json, report.md, contact_sheet.png (labelled,
@@ -112,8 +112,8 @@ int RunTradeoffCommand(const TradeoffArgs& a, const std::string& command_line) {
 const bool registered = RegisterCommand({[](CLI::App& app) {
   auto* sub = app.add_subcommand("tradeoff", "Measure every correction mode's speed and accuracy against a ray-traced reference");
   auto a = std::make_shared<TradeoffArgs>();
-  sub->add_option("input", a->inputs, "Hammer maps (.vmf) or compile output folders (default: the bundled scenes)");
-  sub->add_option("--game", a->games, "Game directory with materials/ and models/ (repeatable)")->check(CLI::ExistingDirectory);
+  sub->add_option("input", a->inputs, "Hammer maps (.vmf), compiled maps (.bsp: their baked and parallax9's rebuilt cubemaps as separate scenes) or compile output folders (default: the bundled scenes)");
+  sub->add_option("--game", a->games, "Game directory: its gameinfo.txt SearchPaths (loose folders and VPKs), else the folder itself (repeatable)")->check(CLI::ExistingDirectory);
   sub->add_option("--camera-entity", a->views, "Views: camera entity targetnames (repeatable; default view_main)");
   sub->add_option("--cubemap-sizes", a->sizes, "Cubemap face sizes, comma-separated")->capture_default_str();
   sub->add_option("--size", a->image_size, "Image size WxH")->capture_default_str();

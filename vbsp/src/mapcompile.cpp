@@ -4,6 +4,7 @@
 
 #include <set>
 
+#include "filesystem/filesystem.h"
 #include "materialsystem/vmt.h"
 #include "stdshaders/envmapparallax.h"
 #include "texturepack/exr.h"
@@ -103,7 +104,12 @@ GeometryTexture PackSampleGeometry(CompiledMap& out, const CompileOptions& optio
 
 // Patched materials, one per (material, sample) used by a face whose VMT reflects env_cubemap.
 void PatchMaterials(CompiledMap& out, const CompileOptions& options, const std::string& file, Diagnostics& diagnostics) {
-  const VmtFileResolver resolve = GameDirectoryResolver(options.games);
+  // The game's search paths as the engine mounts them (gameinfo.txt SearchPaths: loose folders and
+  // VPKs), so a face's material is found where Source would find it.
+  FileSystem files;
+  for (const auto& game : options.games)
+    if (!files.AddGame(game, diagnostics)) diagnostics.Warning({file, 0, 0}, "game " + QuoteForMessage(game.string()) + " is only partly mounted");
+  const VmtFileReader resolve = FileSystemVmtReader(files);
   std::map<std::string, bool> reflects;  // lowercase material -> $envmap is env_cubemap
   std::map<std::string, std::size_t> made;
   std::map<int, const BrushSide*> sides;

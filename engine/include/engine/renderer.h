@@ -18,12 +18,15 @@
 namespace p9 {
 
 struct RenderSetup {
-  std::filesystem::path input;                // MAP.vmf, or a compile output folder (maps/<map>.json)
+  std::filesystem::path input;                // MAP.vmf, MAP.bsp, or a compile output folder (maps/<map>.json)
   std::vector<std::filesystem::path> games;   // content directories
   std::filesystem::path cache;                // where a VMF is compiled and its cubemaps built
   int cubemap_size = 0;                       // > 0 overrides every sample's face size
   GeometryPrecision precision = GeometryPrecision::kRGBA32F;
   bool queued = false;                        // draw through the queued (render-thread) shader API
+  // MAP.bsp: build the cubemaps with parallax9's buildcubemaps into `cache` and draw with those
+  // instead of the ones baked into the pakfile (which may be VBSP's black placeholders).
+  bool rebuild_cubemaps = false;
   std::function<void(const std::string&)> progress;
 };
 
@@ -39,8 +42,9 @@ struct RenderedView {
 
 class Renderer {
  public:
-  // Compiles and builds cubemaps as needed (progress reported), then loads the scene. Errors are
-  // reported to `diagnostics` and give nullptr.
+  // Compiles and builds cubemaps as needed (progress reported), then loads the scene; a BSP is
+  // loaded as VBSP compiled it, with its pakfile's cubemaps and patched materials (docs/bsp.md).
+  // Errors are reported to `diagnostics` and give nullptr.
   [[nodiscard]] static std::unique_ptr<Renderer> Open(const RenderSetup& setup, Diagnostics& diagnostics);
   ~Renderer();
 
@@ -62,6 +66,9 @@ class Renderer {
 
 // A stamp of everything a compile and cubemap build depend on: the map's bytes, the game
 // directories, the VMT files its materials resolve to, the options and the tool's version.
+// MAP.bsp (any case), which Renderer::Open loads as compiled rather than compiling it.
+bool IsBspPath(const std::filesystem::path& path);
+
 std::string BuildStamp(const std::filesystem::path& vmf, const RenderSetup& setup);
 
 }  // namespace p9

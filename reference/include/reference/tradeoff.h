@@ -30,7 +30,7 @@ struct ShaderCost {
 [[nodiscard]] ShaderCost ModeShaderCost(ParallaxMode mode);  // cached per mode; thread-compatible
 
 struct TradeoffOptions {
-  std::vector<std::filesystem::path> inputs;      // MAP.vmf or compile output folders
+  std::vector<std::filesystem::path> inputs;      // MAP.vmf, MAP.bsp or compile output folders
   std::vector<std::filesystem::path> games;
   std::vector<std::string> views = {"view_main"};  // camera entity targetnames
   std::vector<int> cubemap_sizes = {16, 32, 64, 128};
@@ -52,7 +52,10 @@ struct FrameTimes {
 };
 
 struct TradeoffResult {
-  std::string scene, view;
+  std::string scene, view;  // a BSP's scenes are "<map> (rebuilt)" and "<map> (baked)"
+  // Whose cubemaps: "compiled" (a VMF: parallax9's compile and buildcubemaps), "rebuilt" (a BSP
+  // drawn with parallax9's buildcubemaps) or "baked" (a BSP's own pakfile cubemaps, at their size).
+  std::string cubemaps = "compiled";
   ParallaxMode mode = ParallaxMode::kNone;
   int cubemap_size = 0;
   FrameTimes frame_ms;

@@ -1,0 +1,75 @@
+// A compiled Source map as VBSP and buildcubemaps left it (docs/bsp.md): the BSP's lumps, its
+// pakfile (a zip searched before the game's files, as Source mounts it), the patched materials
+// VBSP wrote there for faces that reflect an env_cubemap (Mapbase's parallax keys included), and
+// each cubemap sample's baked VTFs, LDR and HDR. `inspect MAP.bsp`, `render`, `tradeoff` and
+// `compare` start here; LoadBspMapSource turns it into the MapSource a Scene draws.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <glm/ext/vector_int3.hpp>
+
+#include "bspfile/bspfile.h"
+#include "engine/mapsource.h"
+#include "filesystem/zip.h"
+
+namespace p9 {
+
+// A patched VMT in the pakfile (VBSP's "patch" { "include" ... "insert"/"replace" { ... } }).
+struct BspPatchedMaterial {
+  std::string name;     // "maps/<map>/<material>_<x>_<y>_<z>" (no "materials/", no ".vmt")
+  std::string include;  // as written ("materials/brick/brickwall001.vmt")
+  std::vector<std::pair<std::string, std::string>> params;  // the insert and replace keys, as written
+  std::string Param(std::string_view key) const;             // case-insensitive; "" when absent
+};
+
+// One dcubemapsample_t with what the pakfile holds for it.
+struct BspCubemapSample {
+  glm::ivec3 origin{0};
+  int size = 32;                 // face pixels (dcubemapsample_t size: 0 = 32, else 1 << (size - 1))
+  std::string texture;           // "maps/<map>/c<x>_<y>_<z>"
+  bool has_ldr = false;          // materials/<texture>.vtf is in the pakfile
+  bool has_hdr = false;          // materials/<texture>.hdr.vtf is in the pakfile
+  bool built = false;            // a baked VTF with any texel above black (not VBSP's placeholder)
+  std::string vtf_error;         // a baked VTF that could not be read
+};
+
+struct BspMap {
+  std::filesystem::path path;
+  std::string name;  // the file stem, as the engine names maps/<name>/
+  BspFile file;
+  std::unique_ptr<ZipArchive> pakfile;  // null when the lump is empty or unreadable
+  std::vector<BspCubemapSample> cubemaps;
+  std::vector<BspPatchedMaterial> materials;  // pakfile materials/maps/<name>/*.vmt in pakfile order
+  int drawn_faces = 0;
+};
+
+// Reads the BSP, opens its pakfile, parses the patched VMTs and checks each baked cubemap (a
+// cubemap whose every texel is black is VBSP's placeholder: buildcubemaps never ran). Problems are
+// diagnostics naming the file, the lump or pakfile entry and the value; nullopt only when the BSP
+// itself is unusable.
+[[nodiscard]] std::optional<BspMap> ReadBspMap(const std::filesystem::path& path, Diagnostics& diagnostics);
+
+struct BspLoadOptions {
+  // A folder searched before the pakfile (parallax9's own buildcubemaps output, for
+  // --rebuild-cubemaps): its materials/maps/<map>/c*.exr replace the baked cubemaps.
+  std::filesystem::path rebuilt;
+};
+
+// Mounts the pakfile at the head of `materials`' search paths, gives every sample its texture
+// (TEXTUREFLAGS_PARALLAX_CUBEMAP; HDR where the pakfile has it, as the HDR renderer reads it)
+// with the parallax data of the patched VMTs that bind it (Mapbase's $envmapparallaxobb1..3 and
+// $envmaporigin: the OBB mode; none otherwise), and builds the world from the drawn faces.
+// Static props are reported once per model (MDL models are not drawn).
+[[nodiscard]] std::optional<MapSource> LoadBspMapSource(BspMap& map, const BspLoadOptions& options, IMaterialSystem& materials,
+                                                        Diagnostics& diagnostics);
+
+// The samples whose baked cubemaps are VBSP's black placeholders, by texture name.
+std::vector<std::string> PlaceholderCubemaps(const BspMap& map);
+
+}  // namespace p9

@@ -1,0 +1,56 @@
+# Compiled maps (BSP) end to end: read with their pakfiles, rendered with their own baked cubemaps
+# and patched materials, inspected and compared from the command line. The maps are written by the
+# tests (bsp_fixture.h), with bspfile's writer, libzip and the VTF and VPK test writers.
+p9_test(bsp_tests
+  SOURCES bsp_map_test.cpp
+  LIBS p9::engine p9::bspfile p9::filesystem
+  COST 20)
+add_dependencies(bsp_tests stdshaders)
+
+# (Regexes avoid an unpaired \\[: CMake does not split a list at a ';' inside square brackets.)
+# The fixture as files, for the command-line tests (each test writes its own folder first).
+add_executable(make_bsp_fixture make_bsp_fixture.cpp)
+target_link_libraries(make_bsp_fixture PRIVATE p9::bspfile p9::filesystem p9::materialsystem)
+p9_warnings(make_bsp_fixture)
+set(P9_BSP_OUT ${CMAKE_CURRENT_BINARY_DIR}/cli)
+set(P9_MAKE_BSP $<TARGET_FILE:make_bsp_fixture>)
+
+p9_cli_test(NAME cli.inspect_bsp_json
+  CLEAN ${P9_BSP_OUT}/inspect
+  BEFORE ${P9_MAKE_BSP} ${P9_BSP_OUT}/inspect --version 21 --lzma
+  COMMAND $<TARGET_FILE:parallax9> inspect ${P9_BSP_OUT}/inspect/p9_box.bsp --json
+  OUTPUT "\"format\": \"bsp\",[^}]*\"version\": 21"
+         "\"cubemaps\": .[^a-z]*\"origin\": .[^a-z]*0,[^a-z]*0,[^a-z]*64[^a-z]*.,[^a-z]*\"size\": 16,[^a-z]*\"built\": true"
+         "\"name\": \"maps/p9_box/dev/p9_floor_0_0_64\",[^}]*\"include\": \"materials/dev/p9_floor.vmt\""
+         "\"\\$envmapparallaxobb1\": \"\\[0.001953125 0 0 0.5\\]\""
+         "\"pakfile\": .[^{}]*materials/maps/p9_box/c0_0_64.hdr.vtf"
+         "\"faces\": 6,[^}]*\"displacements\": 1"
+  NOT_OUTPUT "error")
+p9_cli_test(NAME cli.inspect_bsp_placeholder
+  CLEAN ${P9_BSP_OUT}/placeholder
+  BEFORE ${P9_MAKE_BSP} ${P9_BSP_OUT}/placeholder --placeholder --l4d2 --version 21
+  COMMAND $<TARGET_FILE:parallax9> inspect ${P9_BSP_OUT}/placeholder/p9_box.bsp
+  OUTPUT "BSP version 21 \\(Left 4 Dead 2 header\\)" "cubemap maps/p9_box/c0_0_64 at \\(0 0 64\\), 16 px: placeholder")
+p9_cli_test(NAME cli.inspect_bsp_truncated
+  CLEAN ${P9_BSP_OUT}/truncated.bsp
+  BEFORE ${CMAKE_COMMAND} -E echo_append VBSP > ${P9_BSP_OUT}/truncated.bsp
+  COMMAND $<TARGET_FILE:parallax9> inspect ${P9_BSP_OUT}/truncated.bsp
+  EXIT 1 OUTPUT "truncated.bsp")
+p9_cli_test(NAME cli.render_bsp_trace
+  CLEAN ${P9_BSP_OUT}/render
+  BEFORE ${P9_MAKE_BSP} ${P9_BSP_OUT}/render
+  COMMAND $<TARGET_FILE:parallax9> render ${P9_BSP_OUT}/render/p9_box.bsp --game ${P9_BSP_OUT}/render/game --camera-entity view_main
+          --size 64x48 -o ${P9_BSP_OUT}/render/out.png --trace ${P9_BSP_OUT}/render/trace.json
+  OUTPUT "wrote .*out.png" NOT_OUTPUT "error"
+  FILES ${P9_BSP_OUT}/render/out.png
+  FILE_MATCHES ${P9_BSP_OUT}/render/trace.json
+    "\"material\": \"maps/p9_box/dev/p9_floor_0_0_64\".*\"name\": \"g_EnvmapOrigin\"")
+p9_cli_test(NAME cli.render_bsp_placeholder_warns
+  CLEAN ${P9_BSP_OUT}/render_placeholder
+  BEFORE ${P9_MAKE_BSP} ${P9_BSP_OUT}/render_placeholder --placeholder
+  COMMAND $<TARGET_FILE:parallax9> render ${P9_BSP_OUT}/render_placeholder/p9_box.bsp --game ${P9_BSP_OUT}/render_placeholder/game
+          --size 32x24 -o ${P9_BSP_OUT}/render_placeholder/out.png
+  OUTPUT "black placeholders.*maps/p9_box/c0_0_64.*--rebuild-cubemaps")
+p9_cli_test(NAME cli.render_rebuild_needs_bsp
+  COMMAND $<TARGET_FILE:parallax9> render ${CMAKE_SOURCE_DIR}/scenes/box_room.vmf --rebuild-cubemaps -o ${P9_BSP_OUT}/x.png
+  EXIT 2 OUTPUT "--rebuild-cubemaps is for compiled maps")

@@ -1,0 +1,201 @@
+// A compiled map made in the test, as VBSP and buildcubemaps would leave it: a 512 x 512 x 256 box
+// room (six inward faces, the ceiling a power-2 displacement), one cubemap sample, a pakfile with
+// the sample's baked cubemaps (LDR: VTF 7.2 BGR888 with the pre-7.5 sphere-map face; HDR: VTF
+// 7.5 RGBA16161616F) and the floor's patched VMT with Mapbase's parallax keys, a static prop, and
+// a game folder whose gameinfo.txt mounts a VPK holding the base materials.
+#pragma once
+
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include <glm/geometric.hpp>
+
+#include "../filesystem/vpk_writer.h"
+#include "../materialsystem/vtf_writer.h"
+#include "bspfile/bspfile.h"
+#include "filesystem/zip.h"
+
+namespace p9::test {
+
+struct BspFixtureOptions {
+  int version = 20;
+  bool l4d2_header = false;
+  bool lzma = false;          // compress the geometry lumps
+  bool placeholder = false;   // black cubemaps: buildcubemaps never ran
+  bool hdr = true;            // the pakfile has the .hdr.vtf
+  std::string name = "p9_box";
+};
+
+inline constexpr int kFixtureCubemapPixels = 16;  // dcubemapsample_t size 5
+
+// The floor's OBB rows: the room's world box onto [0,1]^3, as Mapbase's VBSP writes them.
+inline constexpr const char* kFixtureObbRows[3] = {"[0.001953125 0 0 0.5]", "[0 0.001953125 0 0.5]", "[0 0 0.00390625 0]"};
+inline constexpr const char* kFixtureEnvmapOrigin = "[0 0 64]";
+// LDR and HDR cubemaps get different colours, so a render shows which one it sampled.
+inline constexpr float kFixtureLdrColour[3] = {0.25f, 0.5f, 0.75f};
+inline constexpr float kFixtureHdrColour[3] = {2.0f, 1.0f, 0.5f};
+
+inline std::vector<std::byte> ToBytes(const std::string& s) {
+  std::vector<std::byte> out(s.size());
+  std::memcpy(out.data(), s.data(), s.size());
+  return out;
+}
+
+// A cube VTF of kFixtureCubemapPixels faces of one colour (black for placeholders).
+inline std::vector<std::byte> CubemapVtf(bool hdr, bool black) {
+  const int n = kFixtureCubemapPixels;
+  VtfSpec spec;
+  spec.minor = hdr ? 5 : 2;
+  spec.width = spec.height = n;
+  spec.flags = 0x4000 | 0x4 | 0x8;  // TEXTUREFLAGS_ENVMAP | CLAMPS | CLAMPT
+  spec.format = hdr ? VtfImageFormat::kRGBA16161616F : VtfImageFormat::kBGR888;
+  const int faces = hdr ? 6 : 7;  // 7.1-7.4 cubemaps carry a 7th, sphere-map face
+  Bytes b;
+  const float* colour = hdr ? kFixtureHdrColour : kFixtureLdrColour;
+  for (int f = 0; f < faces; ++f)
+    for (int i = 0; i < n * n; ++i) {
+      if (hdr) {
+        for (int c = 0; c < 4; ++c) {
+          const float v = black ? 0.0f : (c < 3 ? colour[c] : 1.0f);
+          // float -> IEEE half for the values used here (exact in half precision)
+          std::uint32_t bits;
+          std::memcpy(&bits, &v, 4);
+          const std::uint32_t sign = (bits >> 16) & 0x8000u;
+          const int exp = static_cast<int>((bits >> 23) & 0xFF) - 127 + 15;
+          const std::uint32_t half = v == 0.0f ? 0u : sign | (static_cast<std::uint32_t>(exp) << 10) | ((bits >> 13) & 0x3FFu);
+          b.U16(half);
+        }
+      } else {
+        for (int c : {2, 1, 0}) b.U8(black ? 0u : static_cast<std::uint32_t>(colour[c] * 255.0f + 0.5f));
+      }
+    }
+  return WriteVtf(spec, b.data);
+}
+
+struct BspFixture {
+  std::filesystem::path bsp;
+  std::filesystem::path game;  // holds gameinfo.txt and base_dir.vpk
+  std::string floor_material;  // the floor's patched material
+  std::string cubemap;         // "maps/<name>/c0_0_64"
+};
+
+inline std::string FixtureFloorPatch(const BspFixtureOptions& o) {
+  std::string t = "\"patch\"\r\n{\r\n\t\"include\"\t\t\"materials/dev/p9_floor.vmt\"\r\n\t\"insert\"\r\n\t{\r\n";
+  t += "\t\t\"$envmap\"\t\t\"maps/" + o.name + "/c0_0_64\"\r\n";
+  t += "\t\t\"$envmapparallax\"\t\t\"1\"\r\n";
+  for (int i = 0; i < 3; ++i) t += "\t\t\"$envmapparallaxobb" + std::to_string(i + 1) + "\"\t\t\"" + kFixtureObbRows[i] + "\"\r\n";
+  t += "\t\t\"$envmaporigin\"\t\t\"" + std::string(kFixtureEnvmapOrigin) + "\"\r\n\t}\r\n}\r\n";
+  return t;
+}
+
+// The room's faces, planes, edges and texinfo; the ceiling is a displacement bulging 16 units down.
+inline void AddRoom(BspFile& f, const std::string& floor_material) {
+  const float h = 256.0f;
+  struct Quad {
+    glm::vec3 normal;
+    std::array<glm::vec3, 4> corners;
+    std::string material;
+  };
+  const std::vector<Quad> quads = {
+      {{0, 0, 1}, {{{-256, 256, 0}, {256, 256, 0}, {256, -256, 0}, {-256, -256, 0}}}, floor_material},
+      {{0, 0, -1}, {{{-256, -256, h}, {256, -256, h}, {256, 256, h}, {-256, 256, h}}}, "dev/p9_wall"},
+      {{1, 0, 0}, {{{-256, -256, h}, {-256, 256, h}, {-256, 256, 0}, {-256, -256, 0}}}, "dev/p9_wall"},
+      {{-1, 0, 0}, {{{256, 256, h}, {256, -256, h}, {256, -256, 0}, {256, 256, 0}}}, "dev/p9_wall"},
+      {{0, 1, 0}, {{{256, -256, h}, {-256, -256, h}, {-256, -256, 0}, {256, -256, 0}}}, "dev/p9_wall"},
+      {{0, -1, 0}, {{{-256, 256, h}, {256, 256, h}, {256, 256, 0}, {-256, 256, 0}}}, "dev/p9_wall"},
+  };
+  f.edges.push_back({});  // edge 0 is never used (a surfedge's sign needs a non-zero index)
+  for (const Quad& q : quads) {
+    BspPlane plane{q.normal, glm::dot(q.normal, q.corners[0]), 0};
+    f.planes.push_back(plane);
+    BspTexdata td;
+    td.material = q.material;
+    td.width = td.height = 64;
+    td.view_width = td.view_height = 64;
+    f.texdata.push_back(td);
+    BspTexinfo ti;
+    const glm::vec3 s = std::abs(q.normal.z) > 0.5f ? glm::vec3(1, 0, 0) : std::abs(q.normal.x) > 0.5f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
+    const glm::vec3 t = std::abs(q.normal.z) > 0.5f ? glm::vec3(0, -1, 0) : glm::vec3(0, 0, -1);
+    ti.texture_vecs = {glm::vec4(s, 0.0f), glm::vec4(t, 0.0f)};
+    ti.lightmap_vecs = {glm::vec4(s / 16.0f, 0.0f), glm::vec4(t / 16.0f, 0.0f)};
+    ti.texdata = static_cast<std::int32_t>(f.texdata.size() - 1);
+    f.texinfo.push_back(ti);
+    BspFace face;
+    face.planenum = static_cast<std::uint16_t>(f.planes.size() - 1);
+    face.firstedge = static_cast<std::int32_t>(f.surfedges.size());
+    face.numedges = 4;
+    face.texinfo = static_cast<std::int16_t>(f.texinfo.size() - 1);
+    const auto base = static_cast<std::uint16_t>(f.vertexes.size());
+    for (int i = 0; i < 4; ++i) f.vertexes.push_back(q.corners[static_cast<std::size_t>(i)]);
+    for (int i = 0; i < 4; ++i) {
+      f.edges.push_back({{static_cast<std::uint16_t>(base + i), static_cast<std::uint16_t>(base + (i + 1) % 4)}});
+      f.surfedges.push_back(static_cast<std::int32_t>(f.edges.size() - 1));
+    }
+    f.faces.push_back(face);
+  }
+  // The ceiling (face 1) as a power-2 displacement, every vertex pushed down along -z.
+  BspDispInfo disp;
+  disp.start_position = {-256, -256, h};
+  disp.power = 2;
+  disp.map_face = 1;
+  f.faces[1].dispinfo = 0;
+  f.dispinfo.push_back(disp);
+  for (int r = 0; r < 5; ++r)
+    for (int c = 0; c < 5; ++c) f.disp_verts.push_back({{0, 0, -1}, (r == 2 && c == 2) ? 16.0f : 0.0f, 0.0f});
+  f.disp_tris.resize(32);
+}
+
+inline BspFixture WriteBspFixture(const std::filesystem::path& dir, const BspFixtureOptions& o = {}) {
+  std::filesystem::create_directories(dir);
+  BspFixture out{dir / (o.name + ".bsp"), dir / "game", "maps/" + o.name + "/dev/p9_floor_0_0_64", "maps/" + o.name + "/c0_0_64"};
+  BspFile f;
+  f.version = o.version;
+  f.map_revision = 7;
+  f.entities.push_back({{{"classname", "worldspawn"}, {"skyname", "sky_day01_01"}, {"hammerid", "1"}}});
+  f.entities.push_back({{{"classname", "light"}, {"origin", "0 0 200"}, {"_light", "255 255 255 200"}, {"hammerid", "2"}}});
+  f.entities.push_back({{{"classname", "info_target"}, {"targetname", "view_main"}, {"origin", "-200 -200 160"},
+                         {"angles", "30 45 0"}, {"hammerid", "3"}}});
+  AddRoom(f, out.floor_material);
+  BuildTexdataStrings(f);
+  f.cubemaps.push_back({{0, 0, 64}, 5});
+  f.static_props.version = 10;
+  f.static_props.models = {"models/props_junk/wood_crate001a.mdl"};
+  BspStaticProp prop;
+  prop.origin = {100, 100, 0};
+  prop.model = f.static_props.models[0];
+  f.static_props.props = {prop, prop};
+  f.static_props.props[1].origin = {-100, 100, 0};
+
+  const std::string patch = FixtureFloorPatch(o);
+  const std::vector<std::byte> ldr = CubemapVtf(false, o.placeholder), hdr = CubemapVtf(true, o.placeholder), vmt = ToBytes(patch);
+  std::vector<ZipInput> pak = {{"materials/maps/" + o.name + "/c0_0_64.vtf", ldr}, {"materials/" + out.floor_material + ".vmt", vmt}};
+  if (o.hdr) pak.push_back({"materials/maps/" + o.name + "/c0_0_64.hdr.vtf", hdr});
+  if (const std::string e = BuildZip(pak, ZipCompression::kStore, f.pakfile); !e.empty()) throw std::runtime_error(e);
+
+  BspWriteOptions w;
+  w.version = o.version;
+  w.l4d2_header = o.l4d2_header;
+  if (o.lzma) w.compress = {kLumpEntities, kLumpPlanes, kLumpVertexes, kLumpFaces, kLumpEdges, kLumpSurfedges, kLumpTexinfo};
+  const std::vector<std::byte> bytes = WriteBsp(f, w);
+  std::ofstream(out.bsp, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+
+  // The game: gameinfo.txt mounting base_dir.vpk with the base materials and their texture.
+  std::filesystem::create_directories(out.game);
+  std::ofstream(out.game / "gameinfo.txt") << "\"GameInfo\"\n{\n\tgame \"p9 fixture\"\n\tFileSystem\n\t{\n\t\tSearchPaths\n\t\t{\n"
+                                              "\t\t\tgame\t|gameinfo_path|base.vpk\n\t\t\tgame\t|gameinfo_path|.\n\t\t}\n\t}\n}\n";
+  VtfSpec grey;
+  grey.format = VtfImageFormat::kRGBA8888;
+  Bytes texels;
+  for (int i = 0; i < 16; ++i) texels.U8(128), texels.U8(128), texels.U8(128), texels.U8(255);
+  const std::vector<std::byte> grey_vtf = WriteVtf(grey, texels.data);
+  WriteVpk(out.game / "base_dir.vpk", 2,
+           {{"materials/dev/p9_floor.vmt", "\"LightmappedGeneric\"\n{\n\t\"$basetexture\" \"dev/p9_grey\"\n\t\"$envmaptint\" \"[1 1 1]\"\n}\n"},
+            {"materials/dev/p9_wall.vmt", "\"LightmappedGeneric\"\n{\n\t\"$basetexture\" \"dev/p9_grey\"\n}\n"},
+            {"materials/dev/p9_grey.vtf", std::string(reinterpret_cast<const char*>(grey_vtf.data()), grey_vtf.size())}});
+  return out;
+}
+
+}  // namespace p9::test

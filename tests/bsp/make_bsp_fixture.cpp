@@ -1,0 +1,28 @@
+// Writes bsp_fixture.h's map for the command-line tests: make_bsp_fixture DIR [--placeholder]
+// [--version N] [--l4d2] [--lzma]. DIR gets p9_box.bsp and game/ (gameinfo.txt + base_dir.vpk).
+#include <cstdio>
+#include <string>
+
+#include "bsp_fixture.h"
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: make_bsp_fixture DIR [--placeholder] [--version N] [--l4d2] [--lzma]\n");
+    return 2;
+  }
+  p9::test::BspFixtureOptions options;
+  for (int i = 2; i < argc; ++i) {
+    const std::string arg = argv[i];
+    if (arg == "--placeholder") options.placeholder = true;
+    else if (arg == "--l4d2") options.l4d2_header = true;
+    else if (arg == "--lzma") options.lzma = true;
+    else if (arg == "--version" && i + 1 < argc) options.version = std::stoi(argv[++i]);
+    else {
+      std::fprintf(stderr, "make_bsp_fixture: unknown argument '%s'\n", arg.c_str());
+      return 2;
+    }
+  }
+  const p9::test::BspFixture fixture = p9::test::WriteBspFixture(argv[1], options);
+  std::printf("wrote %s\n", fixture.bsp.string().c_str());
+  return 0;
+}

@@ -1,0 +1,65 @@
+// `parallax9 inspect MAP.bsp [--json]`: what VBSP and buildcubemaps left in a compiled map — the
+// cubemap samples and whether each was built, the patched materials with their keys as written,
+// the pakfile's entries, and the face and displacement counts (docs/bsp.md, "inspect").
+#include <cstdio>
+
+#include <nlohmann/json.hpp>
+
+#include "engine/bspmap.h"
+#include "inspect_bsp.h"
+
+namespace p9::tools {
+namespace {
+
+nlohmann::ordered_json BspJson(const BspMap& map) {
+  nlohmann::ordered_json cubemaps = nlohmann::ordered_json::array();
+  for (const BspCubemapSample& c : map.cubemaps)
+    cubemaps.push_back({{"origin", {c.origin.x, c.origin.y, c.origin.z}}, {"size", c.size}, {"built", c.built},
+                        {"texture", c.texture}, {"ldr", c.has_ldr}, {"hdr", c.has_hdr}});
+  nlohmann::ordered_json materials = nlohmann::ordered_json::array();
+  for (const BspPatchedMaterial& m : map.materials) {
+    nlohmann::ordered_json params = nlohmann::ordered_json::object();
+    for (const auto& [key, value] : m.params) params[key] = value;
+    materials.push_back({{"name", m.name}, {"include", m.include}, {"params", params}});
+  }
+  nlohmann::ordered_json pakfile = nlohmann::ordered_json::array();
+  if (map.pakfile)
+    for (const std::string& name : map.pakfile->Names()) pakfile.push_back(name);
+  return {{"format", "bsp"},
+          {"version", map.file.version},
+          {"cubemaps", cubemaps},
+          {"materials", materials},
+          {"pakfile", pakfile},
+          {"faces", map.file.faces.size()},
+          {"displacements", map.file.dispinfo.size()}};
+}
+
+void PrintSummary(const BspMap& map) {
+  std::printf("%s: BSP version %d%s, %zu faces (%d drawn), %zu displacements, %zu cubemap samples, %zu patched materials, %zu pakfile entries\n",
+              map.path.string().c_str(), map.file.version, map.file.l4d2_header ? " (Left 4 Dead 2 header)" : "", map.file.faces.size(),
+              map.drawn_faces, map.file.dispinfo.size(), map.cubemaps.size(), map.materials.size(),
+              map.pakfile ? map.pakfile->Names().size() : std::size_t{0});
+  for (const BspCubemapSample& c : map.cubemaps)
+    std::printf("  cubemap %s at (%d %d %d), %d px: %s%s%s\n", c.texture.c_str(), c.origin.x, c.origin.y, c.origin.z, c.size,
+                !c.has_ldr && !c.has_hdr ? "not in the pakfile" : c.built ? "built" : "placeholder (black: buildcubemaps never ran)",
+                c.has_ldr ? ", LDR" : "", c.has_hdr ? ", HDR" : "");
+  for (const BspPatchedMaterial& m : map.materials)
+    std::printf("  material %s (patches %s): $envmap %s%s\n", m.name.c_str(), m.include.c_str(), m.Param("$envmap").c_str(),
+                m.Param("$envmapparallax").empty() ? "" : ", Mapbase parallax keys");
+}
+
+}  // namespace
+
+int RunInspectBsp(const std::string& path, bool json) {
+  Diagnostics diagnostics;
+  const auto map = ReadBspMap(path, diagnostics);
+  for (const Diagnostic& d : diagnostics.All()) std::fprintf(stderr, "%s\n", d.ToString().c_str());
+  if (!map) return kExitFailed;
+  if (json)
+    std::printf("%s\n", BspJson(*map).dump(2).c_str());
+  else
+    PrintSummary(*map);
+  return diagnostics.HasErrors() ? kExitFailed : kExitOk;
+}
+
+}  // namespace p9::tools
