@@ -2,8 +2,8 @@
 # and patched materials, inspected and compared from the command line. The maps are written by the
 # tests (bsp_fixture.h), with bspfile's writer, libzip and the VTF and VPK test writers.
 p9_test(bsp_tests
-  SOURCES bsp_map_test.cpp
-  LIBS p9::engine p9::bspfile p9::filesystem
+  SOURCES bsp_map_test.cpp bsp_tradeoff_test.cpp
+  LIBS p9::engine p9::bspfile p9::filesystem p9::tradeoff
   COST 20)
 add_dependencies(bsp_tests stdshaders)
 
@@ -54,3 +54,10 @@ p9_cli_test(NAME cli.render_bsp_placeholder_warns
 p9_cli_test(NAME cli.render_rebuild_needs_bsp
   COMMAND $<TARGET_FILE:parallax9> render ${CMAKE_SOURCE_DIR}/scenes/box_room.vmf --rebuild-cubemaps -o ${P9_BSP_OUT}/x.png
   EXIT 2 OUTPUT "--rebuild-cubemaps is for compiled maps")
+p9_cli_test(NAME cli.compile_bsp_is_usage
+  COMMAND $<TARGET_FILE:parallax9> compile ${P9_BSP_OUT}/x.bsp -o ${P9_BSP_OUT}/never
+  EXIT 2 OUTPUT "is a compiled map \\(.bsp\\); compile takes a Hammer map"
+  ABSENT ${P9_BSP_OUT}/never)
+p9_cli_test(NAME cli.inspect_bsp_windings_is_usage
+  COMMAND $<TARGET_FILE:parallax9> inspect ${P9_BSP_OUT}/x.bsp --windings
+  EXIT 2 OUTPUT "--windings lists a VMF's brushes")

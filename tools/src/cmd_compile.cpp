@@ -5,6 +5,7 @@
 #include <filesystem>
 
 #include "command.h"
+#include "engine/renderer.h"  // IsBspPath
 #include "error_style.h"
 #include "vbsp/mapcompile.h"
 
@@ -19,6 +20,10 @@ struct CompileArgs {
 };
 
 int RunCompile(const CompileArgs& args) {
+  if (IsBspPath(args.map)) {  // VBSP's output: nothing to compile (render, inspect and tradeoff read it as it is)
+    CommandError("compile", QuoteValue(args.map) + " is a compiled map (.bsp); compile takes a Hammer map (.vmf). Render, inspect or compare the BSP directly");
+    return kExitUsage;
+  }
   Diagnostics diagnostics;
   const auto map = LoadVmf(args.map, diagnostics);
   if (!map) {

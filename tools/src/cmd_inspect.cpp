@@ -61,7 +61,13 @@ Summary Summarise(const VmfMap& map, const std::vector<CompiledBrush>& brushes) 
 }
 
 int RunInspect(const std::string& path, bool windings, bool json) {
-  if (IsBspPath(path)) return RunInspectBsp(path, json);
+  if (IsBspPath(path)) {
+    if (windings) {
+      std::fprintf(stderr, "parallax9 inspect: error: --windings lists a VMF's brushes; '%s' is a compiled map (its faces are counted without it)\n", path.c_str());
+      return kExitUsage;
+    }
+    return RunInspectBsp(path, json);
+  }
   Diagnostics diagnostics;
   const auto map = LoadVmf(path, diagnostics);
   std::vector<CompiledBrush> brushes;
