@@ -62,10 +62,13 @@ inline std::string CompareVmfText(const CompareVmfOptions& o = {}) {
   return t;
 }
 
-// Writes DIR/<name>.vmf and DIR/vmfgame/materials/dev/p9_{floor,wall}.vmt; returns the VMF's path.
+// Writes DIR/<name>.vmf and DIR/vmfgame (a gameinfo.txt mounting the folder itself, and
+// materials/dev/p9_{floor,wall}.vmt); returns the VMF's path.
 inline std::filesystem::path WriteCompareVmf(const std::filesystem::path& dir, const CompareVmfOptions& o = {},
                                              const std::string& name = "p9_box") {
   std::filesystem::create_directories(dir / "vmfgame/materials/dev");
+  std::ofstream(dir / "vmfgame/gameinfo.txt") << "\"GameInfo\"\n{\n\tgame \"p9 compare\"\n\tFileSystem\n\t{\n\t\tSearchPaths\n\t\t{\n"
+                                                 "\t\t\tgame\t|gameinfo_path|.\n\t\t}\n\t}\n}\n";
   std::ofstream(dir / "vmfgame/materials/dev/p9_floor.vmt") << "\"LightmappedGeneric\"\n{\n\t\"$basetexture\" \"dev/p9_grey\"\n\t\"$envmap\" \"env_cubemap\"\n}\n";
   std::ofstream(dir / "vmfgame/materials/dev/p9_wall.vmt") << "\"LightmappedGeneric\"\n{\n\t\"$basetexture\" \"dev/p9_grey\"\n}\n";
   const auto path = dir / (name + ".vmf");

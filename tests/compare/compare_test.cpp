@@ -130,9 +130,10 @@ TEST(CompareCompiles, RowsInAnotherOrderAreTheSameBoxAndWrongRowsAreNot) {
   // Mapbase's rows come from the first winding, so x and y may swap and an axis may run backwards.
   set("$envmapparallaxobb1", "[0 0.001953 0 0.5]");
   set("$envmapparallaxobb2", "[-0.001953125 0 0 0.5]");
+  set("$envmapparallaxobb3", "[0 0 -0.00390625 1]");  // z from the ceiling down: 1 - z/256
   CompileComparison c = CompareCompiles(s.ours, s.theirs);
   ASSERT_TRUE(c.samples[0].row_difference && c.samples[0].box_difference);
-  EXPECT_NEAR(*c.samples[0].row_difference, 1.0 / 512, 1e-9);
+  EXPECT_NEAR(*c.samples[0].row_difference, 1.0, 1e-9);  // row 3's w: 0 against 1
   ASSERT_TRUE(c.samples[0].reordered_row_difference);
   EXPECT_NEAR(*c.samples[0].reordered_row_difference, 0.001953125 - 0.001953, 1e-12);
   EXPECT_LT(*c.samples[0].box_difference, 0.1);  // %f's 6 decimals: 1.25e-7 * 256 units
