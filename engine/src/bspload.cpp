@@ -1,6 +1,5 @@
 // LoadBspMapSource: a compiled BSP becomes the same MapSource parallax9's own compile does.
 #include <algorithm>
-#include <cctype>
 #include <map>
 #include <sstream>
 
@@ -13,11 +12,6 @@
 
 namespace p9 {
 namespace {
-
-bool SameName(std::string_view a, std::string_view b) {
-  std::string x = NormalizeFileKey(a), y = NormalizeFileKey(b);
-  return x == y;
-}
 
 // "[a b c d]" (or "a b c d") -> `count` finite numbers, as Mapbase's VMT vectors are written.
 std::optional<std::vector<double>> ParseVector(std::string_view text, std::size_t count) {
@@ -57,7 +51,7 @@ bool BoundsOfRows(const std::array<glm::dvec4, 3>& rows, glm::dvec3& lo, glm::dv
 // material and the key; the sample is then uncorrected.
 void ParallaxFromPatches(const BspMap& map, const BspCubemapSample& sample, VpdData& vpd, Diagnostics& diagnostics) {
   for (const BspPatchedMaterial& m : map.materials) {
-    if (!SameName(m.Param("$envmap"), sample.texture)) continue;
+    if (NormalizeFileKey(m.Param("$envmap")) != NormalizeFileKey(sample.texture)) continue;
     const auto on = ParseFiniteNumber(m.Param("$envmapparallax"));
     if (!on || *on == 0) return;
     const SourceLocation where{map.path.string() + " pakfile materials/" + m.name + ".vmt", 0, 0};

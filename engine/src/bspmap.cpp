@@ -1,13 +1,5 @@
 #include "engine/bspmap.h"
 
-#include <algorithm>
-#include <cctype>
-#include <map>
-#include <sstream>
-
-#include <glm/mat3x3.hpp>
-#include <glm/matrix.hpp>
-
 #include "bspfile/bspfaces.h"
 #include "materialsystem/vtf.h"
 #include "tier1/keyvalues.h"
@@ -15,12 +7,6 @@
 
 namespace p9 {
 namespace {
-
-std::string Lower(std::string_view text) {
-  std::string out(text);
-  std::transform(out.begin(), out.end(), out.begin(), [](char c) { return static_cast<char>(std::tolower(static_cast<unsigned char>(c))); });
-  return out;
-}
 
 // A baked cubemap is VBSP's placeholder when no texel rises above black: S3TC blocks whose two
 // colour endpoints are both 0 decode to black whatever their indices say.
@@ -68,7 +54,7 @@ std::optional<BspPatchedMaterial> ParsePatch(const std::string& name, const File
     for (const KeyValues* v = block != nullptr ? block->GetFirstValue() : nullptr; v != nullptr; v = v->GetNextValue())
       material.params.emplace_back(v->GetName(), v->GetValue());
   };
-  if (Lower(body->GetName()) == "patch") {
+  if (EqualsIgnoreCase(body->GetName(), "patch")) {
     material.include = body->GetString("include");
     values(body->FindKey("insert"));
     values(body->FindKey("replace"));
@@ -79,7 +65,7 @@ std::optional<BspPatchedMaterial> ParsePatch(const std::string& name, const File
 }
 
 void ReadPatchedMaterials(BspMap& map, Diagnostics& diagnostics) {
-  const std::string prefix = "materials/maps/" + Lower(map.name) + "/";
+  const std::string prefix = NormalizeFileKey("materials/maps/" + map.name + "/");
   for (const std::string& entry : map.pakfile->Names()) {
     const std::string key = NormalizeFileKey(entry);
     if (key.rfind(prefix, 0) != 0 || key.size() < 4 || key.substr(key.size() - 4) != ".vmt") continue;
@@ -92,7 +78,7 @@ void ReadPatchedMaterials(BspMap& map, Diagnostics& diagnostics) {
 
 std::string BspPatchedMaterial::Param(std::string_view key) const {
   for (const auto& [k, v] : params)
-    if (Lower(k) == Lower(key)) return v;
+    if (EqualsIgnoreCase(k, key)) return v;
   return {};
 }
 

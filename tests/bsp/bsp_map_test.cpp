@@ -11,21 +11,13 @@
 #include "engine/bspmap.h"
 #include "engine/renderer.h"
 #include "scratch_dir.h"
+#include "trace_lookup.h"
 
 namespace p9 {
 namespace {
 
-const TracedConstant* Constant(const DrawRecord& r, int reg) {
-  for (const TracedConstant& c : r.constants)
-    if (c.stage == "ps" && c.kind == "float" && c.reg == reg) return &c;
-  return nullptr;
-}
-
-const TracedTexture* Cube(const DrawRecord& r) {
-  for (const TracedTexture& t : r.textures)
-    if (t.type == "cube") return &t;
-  return nullptr;
-}
+const TracedConstant* Constant(const DrawRecord& r, int reg) { return test::PixelConstant(r, reg); }
+const TracedTexture* Cube(const DrawRecord& r) { return test::CubeTexture(r); }
 
 TEST(BspMap, ReadsEveryHeaderVariantWithItsPakfile) {
   struct Variant {

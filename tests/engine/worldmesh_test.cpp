@@ -1,3 +1,4 @@
+#include "bspfile/bspfaces.h"
 #include "vbsp/worldmesh.h"
 
 #include <gtest/gtest.h>
@@ -83,11 +84,11 @@ TEST(WorldMesh, DetailAndFuncBrushesDrawButTriggersAndParallaxVolumesDoNot) {
 }
 
 TEST(WorldMesh, ToolMaterialsMatchCaseInsensitivelyWithEitherSlash) {
-  EXPECT_TRUE(IsToolMaterial("TOOLS\\TOOLSNODRAW"));
-  EXPECT_TRUE(IsToolMaterial("tools/toolsskybox"));
-  EXPECT_TRUE(IsToolMaterial("Tools/ToolsTrigger"));
-  EXPECT_FALSE(IsToolMaterial("dev/dev_measuregeneric01b"));
-  EXPECT_FALSE(IsToolMaterial("tools/toolsnodraw_extra"));
+  EXPECT_TRUE(IsBspToolMaterial("TOOLS\\TOOLSNODRAW"));
+  EXPECT_TRUE(IsBspToolMaterial("tools/toolsskybox"));
+  EXPECT_TRUE(IsBspToolMaterial("Tools/ToolsTrigger"));
+  EXPECT_FALSE(IsBspToolMaterial("dev/dev_measuregeneric01b"));
+  EXPECT_FALSE(IsBspToolMaterial("tools/toolsnodraw_extra"));
 }
 
 }  // namespace

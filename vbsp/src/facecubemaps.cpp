@@ -7,6 +7,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "bspfile/bspfaces.h"  // IsBspToolMaterial
 #include "vbsp/worldmesh.h"
 
 namespace p9 {
@@ -53,7 +54,7 @@ std::vector<FaceCubemap> AssignFaceCubemaps(const std::vector<CompiledBrush>& br
   for (const CompiledBrush& brush : brushes) {
     if (!IsDrawnBrushEntity(brush.owner.classname)) continue;
     for (const BrushSide& side : brush.sides) {
-      if (IsToolMaterial(side.material) || side.winding.empty()) continue;
+      if (IsBspToolMaterial(side.material) || side.winding.empty()) continue;
       int sample = ForcedSample(side.id, samples);
       const glm::dvec3 centre = Centre(side.winding);
       if (sample < 0) sample = NearestSample(centre, samples, &side.plane);

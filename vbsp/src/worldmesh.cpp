@@ -6,6 +6,7 @@
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 
+#include "bspfile/bspfaces.h"  // IsBspToolMaterial
 #include "vbsp/displacement.h"
 
 namespace p9 {
@@ -37,18 +38,6 @@ void AddDisplacement(const BrushSide& side, std::vector<std::uint32_t>& indices,
 }
 
 }  // namespace
-
-bool IsToolMaterial(std::string_view material) {
-  static const char* const kTools[] = {
-      "tools/toolsnodraw", "tools/toolsskip", "tools/toolshint", "tools/toolsclip", "tools/toolsplayerclip",
-      "tools/toolsnpcclip", "tools/toolstrigger", "tools/toolsskybox", "tools/toolsskybox2d", "tools/toolsblocklight",
-      "tools/toolsblockbullets", "tools/toolsblock_los", "tools/toolsinvisible", "tools/toolsinvisibleladder",
-      "tools/toolsareaportal", "tools/toolsoccluder", "tools/toolsfog", "tools/toolsorigin", "tools/toolscontrolclip"};
-  const std::string name = Normalised(material);
-  for (const char* tool : kTools)
-    if (name == tool) return true;
-  return false;
-}
 
 bool IsDrawnBrushEntity(std::string_view classname) {
   static const char* const kVolumes[] = {"parallax_obb", "cubemap_obb", "func_areaportal", "func_areaportalwindow",
@@ -88,7 +77,7 @@ WorldMesh BuildWorldMesh(const std::vector<CompiledBrush>& brushes, const Materi
     bool displaced = false;
     for (const BrushSide& side : brush.sides) displaced = displaced || side.has_dispinfo;
     for (const BrushSide& side : brush.sides) {
-      if (side.winding.size() < 3 || IsToolMaterial(side.material)) continue;
+      if (side.winding.size() < 3 || IsBspToolMaterial(side.material)) continue;
       if (displaced) {
         if (side.dispinfo) AddDisplacement(side, batch(side.material), sizes[side.material], mesh);
         continue;

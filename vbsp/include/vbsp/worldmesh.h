@@ -33,10 +33,6 @@ struct WorldMesh {
   std::vector<MeshBatch> batches;      // one per material, in first-use order
 };
 
-// vbsp's tool textures, which are not drawn (tools/toolsnodraw, toolsclip, toolstrigger,
-// toolsskybox...). Case-insensitive, either slash.
-bool IsToolMaterial(std::string_view material);
-
 // Brush entities drawn with the world (worldspawn, func_detail, func_brush, func_wall...) versus
 // entities whose brushes only define volumes (trigger_*, parallax_obb, cubemap_obb, areaportals...).
 bool IsDrawnBrushEntity(std::string_view classname);
