@@ -36,6 +36,8 @@ find_package(Qhull CONFIG REQUIRED)
 # archives, filesystem/): both ship pkg-config files only.
 pkg_check_modules(LZMA REQUIRED IMPORTED_TARGET liblzma)
 pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
+# zlib1g-dev (libzip-dev depends on it): the VPK entries' CRC32 (filesystem/).
+find_package(ZLIB REQUIRED)
 if(P9_BUILD_TESTS)
   find_package(GTest CONFIG REQUIRED)
 endif()
