@@ -57,3 +57,10 @@ p9_cli_test(NAME cli.compare_missing_vmf
   EXIT 1
   OUTPUT "parallax9 compare: error: '[^']*/nowhere/room\\.vmf': no such file"
   NOT_OUTPUT "room\\.bsp")
+p9_cli_test(NAME cli.compare_truncated_bsp
+  BEFORE $<TARGET_FILE:compare_make_fixture> ${P9_CMP_ROOT}/compare_truncated_bsp --truncated
+  COMMAND $<TARGET_FILE:parallax9> compare ${P9_CMP_ROOT}/compare_truncated_bsp/p9_box.vmf ${P9_CMP_ROOT}/compare_truncated_bsp/truncated.bsp
+  EXIT 1
+  OUTPUT "truncated\\.bsp: error: lump 42 \\(cubemaps\\)[^\n]*runs past the end"
+         "sample \\(0 0 64\\): only in parallax9's compile"
+         "parallax9 compare: error: '[^']*/truncated\\.bsp': read with [0-9]+ errors")

@@ -109,7 +109,9 @@ int RunCompare(const std::string& vmf_path, const std::string& bsp_path, const s
     }
   Diagnostics diagnostics;
   const auto vmf = LoadVmf(vmf_path, diagnostics);
+  const std::size_t vmf_errors = diagnostics.ErrorCount();
   auto bsp = vmf ? ReadBspMap(bsp_path, diagnostics) : std::nullopt;
+  const std::size_t bsp_errors = diagnostics.ErrorCount() - vmf_errors;
   CompileOptions options;
   options.games.assign(games.begin(), games.end());
   std::optional<CompiledMap> ours;
@@ -122,6 +124,14 @@ int RunCompare(const std::string& vmf_path, const std::string& bsp_path, const s
   const CompileComparison comparison = CompareCompiles(*ours, *bsp);
   if (json) std::printf("%s\n", ComparisonJson(comparison, vmf_path, bsp_path).dump(2).c_str());
   else PrintText(comparison, vmf_path, bsp_path);
+  // A file read only in part (solids or lumps dropped) may hide samples or materials: the
+  // comparison is printed, but it is not a clean run. Compile errors are the map's, not the file's.
+  for (const auto& [path, errors] : {std::pair{&vmf_path, vmf_errors}, std::pair{&bsp_path, bsp_errors}})
+    if (errors > 0) {
+      CommandError("compare", QuoteValue(*path) + ": read with " + std::to_string(errors) +
+                                  " errors (above); the comparison may miss what was dropped");
+      return kExitFailed;
+    }
   return kExitOk;
 }
 
