@@ -29,7 +29,9 @@ for file in "$@"; do
       status=1
       continue
     fi
-    texture=$(printf '%s\n' "$out" | sed -n 's/^ *"\$basetexture": "\([^"]*\)".*/\1/p')
+    # The first "$basetexture" is the parameter as written ("params"); the second, under "textures",
+    # is the file it resolved to.
+    texture=$(printf '%s\n' "$out" | sed -n 's/^ *"\$basetexture": "\([^"]*\)".*/\1/p' | head -n 1)
     if [ -z "$texture" ]; then
       echo "$file: material $name has no \$basetexture"
       status=1
