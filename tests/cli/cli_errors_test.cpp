@@ -58,6 +58,9 @@ void WriteFixtures(const std::filesystem::path& dir) {
   const auto with_first_plane = [&](const std::string& plane) { return room.substr(0, room.find(first_plane)) + plane + room.substr(room.find(first_plane) + first_plane.size()); };
   WriteFile(dir / "empty.vmf", "");
   WriteFile(dir / "garbage.vmf", garbage);
+  WriteFile(dir / "empty.bsp", "");
+  WriteFile(dir / "garbage.bsp", garbage);
+  WriteFile(dir / "short.bsp", std::string("VBSP\x14\0\0\0", 8));  // version 20, the lump directory cut off
   WriteFile(dir / "truncated.vmf", room.substr(0, room.find(first_plane) + 10));
   WriteFile(dir / "nan.vmf", with_first_plane("(-128 nan 96) (128 64 96)"));
   WriteFile(dir / "inf.vmf", with_first_plane("(-128 64 inf) (128 64 96)"));
@@ -82,6 +85,11 @@ const std::vector<Case>& Cases() {
       {"inspect_unknown_option", {"inspect", "{dir}/empty.vmf", "--frob"}, 2, C, "parallax9 inspect", "--frob"},
       {"inspect_missing_file", {"inspect", "{dir}/missing.vmf"}, 1, F, "{dir}/missing.vmf", "", "cannot read"},
       {"inspect_empty_file", {"inspect", "{dir}/empty.vmf"}, 1, F, "{dir}/empty.vmf", "", "not a VMF map"},
+      {"inspect_empty_bsp", {"inspect", "{dir}/empty.bsp"}, 1, F, "{dir}/empty.bsp", "", "not a Source BSP"},
+      {"inspect_garbage_bsp", {"inspect", "{dir}/garbage.bsp"}, 1, F, "{dir}/garbage.bsp", "", "not a Source BSP"},
+      {"inspect_short_bsp", {"inspect", "{dir}/short.bsp"}, 1, F, "{dir}/short.bsp", ""},
+      {"render_garbage_bsp", {"render", "{dir}/garbage.bsp", "-o", "{dir}/r/x.png"}, 1, F, "{dir}/garbage.bsp", "", "not a Source BSP"},
+      {"compare_garbage_bsp", {"compare", "{data}/obb_room.vmf", "{dir}/garbage.bsp"}, 1, F, "{dir}/garbage.bsp", "", "not a Source BSP"},
       {"inspect_binary_garbage", {"inspect", "{dir}/garbage.vmf"}, 1, F, "{dir}/garbage.vmf", ""},
       {"inspect_ends_mid_token", {"inspect", "{dir}/truncated.vmf"}, 1, F, "{dir}/truncated.vmf", "(-128 64 9", "end of file"},
       {"inspect_nan_coordinate", {"inspect", "{dir}/nan.vmf"}, 1, F, "{dir}/nan.vmf", "(-128 nan 96) (128 64 96) (128 -64 96)", "solid 3 side 1"},
