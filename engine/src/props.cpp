@@ -17,6 +17,7 @@
 #include "engine/camera.h"  // AngleMatrix
 #include "vbsp/winding.h"  // kMaxMapCoord
 #include "entitykeys.h"
+#include "filesystem/filesystem.h"  // ResolveCaseInsensitive
 #include "materialsystem/icubemaptexture.h"
 
 namespace p9 {
@@ -38,36 +39,6 @@ std::string NormalizeModelName(std::string_view model) {
   std::replace(out.begin(), out.end(), '\\', '/');
   while (!out.empty() && out.front() == '/') out.erase(0, 1);
   return out;
-}
-
-// materialsystem's ResolveCaseInsensitive (private there), for models: each component exactly,
-// else the first directory entry equal to it ignoring case.
-std::optional<std::filesystem::path> ResolveUnder(const std::filesystem::path& root, std::string_view relative) {
-  std::filesystem::path current = root;
-  std::size_t start = 0;
-  std::error_code error;
-  while (start <= relative.size()) {
-    const std::size_t end = std::min(relative.find('/', start), relative.size());
-    const std::string component(relative.substr(start, end - start));
-    start = end + 1;
-    if (component.empty() || component == ".") continue;
-    if (component == "..") return std::nullopt;
-    if (std::filesystem::exists(current / component, error)) {
-      current /= component;
-      continue;
-    }
-    const std::string wanted = Lowercase(component);
-    std::optional<std::filesystem::path> match;
-    for (const auto& entry : std::filesystem::directory_iterator(current, error))
-      if (Lowercase(entry.path().filename().string()) == wanted) {
-        match = entry.path();
-        break;
-      }
-    if (!match) return std::nullopt;
-    current = *match;
-  }
-  if (!std::filesystem::is_regular_file(current, error)) return std::nullopt;
-  return current;
 }
 
 struct PropReporter {
@@ -332,7 +303,7 @@ std::optional<std::filesystem::path> ResolveModelPath(std::string_view model, co
   const std::string name = NormalizeModelName(model);
   if (name.empty()) return std::nullopt;
   for (const auto& game : games)
-    if (auto path = ResolveUnder(game, name)) return path;
+    if (auto path = ResolveCaseInsensitive(game, name)) return path;  // filesystem's: exact, else ignoring case
   return std::nullopt;
 }
 
