@@ -27,7 +27,7 @@ endfunction()
 
 p9_fuzzer(keyvalues LIBS p9::tier1)
 p9_fuzzer(keyvalues2 LIBS p9::tier1)
-p9_fuzzer(vmf LIBS p9::vmf)
+p9_fuzzer(vmf LIBS p9::vbsp)
 p9_fuzzer(obj LIBS p9::engine)
 p9_fuzzer(vpd LIBS p9::vbsp)
 p9_fuzzer(manifest LIBS p9::engine p9::materialsystem p9::shaderapi)
