@@ -6,7 +6,6 @@
 #include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
 
-#include "bspfile/bspfaces.h"
 #include "engine/bspmap.h"
 #include "vbsp/vpd.h"
 
@@ -98,10 +97,9 @@ VmfMap EntitiesAsVmf(const BspMap& map) {
 }
 
 // One part (worldspawn: VBSP has merged func_detail into the world), batched by material.
-WorldPart WorldFromFaces(const BspFile& file, const VmfEntity& world) {
+WorldPart WorldFromFaces(const std::vector<BspDrawFace>& faces, const VmfEntity& world) {
   std::map<std::string, std::vector<const BspDrawFace*>> by_material;
   std::vector<std::string> order;
-  const std::vector<BspDrawFace> faces = BuildBspFaces(file);
   for (const BspDrawFace& f : faces) {
     auto [it, added] = by_material.try_emplace(f.material);
     if (added) order.push_back(f.material);
@@ -159,7 +157,7 @@ std::optional<MapSource> LoadBspMapSource(BspMap& map, const BspLoadOptions& opt
     if (cubemap != nullptr) cubemap->SetParallaxParams(ParallaxParamsFromVpd(vpd));
     source.compiled.cubemaps.push_back({std::move(vpd), texture, cubemap});
   }
-  source.world.push_back(WorldFromFaces(map.file, source.map.world));
+  source.world.push_back(WorldFromFaces(map.faces, source.map.world));
   ReportStaticProps(map, diagnostics);
   return source;
 }

@@ -1,6 +1,5 @@
 #include "engine/bspmap.h"
 
-#include "bspfile/bspfaces.h"
 #include "materialsystem/vtf.h"
 #include "tier1/keyvalues.h"
 #include "vbsp/vpd.h"
@@ -107,7 +106,7 @@ std::optional<BspMap> ReadBspMap(const std::filesystem::path& path, Diagnostics&
     }
     map.cubemaps.push_back(std::move(sample));
   }
-  map.drawn_faces = static_cast<int>(BuildBspFaces(map.file).size());
+  map.faces = BuildBspFaces(map.file);
   return map;
 }
 

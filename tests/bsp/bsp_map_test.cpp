@@ -37,7 +37,7 @@ TEST(BspMap, ReadsEveryHeaderVariantWithItsPakfile) {
     EXPECT_EQ(map->file.version, v.version) << what;
     EXPECT_EQ(map->file.l4d2_header, v.l4d2) << what;
     EXPECT_EQ(map->file.faces.size(), 6u) << what;
-    EXPECT_EQ(map->drawn_faces, 6) << what << ": five walls and the displaced ceiling";
+    EXPECT_EQ(map->faces.size(), 6u) << what << ": five walls and the displaced ceiling";
     EXPECT_EQ(map->file.dispinfo.size(), 1u) << what;
     ASSERT_EQ(map->cubemaps.size(), 1u) << what;
     const BspCubemapSample& c = map->cubemaps[0];

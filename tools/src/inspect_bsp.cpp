@@ -35,9 +35,9 @@ nlohmann::ordered_json BspJson(const BspMap& map) {
 }
 
 void PrintSummary(const BspMap& map) {
-  std::printf("%s: BSP version %d%s, %zu faces (%d drawn), %zu displacements, %zu cubemap samples, %zu patched materials, %zu pakfile entries\n",
+  std::printf("%s: BSP version %d%s, %zu faces (%zu drawn), %zu displacements, %zu cubemap samples, %zu patched materials, %zu pakfile entries\n",
               map.path.string().c_str(), map.file.version, map.file.l4d2_header ? " (Left 4 Dead 2 header)" : "", map.file.faces.size(),
-              map.drawn_faces, map.file.dispinfo.size(), map.cubemaps.size(), map.materials.size(),
+              map.faces.size(), map.file.dispinfo.size(), map.cubemaps.size(), map.materials.size(),
               map.pakfile ? map.pakfile->Names().size() : std::size_t{0});
   for (const BspCubemapSample& c : map.cubemaps)
     std::printf("  cubemap %s at (%d %d %d), %d px: %s%s%s\n", c.texture.c_str(), c.origin.x, c.origin.y, c.origin.z, c.size,

@@ -14,6 +14,7 @@
 
 #include <glm/ext/vector_int3.hpp>
 
+#include "bspfile/bspfaces.h"
 #include "bspfile/bspfile.h"
 #include "engine/mapsource.h"
 #include "filesystem/zip.h"
@@ -46,7 +47,7 @@ struct BspMap {
   std::unique_ptr<ZipArchive> pakfile;  // null when the lump is empty or unreadable
   std::vector<BspCubemapSample> cubemaps;
   std::vector<BspPatchedMaterial> materials;  // pakfile materials/maps/<name>/*.vmt in pakfile order
-  int drawn_faces = 0;
+  std::vector<BspDrawFace> faces;  // the drawn faces (BuildBspFaces), built once for inspect and load
 };
 
 // Reads the BSP, opens its pakfile, parses the patched VMTs and checks each baked cubemap (a
