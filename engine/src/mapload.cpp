@@ -107,6 +107,7 @@ CubemapParallaxParams ParallaxParamsFromVpd(const VpdData& vpd) {
   p.apply_to = static_cast<std::uint32_t>(vpd.apply_to);
   p.priority = vpd.priority;
   p.influence_radius = static_cast<float>(vpd.influence_radius);
+  p.blend_distance = static_cast<float>(vpd.blend_distance);
   switch (vpd.influence) {
     case InfluenceKind::kNone: p.influence = PriorityVolume::kNone; break;
     case InfluenceKind::kSphere: p.influence = PriorityVolume::kSphere; break;

@@ -1,11 +1,15 @@
 #include "engine/scene.h"
 
+#include <algorithm>
+#include <limits>
 #include <map>
 
+#include "engine/cubemapblend.h"
 #include "engine/cubemapselect.h"
 #include "vbsp/worldmesh.h"
 #include "scenelights.h"
 #include "shaderapi/commandbuffer.h"
+#include "stdshaders/envmapblend.h"
 #include "stdshaders/envmapparallax.h"
 
 namespace p9 {
@@ -19,7 +23,18 @@ struct Batch {
   IMaterial* material = nullptr;
   std::string material_name;
   DrawOwner owner;
+  // Blended draws (--blend K >= 2): the batch's own instance, carrying its samples.
+  InstanceContext blend_instance;
+  bool blended = false;
 };
+
+// World bounds of triangles.
+std::pair<glm::vec3, glm::vec3> Bounds(const std::vector<std::array<glm::vec3, 3>>& triangles) {
+  glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
+  for (const auto& t : triangles)
+    for (const glm::vec3& v : t) lo = glm::min(lo, v), hi = glm::max(hi, v);
+  return {lo, hi};
+}
 
 struct PropDraw {
   PropInstance prop;
@@ -87,6 +102,15 @@ struct Scene::Impl {
   InstanceContext world_instance;
   std::vector<PropDraw> props;
   ITexture* geometry = nullptr;
+  int blend = 1;  // most samples per pixel (--blend K)
+
+  void UpdateBlend();
+  int SampleOf(IMaterial* material) const;
+  std::vector<const ICubemapTexture*> Candidates() const {
+    std::vector<const ICubemapTexture*> out;
+    for (const LoadedCubemap& c : compiled.cubemaps) out.push_back(c.cubemap);
+    return out;
+  }
 
   void BuildWorld(std::vector<WorldPart> parts);
   void BuildProps(const std::vector<std::filesystem::path>& games, Diagnostics& diagnostics);
@@ -108,7 +132,7 @@ void Scene::Impl::BuildWorld(std::vector<WorldPart> parts) {
         triangles.push_back({mesh.vertices[mesh.indices[i]].position, mesh.vertices[mesh.indices[i + 1]].position,
                              mesh.vertices[mesh.indices[i + 2]].position});
       world.push_back({std::move(triangles), UploadBatch(api, mesh.vertices, mesh.indices, batch.first_index, batch.index_count, EmitWorldVertex),
-                       Material(batch.material, TEXTURE_GROUP_WORLD), batch.material, part.owner});
+                       Material(batch.material, TEXTURE_GROUP_WORLD), batch.material, part.owner, {}, false});
     }
   }
   world_instance.lights = StrongestLights(lights.lights, glm::dvec3(0.0), static_cast<std::size_t>(kMaxInstanceLights));
@@ -137,11 +161,9 @@ void Scene::Impl::BuildProps(const std::vector<std::filesystem::path>& games, Di
         triangles.push_back({world_point(mesh.vertices[mesh.indices[i]].pos), world_point(mesh.vertices[mesh.indices[i + 1]].pos),
                              world_point(mesh.vertices[mesh.indices[i + 2]].pos)});
       draw.batches.push_back({std::move(triangles), UploadBatch(api, mesh.vertices, mesh.indices, batch.first_index, batch.index_count, EmitModelVertex),
-                              material, batch.material, {prop.classname, prop.targetname, prop.entity_id}});
+                              material, batch.material, {prop.classname, prop.targetname, prop.entity_id}, {}, false});
     }
-    std::vector<const ICubemapTexture*> candidates;
-    for (const LoadedCubemap& c : compiled.cubemaps) candidates.push_back(c.cubemap);
-    draw.cubemap = SelectCubemap(glm::vec3(draw.lighting_origin), prop.CubemapGeometry(), candidates);
+    draw.cubemap = SelectCubemap(glm::vec3(draw.lighting_origin), prop.CubemapGeometry(), Candidates());
     draw.instance.model_to_world = prop.model_to_world;
     draw.instance.lights = StrongestLights(lights.lights, draw.lighting_origin, static_cast<std::size_t>(kMaxInstanceLights));
     draw.instance.ambient_cube = lights.ambient;
@@ -174,6 +196,83 @@ void Scene::Impl::UpdatePropInstances() {
     const LoadedCubemap& c = compiled.cubemaps[static_cast<std::size_t>(p.cubemap)];
     p.instance.env_cubemap = c.texture->GetTextureHandle();
     p.instance.extension = PackEnvmapParallaxData(MakeEnvmapParallaxData(c.cubemap->GetParallaxParams(), c.cubemap->GetGeometryTexture()));
+  }
+}
+
+// The map sample a brush material's $envmap is, or -1 (no cubemap, or not one of the map's).
+int Scene::Impl::SampleOf(IMaterial* material) const {
+  bool found = false;
+  IMaterialVar* envmap = material->FindVar("$envmap", &found, false);
+  if (!found || !envmap->IsTexture()) return -1;
+  const ICubemapTexture* cubemap = GetCubemapInterface(envmap->GetTextureValue());
+  for (std::size_t i = 0; i < compiled.cubemaps.size(); ++i)
+    if (compiled.cubemaps[i].cubemap == cubemap) return static_cast<int>(i);
+  return -1;
+}
+
+// Blending: each draw's samples (engine/cubemapblend.h) into its instance, and each material's
+// blend vars (a var change re-snapshots, so only changed values are written). A material blends
+// when every draw of it has a map sample of its own (else it keeps K = 1); its profile is ps_3_0
+// when any of its draws needs it, and its loop bounds are its draws' largest.
+void Scene::Impl::UpdateBlend() {
+  struct Use {
+    Batch* batch;
+    InstanceContext* instance;  // the instance the draw is issued with
+    int base;
+    std::uint32_t geometry;
+    glm::vec3 lo, hi;
+  };
+  struct MaterialBlend {
+    bool blend = true, ps30 = false;
+    int planes = 1, triangles = 1;
+  };
+  const std::vector<const ICubemapTexture*> candidates = Candidates();
+  std::vector<Use> uses;
+  for (Batch& b : world) {
+    const auto [lo, hi] = Bounds(b.triangles);
+    uses.push_back({&b, &b.blend_instance, SampleOf(b.material), CUBEMAP_APPLY_BRUSHES, lo, hi});
+  }
+  for (PropDraw& p : props)
+    for (Batch& b : p.batches) {
+      const auto [lo, hi] = Bounds(b.triangles);
+      uses.push_back({&b, &p.instance, p.cubemap, p.prop.CubemapGeometry(), lo, hi});
+    }
+  std::map<IMaterial*, MaterialBlend> blends;
+  for (const Use& u : uses) {
+    MaterialBlend& m = blends[u.batch->material];
+    const bool model = std::string_view(u.batch->material->GetShaderName()) == "VertexLitGeneric";
+    m.blend = m.blend && blend >= 2 && (u.base >= 0 || model) &&
+              (u.base < 0 || FitsBlendLoops(candidates[static_cast<std::size_t>(u.base)]->GetParallaxParams()));
+    m.ps30 = m.ps30 || model || (u.base >= 0 && BlendNeedsPs30(u.base, u.lo, u.hi, u.geometry, candidates, blend));
+  }
+  const ShaderAPITextureHandle_t geometry_handle = geometry != nullptr ? geometry->GetTextureHandle() : INVALID_SHADERAPI_TEXTURE_HANDLE;
+  for (const Use& u : uses) {
+    MaterialBlend& m = blends[u.batch->material];
+    if (u.instance == &u.batch->blend_instance) u.batch->blended = m.blend;
+    if (!m.blend) continue;
+    EnvmapBlendData data;
+    data.geometry = geometry_handle;
+    if (u.base >= 0) {  // a prop without any sample keeps an empty extension: no reflection
+      const BlendChoice choice = ChooseBlendSamples(u.base, u.lo, u.hi, u.geometry, candidates, blend, m.ps30);
+      m.planes = std::max(m.planes, choice.planes), m.triangles = std::max(m.triangles, choice.triangles);
+      for (int i : choice.samples) {
+        const LoadedCubemap& c = compiled.cubemaps[static_cast<std::size_t>(i)];
+        data.slots[static_cast<std::size_t>(data.count++)] =
+            MakeEnvmapBlendSlot(c.cubemap->GetParallaxParams(), c.texture->GetTextureHandle(), c.cubemap->GetGeometryTexture(), i == u.base);
+      }
+    }
+    if (u.instance == &u.batch->blend_instance) u.batch->blend_instance = world_instance;  // a brush: the world's lights
+    u.instance->extension = data.count > 0 ? PackEnvmapBlendData(data) : std::vector<std::byte>{};
+  }
+  auto set = [](IMaterial* material, const char* name, int value) {
+    IMaterialVar* var = material->FindVar(name, nullptr, false);
+    if (var->GetIntValue() != value) var->SetIntValue(value);
+  };
+  for (const auto& [material, m] : blends) {
+    set(material, "$p9_blend", m.blend ? blend : 0);
+    set(material, "$p9_blendps30", m.blend && m.ps30 ? 1 : 0);
+    set(material, "$p9_blendplanes", m.planes);
+    set(material, "$p9_blendtriangles", m.triangles);
   }
 }
 
@@ -219,7 +318,7 @@ void Scene::Draw(const MaterialViewState& view, std::vector<SceneDraw>* draws, b
     if (draws != nullptr)
       for (int i = 0; i < passes; ++i) draws->push_back({b.material_name, b.material->GetShaderName(), b.owner});
   };
-  for (const Batch& b : impl_->world) draw(b, impl_->world_instance);
+  for (const Batch& b : impl_->world) draw(b, b.blended ? b.blend_instance : impl_->world_instance);
   if (skip_props) return;
   for (const PropDraw& p : impl_->props)
     for (const Batch& b : p.batches) draw(b, p.instance);
@@ -243,6 +342,47 @@ void Scene::ReloadCubemaps(Diagnostics& diagnostics) {
 void Scene::CubemapsChanged() {
   for (const Batch& b : impl_->world) TouchEnvmap(b.material);
   impl_->UpdatePropInstances();
+  if (impl_->blend >= 2) impl_->UpdateBlend();
+}
+
+void Scene::SetBlend(int max_samples) {
+  impl_->blend = std::clamp(max_samples, 1, kMaxBlendSamples);
+  impl_->UpdatePropInstances();  // K = 1 data back in the props' instances
+  for (Batch& b : impl_->world) b.blended = false;
+  impl_->UpdateBlend();
+}
+
+int Scene::Blend() const { return impl_->blend; }
+
+bool Scene::MoveProp(std::string_view targetname, const glm::vec3& origin) {
+  bool moved = false;
+  for (PropDraw& p : impl_->props) {
+    if (p.prop.targetname != targetname) continue;
+    auto& m = p.prop.model_to_world;
+    const glm::vec3 delta = origin - glm::vec3(m[3], m[7], m[11]);
+    m[3] = origin.x, m[7] = origin.y, m[11] = origin.z;
+    p.instance.model_to_world = m;
+    for (Batch& b : p.batches)
+      for (auto& t : b.triangles)
+        for (glm::vec3& v : t) v += delta;
+    p.lighting_origin += glm::dvec3(delta);
+    p.cubemap = SelectCubemap(glm::vec3(p.lighting_origin), p.prop.CubemapGeometry(), impl_->Candidates());
+    p.instance.lights = StrongestLights(impl_->lights.lights, p.lighting_origin, static_cast<std::size_t>(kMaxInstanceLights));
+    moved = true;
+  }
+  if (!moved) return false;
+  impl_->UpdatePropInstances();
+  if (impl_->blend >= 2) impl_->UpdateBlend();
+  return true;
+}
+
+std::optional<std::pair<glm::vec3, glm::vec3>> Scene::PropBounds(std::string_view targetname) const {
+  std::vector<std::array<glm::vec3, 3>> triangles;
+  for (const PropDraw& p : impl_->props)
+    if (p.prop.targetname == targetname)
+      for (const Batch& b : p.batches) triangles.insert(triangles.end(), b.triangles.begin(), b.triangles.end());
+  if (triangles.empty()) return std::nullopt;
+  return Bounds(triangles);
 }
 
 }  // namespace p9

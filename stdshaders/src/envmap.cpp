@@ -4,6 +4,8 @@
 
 #include "materialsystem/itexture.h"
 #include "shaderapi/commandbuffer.h"
+#include "stdshaders.h"
+#include "stdshaders/envmapblend.h"
 
 namespace p9::stdshaders {
 namespace {
@@ -18,6 +20,10 @@ const ShaderParamInfo kParams[kEnvmapParamCount] = {
     {"$envmapparallaxobb3", "Mapbase: world -> unit box row 3", SHADER_PARAM_TYPE_VEC4, "[0 0 1 0]"},
     {"$envmaporigin", "Mapbase: the cubemap's sample origin", SHADER_PARAM_TYPE_VEC3, "[0 0 0]"},
     {"$p9_geometrywidth", "parallax9: geometry texture width for model loop bounds", SHADER_PARAM_TYPE_INTEGER, "0"},
+    {"$p9_blend", "parallax9: cubemap samples blended per pixel (set by the engine's --blend)", SHADER_PARAM_TYPE_INTEGER, "0"},
+    {"$p9_blendps30", "parallax9: a blended draw of this material needs ps_3_0", SHADER_PARAM_TYPE_INTEGER, "0"},
+    {"$p9_blendplanes", "parallax9: blended convex/concave hull loop bound", SHADER_PARAM_TYPE_INTEGER, "0"},
+    {"$p9_blendtriangles", "parallax9: blended concave loop bound", SHADER_PARAM_TYPE_INTEGER, "0"},
 };
 
 glm::vec4 Vec4(IMaterialVar* var) {
@@ -73,6 +79,42 @@ void EnableSamplers(IShaderShadow& shadow, bool envmap, bool geometry) {
     shadow.EnableTexture(kGeometrySampler, true);
     shadow.SetSamplerState(kGeometrySampler, point);
   }
+}
+
+bool IsBlended(IMaterialVar** params, bool envmap) { return envmap && params[kBlend]->GetIntValue() >= 2; }
+
+void BlendShadow(IMaterialVar** params, IShaderShadow& shadow, bool ps30) {
+  EnableSamplers(shadow, true, ps30);
+  SamplerState cube;
+  cube.address_u = cube.address_v = cube.address_w = TextureAddress::kClamp;
+  for (int k = 1; k < (ps30 ? kMaxBlendSamples : kMaxBlendSamplesPs20b); ++k) {
+    shadow.EnableTexture(BlendCubeSampler(k), true);
+    shadow.SetSamplerState(BlendCubeSampler(k), cube);
+  }
+  shadow.VertexShaderVertexFormat(kStdVertexFormat);
+  shadow.SetVertexShader(ps30 ? "stdshaders_blend_vs30" : "stdshaders_blend_vs20", 0);
+  shadow.SetPixelShader(ps30 ? "stdshaders_blend_ps30" : "stdshaders_blend_ps20b", 0);
+  if (!ps30) return;
+  // Loop bounds: the material's draws' own counts, within what the blend combos were validated at.
+  auto bound = [&](int param, int limit) {
+    const int value = params[param]->GetIntValue();
+    return static_cast<std::uint32_t>(std::clamp(value > 0 ? value : limit, 1, limit));
+  };
+  shadow.SetPixelShaderSpecialization({{1, bound(kBlendPlanes, kMaxBlendPlanes)}, {2, bound(kBlendTriangles, kMaxBlendTriangles)}});
+}
+
+void BlendDynamic(IMaterialVar** params, IShaderDynamicAPI& api, const ShaderDrawContext& context, bool ps30) {
+  SetCommonPixelConstants(params, api, context);
+  api.SetVertexShaderIndex(0);
+  if (context.instance == nullptr)
+    return api.ReportError("a blended material was drawn without an instance: its samples travel in the instance (SET_ENV_CUBEMAP_BLEND)");
+  CInstanceCommandBufferBuilder commands;
+  commands.SetPixelShaderAmbientLightCube(5);
+  commands.SetPixelShaderLocalLighting(11);
+  commands.Emit(EnvCubemapBlendOpcode(), {std::int32_t{ps30 ? 1 : 0}});
+  commands.End();
+  // A malformed buffer is reported by the device, which then skips this pass's draw.
+  static_cast<void>(api.ExecuteInstanceCommandBuffer(commands.Buffer(), *context.instance));
 }
 
 void SetCommonPixelConstants(IMaterialVar** params, IShaderDynamicAPI& api, const ShaderDrawContext& context) {

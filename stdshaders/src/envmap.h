@@ -19,6 +19,10 @@ enum EnvmapParam {
   kEnvmapParallaxObb3,
   kEnvmapOrigin,
   kGeometryWidth,  // parallax9: the scene's geometry texture width, for model shaders' loop bounds
+  kBlend,          // parallax9: samples per pixel (--blend K); 0 or 1 draws one sample, as Source
+  kBlendPs30,      // parallax9: 1 when a blended draw of the material needs ps_3_0
+  kBlendPlanes,    // parallax9: blended ps_3_0 loop bounds (the material's draws' largest counts)
+  kBlendTriangles,
   kEnvmapParamCount
 };
 const ShaderParamInfo& EnvmapParamInfo(int index);
@@ -40,6 +44,13 @@ std::vector<SpecConstant> LoopBoundConstants(int geometry_width, int mode = 0, i
 
 // Samplers: base (trilinear, wrap), cube (trilinear, clamp), geometry (point, clamp, no mips).
 void EnableSamplers(IShaderShadow& shadow, bool envmap, bool geometry);
+
+// Blending (docs/blending.md): whether the material draws blended (kBlend >= 2 and a cubemap),
+// its shadow state (the blend programs, a cube sampler per slot), and its dynamic step (the
+// instance's SET_ENV_CUBEMAP_BLEND, which needs an instance carrying EnvmapBlendData).
+bool IsBlended(IMaterialVar** params, bool envmap);
+void BlendShadow(IMaterialVar** params, IShaderShadow& shadow, bool ps30);
+void BlendDynamic(IMaterialVar** params, IShaderDynamicAPI& api, const ShaderDrawContext& context, bool ps30);
 
 // c0 tint, c1 eye, c2 lighting control; lighting from the instance (the world passes one too).
 void SetCommonPixelConstants(IMaterialVar** params, IShaderDynamicAPI& api, const ShaderDrawContext& context);

@@ -41,6 +41,7 @@ class LightmappedGenericShader final : public IShader {
  private:
   static void Shadow(IMaterialVar** params, IShaderShadow& shadow) {
     const bool envmap = params[kEnvmap]->IsTexture();
+    if (IsBlended(params, envmap)) return BlendShadow(params, shadow, params[kBlendPs30]->GetIntValue() != 0);
     const EnvmapParallaxData data = envmap ? BrushEnvmapParallax(params) : EnvmapParallaxData{};
     const bool ps30 = UsesPs30(data.mode);
     EnableSamplers(shadow, envmap, ps30);
@@ -64,6 +65,7 @@ class LightmappedGenericShader final : public IShader {
   }
 
   static void Dynamic(IMaterialVar** params, IShaderDynamicAPI& api, const ShaderDrawContext& context) {
+    if (IsBlended(params, params[kEnvmap]->IsTexture())) return BlendDynamic(params, api, context, params[kBlendPs30]->GetIntValue() != 0);
     auto& slot = *context.context_data;
     if (slot == nullptr) slot = std::make_unique<ContextData>();
     auto& data = static_cast<ContextData&>(*slot);

@@ -13,5 +13,7 @@ IShader& VertexLitGeneric();
 
 // The opcode of SET_ENV_CUBEMAP_PARALLAX, registered by the library's Connect.
 std::uint32_t EnvCubemapParallaxOpcode();
+// The opcode of SET_ENV_CUBEMAP_BLEND, registered by the library's Connect.
+std::uint32_t EnvCubemapBlendOpcode();
 
 }  // namespace p9::stdshaders

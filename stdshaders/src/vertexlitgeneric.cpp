@@ -22,7 +22,10 @@ class VertexLitGenericShader final : public IShader {
   }
   void DrawElements(IMaterialVar** params, IShaderShadow* shadow, IShaderDynamicAPI* dynamic, const ShaderDrawContext& context) override {
     const bool envmap = params[kEnvmap]->IsDefined() && *params[kEnvmap]->GetStringValue() != '\0';
-    if (shadow != nullptr) {
+    if (IsBlended(params, envmap)) {  // models are ps_3_0 already
+      if (shadow != nullptr) BlendShadow(params, *shadow, true);
+      else BlendDynamic(params, *dynamic, context, true);
+    } else if (shadow != nullptr) {
       EnableSamplers(*shadow, envmap, envmap);
       shadow->VertexShaderVertexFormat(kStdVertexFormat);
       shadow->SetVertexShader("stdshaders_vs30", 0);

@@ -1,6 +1,6 @@
 // `parallax9 render MAP.vmf|MAP.bsp|OUTDIR [--game DIR]... [--camera X,Y,Z --angles P,Y,R | --camera-entity
 // NAME] [--fov DEG] [--size WxH] [--mode auto|none|sphere|aabb|obb|convex|concave] [--cubemap-size N]
-// [--queued] [--rebuild-cubemaps] -o OUT.png|OUT.exr [--trace TRACE.json]`: one view of a map,
+// [--blend K] [--queued] [--rebuild-cubemaps] -o OUT.png|OUT.exr [--trace TRACE.json]`: one view of a map,
 // compiling it and building its cubemaps into a cache first when they are stale; a BSP is drawn as
 // VBSP compiled it, with its pakfile's cubemaps and patched materials.
 #include <cstdio>
@@ -22,6 +22,7 @@ struct RenderArgs {
   std::vector<std::string> games;
   double fov = 90;
   int cubemap_size = 0;
+  int blend = 1;
   bool queued = false;
   bool rebuild_cubemaps = false;
 };
@@ -104,6 +105,7 @@ int RunRender(const RenderArgs& a) {
   std::optional<Camera> camera = renderer ? ChooseCamera(a, given_camera, renderer->GetScene().Map(), d) : std::nullopt;
   for (const Diagnostic& x : d.All()) std::fprintf(stderr, "%s\n", x.ToString().c_str());
   if (!camera) return kExitFailed;
+  renderer->GetScene().SetBlend(a.blend);
   camera->width = w;
   camera->height = h;
   if (a.camera_entity.empty() && a.camera.empty()) camera->fov_x_degrees = a.fov;
@@ -144,6 +146,9 @@ const bool registered = RegisterCommand({[](CLI::App& app) {
   sub->add_option("--mode", a->mode, "Force one correction mode (auto: each sample's own)")
       ->check(CLI::IsMember({"auto", "none", "sphere", "aabb", "obb", "convex", "concave"}))->capture_default_str();
   sub->add_option("--cubemap-size", a->cubemap_size, "Cubemap face size for every sample (0: each sample's cubemapsize)")->check(CLI::Range(0, 2048));
+  sub->add_option("--blend", a->blend, "Most cubemap samples blended per pixel: 1 = one per draw (Source), 2 = ps_2_b, up to 4 = ps_3_0 (docs/blending.md)")
+      ->check(CLI::Range(1, 4))
+      ->capture_default_str();
   sub->add_option("--cache", a->cache, "Where a VMF is compiled and its cubemaps built (default: next to -o, .p9cache/<map>)");
   sub->add_flag("--queued", a->queued, "Draw through the queued shader API (a render thread)");
   sub->add_flag("--rebuild-cubemaps", a->rebuild_cubemaps, "MAP.bsp: build the cubemaps with parallax9's buildcubemaps instead of the baked ones");

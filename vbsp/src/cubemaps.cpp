@@ -160,6 +160,12 @@ void ReadPriorityKeys(CubemapSample& s, const VmfEntity& e, const Reporter& r) {
   s.sphere_radius = NumberKey(e, "parallaxradius", 0, r);
   s.require_inside = NumberKey(e, "requireinside", 0, r) != 0;
   s.influence_radius = NumberKey(e, "influenceradius", 0, r);
+  s.blend_distance = NumberKey(e, "blenddistance", kDefaultBlendDistance, r);
+  if (!(s.blend_distance > 0)) {
+    r.Error("\"blenddistance\" " + QuoteForMessage(e.GetOr("blenddistance", "")) + " is not a positive distance; using " +
+            std::to_string(static_cast<int>(kDefaultBlendDistance)));
+    s.blend_distance = kDefaultBlendDistance;
+  }
   const std::string_view influence = e.GetOr("influence", "none");
   if (EqualsIgnoreCase(influence, "none")) s.influence = InfluenceKind::kNone;
   else if (EqualsIgnoreCase(influence, "sphere")) s.influence = InfluenceKind::kSphere;

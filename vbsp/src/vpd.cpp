@@ -67,7 +67,7 @@ std::string CubemapName(const glm::dvec3& origin) {
 
 VpdData MakeVpd(const CubemapSample& s, int geometry_row) {
   return {CubemapName(s.origin), s.origin, s.size, s.mode, s.auto_mode, s.obb_rows, s.aabb_min, s.aabb_max, s.sphere_radius,
-          geometry_row, s.apply_to, s.priority, s.influence, s.influence_radius, s.require_inside, s.volume_name};
+          geometry_row, s.apply_to, s.priority, s.influence, s.influence_radius, s.blend_distance, s.require_inside, s.volume_name};
 }
 
 std::string VpdText(const VpdData& d) {
@@ -93,6 +93,7 @@ std::string VpdText(const VpdData& d) {
   e->SetInt("priority", d.priority);
   e->SetString("influence", InfluenceName(d.influence));
   e->SetFloat("influence_radius", static_cast<float>(d.influence_radius));
+  e->SetFloat("blend_distance", static_cast<float>(d.blend_distance));
   e->SetBool("require_inside", d.require_inside);
   e->SetString("volume", d.volume_name);
   return doc.SaveToString();
@@ -118,6 +119,7 @@ VpdData RoundedAsStored(VpdData d) {
     for (int i = 0; i < 4; ++i) row[i] = f(row[i]);
   d.sphere_radius = f(d.sphere_radius);
   d.influence_radius = f(d.influence_radius);
+  d.blend_distance = f(d.blend_distance);
   return d;
 }
 
@@ -154,6 +156,7 @@ std::optional<VpdData> ReadVpd(const std::filesystem::path& path, Diagnostics& d
   const std::string influence = r.String("influence");
   d.influence = influence == "sphere" ? InfluenceKind::kSphere : influence == "volume" ? InfluenceKind::kVolume : InfluenceKind::kNone;
   d.influence_radius = r.Float("influence_radius");
+  d.blend_distance = r.e.Find("blend_distance") ? r.Float("blend_distance") : kDefaultBlendDistance;  // optional: older files
   d.require_inside = r.Bool("require_inside");
   d.volume_name = r.String("volume");
   if (!r.ok) return std::nullopt;

@@ -8,6 +8,8 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 #include "engine/mapload.h"
@@ -65,6 +67,16 @@ class Scene {
   // After cubemap textures or their parallax data changed: materials re-snapshot, props' instance
   // data is rebuilt.
   void CubemapsChanged();
+  // Most cubemap samples blended per pixel (--blend K, 1..4; docs/blending.md). 1 is Source's one
+  // sample per draw and the default; from 2 on, every reflective draw gets the samples whose
+  // influence meets its bounds (engine/cubemapblend.h), carried in its per-instance data.
+  void SetBlend(int max_samples);
+  int Blend() const;
+  // Moves every prop named `targetname` to `origin` (its model's origin), re-choosing its cubemap
+  // and samples. False when no prop has the name.
+  [[nodiscard]] bool MoveProp(std::string_view targetname, const glm::vec3& origin);
+  // World bounds of the props named `targetname`; nullopt when none has the name.
+  std::optional<std::pair<glm::vec3, glm::vec3>> PropBounds(std::string_view targetname) const;
   // Every drawn triangle in world space (world brushes and props), for ray tracing.
   std::vector<std::array<glm::vec3, 3>> Triangles() const;
 

@@ -40,6 +40,10 @@ enum CubemapApplyTo : std::uint32_t {
 // the dissertation and Mapbase's $envmapparallaxobb1..3.
 using ObbMatrix = std::array<glm::vec4, 3>;
 
+// env_cubemap "blenddistance" when a map does not set it: Godot 4's and Unity's 1 m probe blend
+// distance is 39 units at Source's 1 unit = 1 inch, rounded to Hammer's 32 grid (docs/blending.md).
+inline constexpr float kDefaultBlendDistance = 32.0f;
+
 struct CubemapParallaxParams {
   glm::vec3 origin{0.0f};  // where the cubemap was sampled (env_cubemap origin)
   ParallaxMode mode = ParallaxMode::kNone;
@@ -61,6 +65,9 @@ struct CubemapParallaxParams {
   float influence_radius = 0.0f;  // kSphere, centred on `origin`
   ObbMatrix influence_obb{glm::vec4(1, 0, 0, 0), glm::vec4(0, 1, 0, 0), glm::vec4(0, 0, 1, 0)};  // kObb: world -> unit box
   bool require_inside = false;  // apply only to points inside the priority volume
+  // Blending (--blend K >= 2): the weight rises from 0 on the influence boundary to 1 this far
+  // inside it (env_cubemap "blenddistance"; docs/blending.md).
+  float blend_distance = kDefaultBlendDistance;
 
   friend bool operator==(const CubemapParallaxParams&, const CubemapParallaxParams&) = default;
 };

@@ -1,16 +1,33 @@
 // The standard vertex shader body: world position, world normal and texture coordinates for the
 // pixel shaders. Registers as Source's common_vs_fxc.h: c4..c7 cModelViewProj, c58..c60 cModel
 // (the material system writes them before every draw, materialsystem/imaterialsystem.h).
+// With BLEND defined (the blended shaders), also each slot's influence unit position from the
+// world -> influence rows at c16 + 3k (stdshaders/envmapblend.h).
 layout(location = 0) in vec3 in_position;
 layout(location = 1) in vec3 in_normal;
 layout(location = 4) in vec2 in_texcoord0;
 layout(std140, binding = 0) uniform VSConstants {
   layout(offset = 64) vec4 cModelViewProj[4];
+#ifdef BLEND
+  layout(offset = 256) vec4 cInfluence[3 * BLEND];
+#endif
   layout(offset = 928) vec4 cModel[3];
 };
 layout(location = 0) out vec3 v_worldPos;
 layout(location = 1) out vec3 v_worldNormal;
 layout(location = 2) out vec2 v_texcoord;
+#ifdef BLEND
+layout(location = 3) out vec3 v_influence0;
+layout(location = 4) out vec3 v_influence1;
+#if BLEND > 2
+layout(location = 5) out vec3 v_influence2;
+#endif
+#if BLEND > 3
+layout(location = 6) out vec3 v_influence3;
+#endif
+// Slot k's unit position: its three rows applied to the world position.
+#define P9_INFLUENCE(K, P) vec3(dot(cInfluence[3 * K], P), dot(cInfluence[3 * K + 1], P), dot(cInfluence[3 * K + 2], P))
+#endif
 
 void main() {
   vec4 p = vec4(in_position, 1.0);
@@ -19,4 +36,15 @@ void main() {
   // Normals by the model matrix's 3x3: props are rotated and uniformly scaled, never sheared.
   v_worldNormal = vec3(dot(cModel[0].xyz, in_normal), dot(cModel[1].xyz, in_normal), dot(cModel[2].xyz, in_normal));
   v_texcoord = in_texcoord0;
+#ifdef BLEND
+  vec4 w = vec4(v_worldPos, 1.0);
+  v_influence0 = P9_INFLUENCE(0, w);
+  v_influence1 = P9_INFLUENCE(1, w);
+#if BLEND > 2
+  v_influence2 = P9_INFLUENCE(2, w);
+#endif
+#if BLEND > 3
+  v_influence3 = P9_INFLUENCE(3, w);
+#endif
+#endif
 }

@@ -49,6 +49,8 @@ struct CubemapSample {
   int priority = 0;
   InfluenceKind influence = InfluenceKind::kNone;
   double influence_radius = 0;
+  // How far inside its influence boundary the sample fades in when blended (--blend K >= 2).
+  double blend_distance = kDefaultBlendDistance;
   bool require_inside = false;
 };
 

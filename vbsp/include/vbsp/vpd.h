@@ -31,6 +31,7 @@ struct VpdData {
   int priority = 0;
   InfluenceKind influence = InfluenceKind::kNone;
   double influence_radius = 0;
+  double blend_distance = kDefaultBlendDistance;
   bool require_inside = false;
   std::string volume_name;
   // Concave samples: the row of the volume's convex hull planes, so the sample can also be
