@@ -562,7 +562,68 @@ def props_room():
     return m, [(sample_name(samples[0]), "aabb"), (sample_name(samples[1]), "aabb")]
 
 
-SCENES = [box_room, rotated_room, hex_room, l_room, curved_corridor, props_room]
+def two_rooms():
+    m = Map("two_rooms", "a 512 x 512 x 256 square room and a 640 x 384 x 192 hall sharing a wall with a 256-wide "
+                         "doorway, on one continuous mirror floor; one env_cubemap and box volume per room (aabb), the "
+                         "square room's with a sphere influence reaching into the hall, the hall's with priority 1; a "
+                         "dynamic chrome sphere to be moved through the doorway")
+    ha, hb = 256, 192
+    room_a, room_b = rect(0, 0, 512, 512), rect(528, 64, 1168, 448)  # rect() edges: 0 -y, 1 +x, 2 +y, 3 -x
+    # The square room: the mitred ring of walls() without its east wall (the shared wall below).
+    m.world_solids += [w for i, w in enumerate(walls(room_a, ha, ["S", "E", "N", "W"])) if i != 1]
+    # The hall: south (A), east end (B) and north (C) walls, mitred at the east corners and ending
+    # square against the shared wall at x = 528. Those on the floor slab stand on it (z = 0); the east
+    # wall, beyond the slab, reaches down to z = -16 like every other wall.
+    x0, y0, x1, y1 = room_b[0][0], room_b[0][1], room_b[2][0], room_b[2][1]
+    top_b = hb + WALL
+    m.world_solids.append(prism([(x0, y0 - WALL), (x1 + WALL, y0 - WALL), (x1, y0), (x0, y0)], 0, top_b,
+                                {"default": Face(NODRAW), 2: Face(wall_material("A"), *wall_axes((x0, y0), (x1, y0), hb))}))
+    m.world_solids.append(prism([(x1, y0), (x1 + WALL, y0 - WALL), (x1 + WALL, y1 + WALL), (x1, y1)], -WALL, top_b,
+                                {"default": Face(NODRAW), 3: Face(wall_material("B"), *wall_axes((x1, y0), (x1, y1), hb))}))
+    m.world_solids.append(prism([(x0, y1), (x1, y1), (x1 + WALL, y1 + WALL), (x0, y1 + WALL)], 0, top_b,
+                                {"default": Face(NODRAW), 0: Face(wall_material("C"), *wall_axes((x1, y1), (x0, y1), hb))}))
+    # The shared wall x in [512, 528], 16 thick, up to the square room's walls' top (it also closes the
+    # hall above its lower ceiling), with a doorway y in [128, 384], z in [0, 160]: two jambs (mitred
+    # into the square room's S and N walls) and a lintel. Its west face is the square room's east wall
+    # (E), its east face the hall's west wall (D); the jambs' doorway faces and the lintel's underside
+    # are plain.
+    door_y0, door_y1, door_h = 128, 384, 160
+    top_a = ha + WALL
+    west_face = Face(wall_material("E"), *wall_axes((512, 0), (512, 512), ha))
+    east_face = Face(wall_material("D"), *wall_axes((x0, y1), (x0, y0), hb))
+    jamb = Face(CEILING, ((1, 0, 0), 0, 1), ((0, 0, -1), 0, 1))
+    m.world_solids.append(prism([(512, 0), (528, -WALL), (528, door_y0), (512, door_y0)], 0, top_a,
+                                {"default": Face(NODRAW), 1: east_face, 2: jamb, 3: west_face}))
+    m.world_solids.append(prism([(512, door_y1), (528, door_y1), (528, 512 + WALL), (512, 512)], 0, top_a,
+                                {"default": Face(NODRAW), 0: jamb, 1: east_face, 3: west_face}))
+    m.world_solids.append(prism(rect(512, door_y0, 528, door_y1), door_h, top_a,
+                                {"default": Face(NODRAW), 1: east_face, 3: west_face, "bottom": Face(CEILING, *floor_axes(0))}))
+    # One floor slab under both rooms, the shared wall and the doorway (the bounding rectangle; the
+    # shared wall and the hall's side walls stand on it), one visible top face; a ceiling slab per room.
+    axes = floor_axes(0, origin=(0, 0))
+    m.world_solids.append(floor_slab(rect(0, 0, x1, 512), axes))
+    m.world_solids.append(ceiling_slab(room_a, ha, axes))
+    m.world_solids.append(ceiling_slab(room_b, hb, axes))
+    m.entities.append(volume_entity("room_a_volume", [volume_solid(room_a, ha)]))
+    m.entities.append(volume_entity("room_b_volume", [volume_solid(room_b, hb)], "Parallax_obb"))
+    samples = [(256, 256, 128), (848, 256, 96)]
+    m.entities.append(cubemap(samples[0], "room_a_volume", extra=[("influence", "sphere"), ("influenceradius", "448"),
+                                                                   ("priority", "0"), ("blenddistance", "96")]))
+    m.entities.append(cubemap(samples[1], "room_b_volume", extra=[("influence", "none"), ("priority", "1"),
+                                                                   ("blenddistance", "96")]))
+    # The chrome sphere (radius 40, resting on its origin: centre 40 above it) to be moved from
+    # (160 256 64) to (1000 256 64): y in [216, 296] and z in [64, 144] clear the doorway.
+    m.entities.append(Entity("prop_dynamic", [("targetname", "mover"), ("model", "models/parallax9/sphere.obj"),
+                                              ("angles", "0 0 0"), ("DefaultAnim", ""), ("solid", "6"), ("skin", "0"),
+                                              ("modelscale", "1"), ("origin", "256 256 64")]))
+    m.entities += [light((256, 256, 224)), light((848, 256, 168), "255 244 224 200"), light_environment((128, 128, 128))]
+    m.entities.append(player_start((96, 128, 64), (848, 256, 64)))
+    m.entities.append(camera("point_camera", "two_rooms_camera", (192, 112, 176), (800, 280, 24)))
+    m.entities.append(camera("info_target", "view_hall", (1136, 416, 160), (384, 192, 40)))
+    return m, [(sample_name(samples[0]), "aabb"), (sample_name(samples[1]), "aabb")]
+
+
+SCENES = [box_room, rotated_room, hex_room, l_room, curved_corridor, props_room, two_rooms]
 
 # --------------------------------------------------------------------------------------------
 # Textures: PNG (zlib + struct) drawn with a tiny built-in 5x7 bitmap font.
