@@ -105,6 +105,7 @@ struct Scene::Impl {
   int blend = 1;  // most samples per pixel (--blend K)
 
   void UpdateBlend();
+  std::vector<SceneBlendSlot> BlendTrace(const Batch& b, const InstanceContext& instance) const;
   int SampleOf(IMaterial* material) const;
   std::vector<const ICubemapTexture*> Candidates() const {
     std::vector<const ICubemapTexture*> out;
@@ -197,6 +198,35 @@ void Scene::Impl::UpdatePropInstances() {
     p.instance.env_cubemap = c.texture->GetTextureHandle();
     p.instance.extension = PackEnvmapParallaxData(MakeEnvmapParallaxData(c.cubemap->GetParallaxParams(), c.cubemap->GetGeometryTexture()));
   }
+}
+
+// The samples a blended draw used, for the trace (the layout of stdshaders/envmapblend.h).
+std::vector<SceneBlendSlot> Scene::Impl::BlendTrace(const Batch& b, const InstanceContext& instance) const {
+  EnvmapBlendData data;
+  if (b.material->FindVar("$p9_blend", nullptr, false)->GetIntValue() < 2 || !UnpackEnvmapBlendData(instance.extension, data)) return {};
+  const std::array<int, kMaxBlendSamples> by_mode = BlendSlotsByMode(data);
+  std::vector<SceneBlendSlot> out;
+  for (int k = 0; k < data.count; ++k) {
+    const int place = by_mode[static_cast<std::size_t>(k)];
+    const EnvmapBlendSlot& slot = data.slots[static_cast<std::size_t>(place)];
+    SceneBlendSlot t;
+    t.place = place, t.slot = k;
+    t.mode = std::string(ParallaxModeName(static_cast<ParallaxMode>(slot.mode)));
+    t.base = slot.pixel[4 * 5 + 3] > 0.5f;
+    t.pixel_register = kBlendFirstPixelRegister + kBlendSlotPixelRegisters * k;
+    t.vertex_register = kBlendFirstVertexRegister + kBlendSlotVertexRegisters * k;
+    t.sampler = static_cast<int>(BlendCubeSampler(k));
+    for (const LoadedCubemap& c : compiled.cubemaps)
+      if (c.texture->GetTextureHandle() == slot.cubemap) {
+        const CubemapParallaxParams& p = c.cubemap->GetParallaxParams();
+        const BlendInfluence influence = MakeBlendInfluence(p);
+        t.sample = c.texture->GetName();
+        t.influence = influence.everywhere ? "everywhere" : influence.shape == InfluenceShape::kSphere ? "sphere" : "box";
+        t.blend_distance = p.blend_distance, t.priority = p.priority;
+      }
+    out.push_back(std::move(t));
+  }
+  return out;
 }
 
 // The map sample a brush material's $envmap is, or -1 (no cubemap, or not one of the map's).
@@ -316,7 +346,7 @@ void Scene::Draw(const MaterialViewState& view, std::vector<SceneDraw>* draws, b
     materials.Bind(b.material);
     const int passes = materials.DrawMesh(b.mesh, kSceneFormat, &instance);
     if (draws != nullptr)
-      for (int i = 0; i < passes; ++i) draws->push_back({b.material_name, b.material->GetShaderName(), b.owner});
+      for (int i = 0; i < passes; ++i) draws->push_back({b.material_name, b.material->GetShaderName(), b.owner, impl_->BlendTrace(b, instance)});
   };
   for (const Batch& b : impl_->world) draw(b, b.blended ? b.blend_instance : impl_->world_instance);
   if (skip_props) return;

@@ -2,7 +2,6 @@
 // combo archives beside it in p9_stdshaders/ (Source: stdshader_dx9.dll and shaders/fxc/*.vcs).
 #include <algorithm>
 #include <map>
-#include <numeric>
 
 #include "shadercompile/archive.h"
 #include "shadercompile/shaderloader.h"
@@ -61,10 +60,7 @@ void SetEnvCubemapBlend(IShaderDynamicAPI& api, const InstanceContext& instance,
   if (!BlendComboFits(modes, ps30))
     return api.ReportError("SET_ENV_CUBEMAP_BLEND: " + std::to_string(data.count) + " samples in these modes have no " +
                            (ps30 ? "ps_3_0" : "ps_2_b") + " blend combo");
-  std::array<int, kMaxBlendSamples> by_mode{};
-  std::iota(by_mode.begin(), by_mode.end(), 0);
-  std::stable_sort(by_mode.begin(), by_mode.begin() + data.count,
-                   [&](int a, int b) { return data.slots[static_cast<std::size_t>(a)].mode < data.slots[static_cast<std::size_t>(b)].mode; });
+  const std::array<int, kMaxBlendSamples> by_mode = BlendSlotsByMode(data);
   const int capacity = ps30 ? kMaxBlendSamples : kMaxBlendSamplesPs20b;
   float order[4] = {0, 1, 2, 3};
   std::array<int, kMaxBlendSamples> sorted_modes{};

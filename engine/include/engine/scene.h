@@ -25,11 +25,27 @@ struct SceneOptions {
   std::filesystem::path compiled;            // the compile step's OUTDIR for this map
 };
 
+// One sample of a blended draw, as the trace shows it (docs/trace-schema.md, "blend").
+struct SceneBlendSlot {
+  std::string sample;     // the sample's cubemap texture, "maps/<map>/c<x>_<y>_<z>"
+  int place = 0;          // in the blending order (0 = first: highest priority, smallest influence)
+  int slot = 0;           // register slot (the samples sorted by mode)
+  std::string mode;       // its parallax mode
+  bool base = false;      // the draw's own (K = 1) sample, which takes the uncovered weight
+  std::string influence;  // "box", "sphere" or "everywhere"
+  float blend_distance = 0;
+  int priority = 0;
+  int pixel_register = 0;   // first of its six pixel registers
+  int vertex_register = 0;  // first of its three vertex registers (the influence rows)
+  int sampler = 0;          // its cube sampler
+};
+
 // One device draw the scene issued: what material and entity it was for.
 struct SceneDraw {
   std::string material;
   std::string shader;
   DrawOwner entity;
+  std::vector<SceneBlendSlot> blend;  // empty unless the draw blended samples
 };
 
 // The material system searches the compile output first: it holds the patched materials and, once

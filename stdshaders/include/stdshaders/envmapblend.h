@@ -226,6 +226,16 @@ inline EnvmapBlendSlot MakeEnvmapBlendSlot(const CubemapParallaxParams& p, Shade
   return s;
 }
 
+// The register slot of each sample: the samples of `d` (in blending order) sorted by mode, stably,
+// as the blend combos expect; element k is the index into d.slots of the sample in register slot
+// k (k < d.count). SET_ENV_CUBEMAP_BLEND and the engine's trace both use it.
+inline std::array<int, kMaxBlendSamples> BlendSlotsByMode(const EnvmapBlendData& d) {
+  std::array<int, kMaxBlendSamples> by_mode{0, 1, 2, 3};
+  std::stable_sort(by_mode.begin(), by_mode.begin() + std::clamp(d.count, 0, kMaxBlendSamples),
+                   [&](int a, int b) { return d.slots[static_cast<std::size_t>(a)].mode < d.slots[static_cast<std::size_t>(b)].mode; });
+  return by_mode;
+}
+
 // Extension bytes: a tag word first, so the parallax command and the blend command each refuse
 // the other's data by more than its size.
 inline constexpr std::uint32_t kEnvmapBlendTag = 0x444e4c42;  // "BLND"
