@@ -565,7 +565,7 @@ def props_room():
 def two_rooms():
     m = Map("two_rooms", "a 512 x 512 x 256 square room and a 640 x 384 x 192 hall sharing a wall with a 256-wide "
                          "doorway, on one continuous mirror floor; one env_cubemap and box volume per room (aabb), the "
-                         "square room's with a sphere influence reaching into the hall, the hall's with priority 1; a "
+                         "influences the volumes grown by a 96-unit blend distance, so they overlap across the doorway; a "
                          "dynamic chrome sphere to be moved through the doorway")
     ha, hb = 256, 192
     room_a, room_b = rect(0, 0, 512, 512), rect(528, 64, 1168, 448)  # rect() edges: 0 -y, 1 +x, 2 +y, 3 -x
@@ -607,15 +607,17 @@ def two_rooms():
     m.entities.append(volume_entity("room_a_volume", [volume_solid(room_a, ha)]))
     m.entities.append(volume_entity("room_b_volume", [volume_solid(room_b, hb)], "Parallax_obb"))
     samples = [(256, 256, 128), (848, 256, 96)]
-    m.entities.append(cubemap(samples[0], "room_a_volume", extra=[("influence", "sphere"), ("influenceradius", "448"),
-                                                                   ("priority", "0"), ("blenddistance", "96")]))
-    m.entities.append(cubemap(samples[1], "room_b_volume", extra=[("influence", "none"), ("priority", "1"),
-                                                                   ("blenddistance", "96")]))
+    # Each sample's influence is its volume grown by its blend distance (docs/blending.md): the two
+    # overlap by 176 units across the 16-unit doorway, and the hall's, the smaller, blends first.
+    m.entities.append(cubemap(samples[0], "room_a_volume", extra=[("influence", "none"), ("blenddistance", "96")]))
+    m.entities.append(cubemap(samples[1], "room_b_volume", extra=[("influence", "none"), ("blenddistance", "96")]))
     # The chrome sphere (radius 40, resting on its origin: centre 40 above it) to be moved from
-    # (160 256 64) to (1000 256 64): y in [216, 296] and z in [64, 144] clear the doorway.
+    # (160 256 64) to (1000 256 64): y in [216, 296] and z in [64, 144] clear the doorway. It rests
+    # at the path's start, clear of sample A (inside it, the sample's cubemap would see only its
+    # back faces).
     m.entities.append(Entity("prop_dynamic", [("targetname", "mover"), ("model", "models/parallax9/sphere.obj"),
                                               ("angles", "0 0 0"), ("DefaultAnim", ""), ("solid", "6"), ("skin", "0"),
-                                              ("modelscale", "1"), ("origin", "256 256 64")]))
+                                              ("modelscale", "1"), ("origin", "160 256 64")]))
     m.entities += [light((256, 256, 224)), light((848, 256, 168), "255 244 224 200"), light_environment((128, 128, 128))]
     m.entities.append(player_start((96, 128, 64), (848, 256, 64)))
     m.entities.append(camera("point_camera", "two_rooms_camera", (192, 112, 176), (800, 280, 24)))

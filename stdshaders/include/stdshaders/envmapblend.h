@@ -26,6 +26,7 @@
 
 #include <glm/common.hpp>
 #include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
 
 #include "stdshaders/envmapparallax.h"
 
@@ -138,18 +139,34 @@ inline ObbMatrix BoundsRows(const glm::vec3& lo, const glm::vec3& hi) {
 }
 }  // namespace blend_detail
 
-// The influence of a sample: its `influence` sphere or volume, else its parallax volume (the
-// sphere of its radius, its box, or the bounds of its convex/concave volume), else everywhere.
+// A parallax volume used as an influence grows by the blend distance on every side: its own walls
+// and floor lie on the volume's boundary, where an influence's weight is 0, and the band is meant
+// to lie beyond them (docs/blending.md, "Influence").
+inline ObbMatrix GrowBox(const ObbMatrix& rows, float by) {
+  ObbMatrix out = rows;
+  for (std::size_t i = 0; i < 3; ++i) {
+    const glm::vec4& r = rows[i];
+    const double length = 1.0 / std::max(std::sqrt(double(r.x) * r.x + double(r.y) * r.y + double(r.z) * r.z), 1e-18);
+    const double grow = by / length, k = 1.0 / (1.0 + 2.0 * grow);
+    out[i] = glm::vec4(glm::dvec4(r.x * k, r.y * k, r.z * k, (r.w + grow) * k));
+  }
+  return out;
+}
+
+// The influence of a sample: its `influence` sphere (as given), else its parallax volume grown by
+// its blend distance (the `influence volume`, or with `influence none` the sphere of its radius,
+// its box, or the bounds of its convex/concave volume), else everywhere (mode none, no volume).
 inline BlendInfluence MakeBlendInfluence(const CubemapParallaxParams& p) {
   using blend_detail::Box;
+  const float grow = std::max(p.blend_distance, 0.0f);
   if (p.influence == PriorityVolume::kSphere && p.influence_radius > 0) return blend_detail::Sphere(p.origin, p.influence_radius);
-  if (p.influence == PriorityVolume::kObb) return Box(p.influence_obb);
+  if (p.influence == PriorityVolume::kObb) return Box(GrowBox(p.influence_obb, grow));
   switch (p.mode) {
-    case ParallaxMode::kSphere: return p.sphere_radius > 0 ? blend_detail::Sphere(p.origin, p.sphere_radius) : BlendInfluence{};
-    case ParallaxMode::kObb: return Box(p.obb);
+    case ParallaxMode::kSphere: return p.sphere_radius > 0 ? blend_detail::Sphere(p.origin, p.sphere_radius + grow) : BlendInfluence{};
+    case ParallaxMode::kObb: return Box(GrowBox(p.obb, grow));
     case ParallaxMode::kAabb:
     case ParallaxMode::kConvex:
-    case ParallaxMode::kConcave: return Box(blend_detail::BoundsRows(p.aabb_min, p.aabb_max));
+    case ParallaxMode::kConcave: return Box(GrowBox(blend_detail::BoundsRows(p.aabb_min, p.aabb_max), grow));
     case ParallaxMode::kNone: break;
   }
   return {};
