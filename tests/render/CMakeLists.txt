@@ -39,3 +39,18 @@ p9_cli_test(NAME cli.render_compile_output
           --mode convex -o ${P9_RENDER_OUT}/cli_out/hex.exr
   OUTPUT "building cubemaps.*wrote .*hex\\.exr" NOT_OUTPUT "error|warning"
   FILES ${P9_RENDER_OUT}/cli_out/hex.exr ${P9_RENDER_OUT}/cli_out/cubemaps/c80_-64_64.exr)
+# --blend: a blended render's trace lists its samples; K outside 1..4 is a usage error.
+set(P9_TWO_ROOMS ${P9_SCENES}/two_rooms.vmf --game ${P9_SCENES}/game)
+p9_cli_test(NAME cli.render_blend_trace
+  CLEAN ${P9_RENDER_OUT}/cli_blend/two.png ${P9_RENDER_OUT}/cli_blend/trace.json
+  COMMAND $<TARGET_FILE:parallax9> render ${P9_TWO_ROOMS} --camera-entity two_rooms_camera --size 64x48 --cubemap-size 16 --blend 2
+          -o ${P9_RENDER_OUT}/cli_blend/two.png --trace ${P9_RENDER_OUT}/cli_blend/trace.json
+  NOT_OUTPUT "error|warning"
+  FILES ${P9_RENDER_OUT}/cli_blend/two.png
+  FILE_MATCHES ${P9_RENDER_OUT}/cli_blend/trace.json
+    "\"name\": \"stdshaders_blend_ps20b\".*\"blend\": .*\"sample\": \"maps/two_rooms/c848_256_96\".*\"sample\": \"maps/two_rooms/c256_256_128\"")
+p9_cli_test(NAME cli.render_blend_out_of_range
+  CLEAN ${P9_RENDER_OUT}/cli_blend/bad.png
+  COMMAND $<TARGET_FILE:parallax9> render ${P9_TWO_ROOMS} --blend 5 -o ${P9_RENDER_OUT}/cli_blend/bad.png
+  EXIT 2 OUTPUT "--blend '5': not in range 1 to 4"
+  ABSENT ${P9_RENDER_OUT}/cli_blend/bad.png)
