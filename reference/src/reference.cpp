@@ -24,6 +24,32 @@ ReferenceTracer::ReferenceTracer(Renderer& renderer, const std::filesystem::path
 
 ReferenceTracer::~ReferenceTracer() = default;
 
+bool ReferenceTracer::Sees(const glm::dvec3& origin, const glm::dvec3& hit) const {
+  const glm::dvec3 d = hit - origin;
+  const double length = glm::length(d);
+  // Half a unit short of the hit, so the hit's own triangle does not count as in the way.
+  return length < 1.0 || !tracer_->Intersect(origin, d / length, 0.0, length - 0.5);
+}
+
+int ReferenceTracer::SampleThatSees(int own, const glm::dvec3& hit, ReferenceView& out) const {
+  const auto& cubemaps = renderer_.GetScene().Compiled().cubemaps;
+  if (Sees(glm::dvec3(cubemaps[static_cast<std::size_t>(own)].vpd.origin), hit)) return own;
+  int nearest = -1;
+  double nearest_distance = 0;
+  for (std::size_t i = 0; i < cubemaps.size(); ++i) {
+    const glm::dvec3 origin(cubemaps[i].vpd.origin);
+    const double distance = glm::length(hit - origin);
+    if (static_cast<int>(i) == own || !cubes_[i] || (nearest >= 0 && distance >= nearest_distance) || !Sees(origin, hit)) continue;
+    nearest = static_cast<int>(i), nearest_distance = distance;
+  }
+  if (nearest < 0) {
+    ++out.unseen_hits;
+    return own;
+  }
+  ++out.reassigned;
+  return nearest;
+}
+
 ReferenceView ReferenceTracer::Trace(const Camera& camera) {
   ReferenceView out;
   if (!error_.empty()) {
@@ -67,7 +93,9 @@ ReferenceView ReferenceTracer::Trace(const Camera& camera) {
       const std::optional<double> t = tracer_->Intersect(start, R, 0.01);
       glm::dvec3 direction = R;
       if (t) {
-        direction = start + R * *t - glm::dvec3(cubemaps[static_cast<std::size_t>(best)].vpd.origin);
+        const glm::dvec3 hit = start + R * *t;
+        best = SampleThatSees(best, hit, out);
+        direction = hit - glm::dvec3(cubemaps[static_cast<std::size_t>(best)].vpd.origin);
         if (glm::length(direction) < 1e-6) direction = R;
       } else {
         ++out.escaped_rays;

@@ -92,11 +92,177 @@ std::filesystem::path BundledGame() { return std::filesystem::path(P9_TRADEOFF_S
 
 namespace {
 
-// One renderer's rows: every applicable mode of every view against the reference traced with
-// `reference_cubes`; `keep_images` keeps the reflections for the contact sheet.
+using Progress = std::function<void(const std::string&)>;
+
+// One row: `mode` at the scene's current K against the view's reference, its seams and frame
+// time; `raster` receives the reflection measured.
+TradeoffResult MeasureRow(Renderer& renderer, const Camera& camera, ParallaxMode mode, const ReferenceView& reference, const SeamBand& band,
+                          const TradeoffOptions& options, Image& raster) {
+  TradeoffResult r;
+  r.mode = mode;
+  r.blend = renderer.GetScene().Blend();
+  r.cost = ModeShaderCost(mode);
+  raster = renderer.Render(camera, mode, false, nullptr, RenderOutput::kReflection).image;
+  r.error = CompareReflection(raster, reference.reflection, reference.mask);
+  r.seam = MeasureSeams(raster, reference.reflection, band);
+  if (options.time_frames) {
+    std::vector<double> ms;
+    for (int i = 0; i < options.warmup_frames + options.frames; ++i) {
+      const auto start = std::chrono::steady_clock::now();
+      (void)renderer.Render(camera, mode, false);
+      const auto end = std::chrono::steady_clock::now();
+      if (i >= options.warmup_frames) ms.push_back(std::chrono::duration<double, std::milli>(end - start).count());
+    }
+    r.frame_ms = Median(ms);
+  }
+  return r;
+}
+
+std::string SeamText(const std::optional<SeamError>& seam) {
+  if (!seam) return "no seam";
+  return "seam psnr " + Fixed(seam->psnr_db, 2) + " dB, jump " + (seam->jump ? Fixed(*seam->jump, 2) : std::string("-"));
+}
+
+// The prop's pixels in a kWorldPosition render: reflective, and inside its bounds shrunk by
+// kPropBoundsShrink (so the floor it stands on does not count).
+Image PropPixels(const Image& position, const std::pair<glm::vec3, glm::vec3>& bounds, int& count) {
+  Image mask(position.width, position.height);
+  const glm::vec3 lo = bounds.first + kPropBoundsShrink, hi = bounds.second - kPropBoundsShrink;
+  count = 0;
+  for (int y = 0; y < position.height; ++y)
+    for (int x = 0; x < position.width; ++x) {
+      const float* p = position.At(x, y);
+      if (p[3] < 0.5f || p[0] < lo.x || p[0] > hi.x || p[1] < lo.y || p[1] > hi.y || p[2] < lo.z || p[2] > hi.z) continue;
+      std::fill_n(mask.At(x, y), 4, 1.0f);
+      ++count;
+    }
+  return mask;
+}
+
+// The prop along `path` at the scene's current K, the camera keeping its offset from the prop.
+PropPathResult MeasurePropPath(Renderer& renderer, const Camera& camera, const PropPath& path) {
+  Scene& scene = renderer.GetScene();
+  PropPathResult result;
+  result.blend = scene.Blend();
+  result.steps = path.steps;
+  Image last_reflection, last_mask;
+  double sum = 0;
+  int defined = 0;
+  for (int i = 0; i < path.steps; ++i) {
+    const float t = static_cast<float>(i) / static_cast<float>(path.steps - 1);
+    const glm::vec3 at = path.from + (path.to - path.from) * t;
+    (void)scene.MoveProp(path.prop, at);  // RunTradeoff checked the prop exists
+    Camera moved = camera;
+    moved.origin += glm::dvec3(at - path.from);
+    int pixels = 0;
+    const Image position = renderer.Render(moved, std::nullopt, false, nullptr, RenderOutput::kWorldPosition).image;
+    Image mask = PropPixels(position, scene.PropBounds(path.prop).value_or(std::pair<glm::vec3, glm::vec3>{}), pixels);
+    Image reflection = renderer.Render(moved, std::nullopt, false, nullptr, RenderOutput::kReflection).image;
+    result.prop_pixels.push_back(pixels);
+    if (i > 0) {
+      Image both(mask.width, mask.height);
+      bool any = false;
+      for (std::size_t k = 0; k < both.pixels.size(); ++k) {
+        both.pixels[k] = std::min(mask.pixels[k], last_mask.pixels[k]);
+        any = any || both.pixels[k] > 0.5f;
+      }
+      std::optional<double> step;
+      if (any) step = CompareReflection(reflection, last_reflection, both).rmse;
+      result.step_rmse.push_back(step);
+      if (step) {
+        sum += *step;
+        ++defined;
+        if (!result.max_step || *step > *result.max_step) result.max_step = *step, result.max_at = i;
+      }
+    }
+    last_reflection = std::move(reflection);
+    last_mask = std::move(mask);
+  }
+  if (defined > 0) result.mean_step = sum / defined;
+  return result;
+}
+
+// The prop path on every view, at K = 1 and at each K > 1 of `blends`; the prop goes back where it
+// was.
+void MeasurePropPaths(Renderer& renderer, const std::string& scene_name, int size, const std::vector<Camera>& cameras,
+                      const std::vector<std::string>& views, const TradeoffOptions& options, TradeoffReport& report, const Progress& progress) {
+  const PropPath& path = *options.prop_path;
+  Scene& scene = renderer.GetScene();
+  const std::optional<std::pair<glm::vec3, glm::vec3>> rest = scene.PropBounds(path.prop);
+  if (!rest) return;
+  std::vector<int> blends{1};
+  for (int k : options.blends)
+    if (k > 1) blends.push_back(k);
+  const int previous = scene.Blend();
+  for (std::size_t v = 0; v < cameras.size(); ++v)
+    for (int k : blends) {
+      scene.SetBlend(k);
+      progress(scene_name + " " + views[v] + " cubemap " + std::to_string(size) + " blend " + std::to_string(k) + ": moving " + path.prop +
+               " in " + std::to_string(path.steps) + " steps");
+      PropPathResult r = MeasurePropPath(renderer, cameras[v], path);
+      r.scene = scene_name;
+      r.view = views[v];
+      r.cubemap_size = size;
+      progress(scene_name + " " + views[v] + " blend " + std::to_string(k) + ": " +
+               (r.max_step ? "prop step max " + Fixed(*r.max_step, 4) + " (step " + std::to_string(r.max_at) + "), mean " + Fixed(*r.mean_step, 4)
+                           : path.prop + " is never in view in two frames running"));
+      report.prop_path_results.push_back(std::move(r));
+    }
+  // Back to its own origin: MoveProp translates, so the bounds moved by as much as the origin.
+  (void)scene.MoveProp(path.prop, path.from);
+  if (const auto at_from = scene.PropBounds(path.prop)) (void)scene.MoveProp(path.prop, path.from + (rest->first - at_from->first));
+  scene.SetBlend(previous);
+}
+
+// Where the sample changes, in every sample's own mode (the same pixels for every mode and K of a
+// view): the draw's sample at K = 1 and the strongest slot at kSeamBlend. Leaves K = 1 set.
+std::vector<Image> SampleOrigins(Renderer& renderer, const Camera& camera) {
+  std::vector<Image> origins;
+  for (int k : {1, kSeamBlend}) {
+    renderer.GetScene().SetBlend(k);
+    origins.push_back(renderer.Render(camera, std::nullopt, false, nullptr, RenderOutput::kSampleOrigin).image);
+  }
+  renderer.GetScene().SetBlend(1);
+  return origins;
+}
+
+// Every K of one mode on one view; K = 1 rendered once more after the blended rows (the colour
+// frame and the reflection), to check bit for bit that blending leaves nothing behind.
+void MeasureMode(Renderer& renderer, const Camera& camera, ParallaxMode mode, const ReferenceView& reference, const SeamBand& band,
+                 const TradeoffOptions& options, const TradeoffResult& row, TradeoffReport& report, TradeoffView* images, const Progress& progress) {
+  Scene& scene = renderer.GetScene();
+  std::optional<std::size_t> k1_row;
+  Image k1_raster, k1_colour;
+  bool blended = false;
+  for (int k : options.blends) {
+    scene.SetBlend(k);
+    Image raster;
+    TradeoffResult r = MeasureRow(renderer, camera, mode, reference, band, options, raster);
+    r.scene = row.scene, r.view = row.view, r.cubemaps = row.cubemaps, r.cubemap_size = row.cubemap_size, r.notes = row.notes;
+    progress(r.scene + " " + r.view + " cubemap " + std::to_string(r.cubemap_size) + " " + std::string(ParallaxModeName(mode)) + " blend " +
+             std::to_string(k) + ": psnr " + Fixed(r.error.psnr_db, 2) + " dB, rmse " + Fixed(r.error.rmse, 4) + ", " + SeamText(r.seam) +
+             ", median " + Fixed(r.frame_ms.median, 2) + " ms");
+    if (k == 1 && !k1_row) {
+      k1_row = report.results.size(), k1_raster = raster;
+      k1_colour = renderer.Render(camera, mode, false).image;
+    }
+    blended = blended || k > 1;
+    report.results.push_back(std::move(r));
+    if (images != nullptr && k == options.blends.front()) images->reflections.emplace_back(mode, std::move(raster));
+  }
+  if (!k1_row || !blended) return;
+  scene.SetBlend(1);
+  const Image again = renderer.Render(camera, mode, false, nullptr, RenderOutput::kReflection).image;
+  const Image colour = renderer.Render(camera, mode, false).image;
+  report.results[*k1_row].rerender_identical = again.pixels == k1_raster.pixels && colour.pixels == k1_colour.pixels;
+}
+
+// One renderer's rows: every applicable mode of every view at every K against the reference traced
+// with `reference_cubes`; `keep_images` keeps the reflections for the contact sheet and runs the
+// prop path.
 void MeasureScene(Renderer& renderer, const std::string& scene, const std::string& cubemaps, int size, bool keep_images,
                   const std::filesystem::path& reference_cubes, const TradeoffOptions& options, TradeoffReport& report, Diagnostics& diagnostics) {
-  auto progress = [&](const std::string& s) {
+  const Progress progress = [&](const std::string& s) {
     if (options.progress) options.progress(s);
   };
   // Which modes apply: ForceMode says which samples keep their own; a mode every sample refuses
@@ -120,43 +286,31 @@ void MeasureScene(Renderer& renderer, const std::string& scene, const std::strin
     diagnostics.Error({scene, 0, 0}, tracer.Error());
     return;
   }
+  const int previous_blend = renderer.GetScene().Blend();
+  std::vector<Camera> cameras;
+  std::vector<std::string> views;
   for (const std::string& view_name : options.views) {
     std::optional<Camera> camera = CameraFromEntity(renderer.GetScene().Map(), view_name, diagnostics);
     if (!camera) continue;
     camera->width = options.width;
     camera->height = options.height;
+    cameras.push_back(*camera);
+    views.push_back(view_name);
     progress(scene + " " + view_name + " cubemap " + std::to_string(size) + ": tracing the reference");
+    renderer.GetScene().SetBlend(1);
     ReferenceView reference = tracer.Trace(*camera);
+    const SeamBand band = FindSeamBand(SampleOrigins(renderer, *camera), reference.mask);
     TradeoffView images{scene, view_name, size, reference.reflection, reference.mask, {}};
     for (ParallaxMode mode : modes) {
-      TradeoffResult r;
-      r.scene = scene;
-      r.view = view_name;
-      r.cubemaps = cubemaps;
-      r.mode = mode;
-      r.cubemap_size = size;
-      r.notes = notes[mode];
-      r.cost = ModeShaderCost(mode);
-      const Image raster = renderer.Render(*camera, mode, false, nullptr, RenderOutput::kReflection).image;
-      r.error = CompareReflection(raster, reference.reflection, reference.mask);
-      if (options.time_frames) {
-        std::vector<double> ms;
-        for (int i = 0; i < options.warmup_frames + options.frames; ++i) {
-          const auto start = std::chrono::steady_clock::now();
-          (void)renderer.Render(*camera, mode, false);
-          const auto end = std::chrono::steady_clock::now();
-          if (i >= options.warmup_frames) ms.push_back(std::chrono::duration<double, std::milli>(end - start).count());
-        }
-        r.frame_ms = Median(ms);
-      }
-      progress(scene + " " + view_name + " cubemap " + std::to_string(size) + " " + std::string(ParallaxModeName(mode)) + ": psnr " +
-               Fixed(r.error.psnr_db, 2) + " dB, rmse " + Fixed(r.error.rmse, 4) + ", median " + Fixed(r.frame_ms.median, 2) + " ms");
-      report.results.push_back(std::move(r));
-      if (keep_images) images.reflections.emplace_back(mode, raster);
+      TradeoffResult row;
+      row.scene = scene, row.view = view_name, row.cubemaps = cubemaps, row.cubemap_size = size, row.notes = notes[mode];
+      MeasureMode(renderer, *camera, mode, reference, band, options, row, report, keep_images ? &images : nullptr, progress);
     }
     if (keep_images) report.views.push_back(std::move(images));
   }
+  renderer.GetScene().SetBlend(previous_blend);
   renderer.GetScene().RestoreModes();
+  if (keep_images && options.prop_path) MeasurePropPaths(renderer, scene, size, cameras, views, options, report, progress);
 }
 
 }  // namespace
@@ -168,6 +322,8 @@ TradeoffReport RunTradeoff(const TradeoffOptions& options, Diagnostics& diagnost
   };
   const int largest = options.cubemap_sizes.empty() ? 0 : *std::max_element(options.cubemap_sizes.begin(), options.cubemap_sizes.end());
   report.reference_size = options.reference_size > 0 ? options.reference_size : largest;
+  report.sheet_blend = options.blends.empty() ? 1 : options.blends.front();
+  report.prop_path = options.prop_path;
   for (const std::filesystem::path& input : options.inputs) {
     const std::string name = SceneName(input);
     const bool bsp = IsBspPath(input);
@@ -186,8 +342,16 @@ TradeoffReport RunTradeoff(const TradeoffOptions& options, Diagnostics& diagnost
     };
     // The reference cubemaps: built (when stale) before any size is measured.
     std::filesystem::path reference_cubes;
-    if (std::unique_ptr<Renderer> r = open(report.reference_size, true)) reference_cubes = r->CompiledDir() / "cubemaps";
-    else continue;
+    if (std::unique_ptr<Renderer> r = open(report.reference_size, true)) {
+      reference_cubes = r->CompiledDir() / "cubemaps";
+      // A prop path naming no prop fails here, before minutes of measuring.
+      if (options.prop_path && !r->GetScene().PropBounds(options.prop_path->prop)) {
+        diagnostics.Error({input.string(), 0, 0}, "--prop-path: no prop has the targetname '" + options.prop_path->prop + "'");
+        continue;
+      }
+    } else {
+      continue;
+    }
     for (int size : options.cubemap_sizes)
       if (std::unique_ptr<Renderer> renderer = open(size, true))
         MeasureScene(*renderer, rebuilt_scene, bsp ? "rebuilt" : "compiled", size, size == largest, reference_cubes, options, report, diagnostics);
@@ -202,25 +366,58 @@ TradeoffReport RunTradeoff(const TradeoffOptions& options, Diagnostics& diagnost
 }
 
 const TradeoffResult* FindResult(const TradeoffReport& report, const std::string& scene, const std::string& view, ParallaxMode mode,
-                                 int cubemap_size) {
+                                 int cubemap_size, int blend) {
   for (const TradeoffResult& r : report.results)
-    if (r.scene == scene && r.view == view && r.mode == mode && r.cubemap_size == cubemap_size) return &r;
+    if (r.scene == scene && r.view == view && r.mode == mode && r.cubemap_size == cubemap_size && r.blend == blend) return &r;
   return nullptr;
 }
+
+namespace {
+
+nlohmann::json Optional(const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); }
+
+nlohmann::json PropPathJson(const TradeoffReport& report) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const PropPathResult& p : report.prop_path_results) {
+    nlohmann::json steps = nlohmann::json::array();
+    for (const std::optional<double>& s : p.step_rmse) steps.push_back(Optional(s));
+    out.push_back({{"scene", p.scene},
+                   {"view", p.view},
+                   {"cubemap_size", p.cubemap_size},
+                   {"prop", report.prop_path ? report.prop_path->prop : std::string()},
+                   {"blend", p.blend},
+                   {"steps", p.steps},
+                   {"max_step", Optional(p.max_step)},
+                   {"max_step_at", p.max_step ? nlohmann::json(p.max_at) : nlohmann::json(nullptr)},
+                   {"mean_step", Optional(p.mean_step)},
+                   {"step_rmse", steps},
+                   {"prop_pixels", p.prop_pixels}});
+  }
+  return out;
+}
+
+}  // namespace
 
 nlohmann::json TradeoffJson(const TradeoffReport& report) {
   nlohmann::json results = nlohmann::json::array();
   for (const TradeoffResult& r : report.results) {
+    const std::optional<bool>& same = r.rerender_identical;
     results.push_back({{"scene", r.scene},
                        {"view", r.view},
                        {"cubemaps", r.cubemaps},
                        {"mode", std::string(ParallaxModeName(r.mode))},
                        {"cubemap_size", r.cubemap_size},
+                       {"blend", r.blend},
                        {"frame_ms", {{"min", r.frame_ms.min}, {"median", r.frame_ms.median}, {"max", r.frame_ms.max}}},
                        {"rmse", r.error.rmse},
                        {"psnr_db", r.error.psnr_db},
                        {"max_error", r.error.max_error},
                        {"reflective_pixels", r.error.pixels},
+                       {"seam_psnr_db", r.seam ? nlohmann::json(r.seam->psnr_db) : nlohmann::json(nullptr)},
+                       {"seam_jump", r.seam ? Optional(r.seam->jump) : nlohmann::json(nullptr)},
+                       {"seam_pixels", r.seam ? r.seam->pixels : 0},
+                       {"seam_pairs", r.seam ? r.seam->pairs : 0},
+                       {"rerender_identical", same ? nlohmann::json(*same) : nlohmann::json(nullptr)},
                        {"slots", r.cost.slots},
                        {"profile", r.cost.profile},
                        {"notes", r.notes}});
@@ -228,7 +425,10 @@ nlohmann::json TradeoffJson(const TradeoffReport& report) {
   nlohmann::json shape = nlohmann::json::array();
   for (const ShapeCheck& c : CheckExpectedShape(report))
     shape.push_back({{"claim", c.claim}, {"measured", c.measured}, {"holds", c.holds ? nlohmann::json(*c.holds) : nlohmann::json(nullptr)}});
-  return {{"results", results}, {"reference_cubemap_size", report.reference_size}, {"skipped", report.skipped}, {"expected_shape", shape}};
+  nlohmann::json out = {{"results", results}, {"reference_cubemap_size", report.reference_size}, {"skipped", report.skipped},
+                        {"expected_shape", shape}, {"seam_band_half_width_px", kSeamBandHalfWidth}};
+  if (report.prop_path) out["prop_path"] = PropPathJson(report);
+  return out;
 }
 
 std::string TradeoffMarkdown(const TradeoffReport& report, const std::string& command_line, const std::string& sheet_name,
@@ -238,19 +438,36 @@ std::string TradeoffMarkdown(const TradeoffReport& report, const std::string& co
      << "Error is over reflective pixels against the ray-traced reference (linear RGB, PSNR with peak 1); frame time is one "
         "`Renderer::Render` on llvmpipe (draw and readback), median of the timed frames with min and max; slots are the DX9 "
         "validator's estimate for LightmappedGeneric's pixel shader with that mode. The reference is shaded from "
-     << report.reference_size << "-texel cubemaps at every size.\n\n";
+     << report.reference_size << "-texel cubemaps at every size. Blend is the most samples blended per pixel (1: one per draw); "
+        "seam PSNR is over the pixels within "
+     << kSeamBandHalfWidth
+     << " px of where the K = 1 sample changes, seam jump the reflection's change across that boundary over the reference's "
+        "(1: as smooth as the reference; - : no such boundary in the view).\n\n";
   std::string key;
   for (const TradeoffResult& r : report.results) {
     const std::string k = r.scene + "/" + r.view;
     if (k != key) {
       key = k;
       md << "\n## " << r.scene << " — " << r.view << "\n\n"
-         << "| cubemap | mode | median ms | min–max ms | RMSE | PSNR dB | max error | slots | profile |\n"
-         << "|---|---|---|---|---|---|---|---|---|\n";
+         << "| cubemap | mode | blend | median ms | min–max ms | RMSE | PSNR dB | max error | seam PSNR dB | seam jump | slots | profile |\n"
+         << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     }
-    md << "| " << r.cubemap_size << " | " << ParallaxModeName(r.mode) << " | " << Fixed(r.frame_ms.median, 2) << " | "
+    md << "| " << r.cubemap_size << " | " << ParallaxModeName(r.mode) << " | " << r.blend << " | " << Fixed(r.frame_ms.median, 2) << " | "
        << Fixed(r.frame_ms.min, 2) << "–" << Fixed(r.frame_ms.max, 2) << " | " << Fixed(r.error.rmse, 4) << " | " << Fixed(r.error.psnr_db, 2)
-       << " | " << Fixed(r.error.max_error, 3) << " | " << r.cost.slots << " | " << (r.cost.profile.empty() ? "—" : r.cost.profile) << " |\n";
+       << " | " << Fixed(r.error.max_error, 3) << " | " << (r.seam ? Fixed(r.seam->psnr_db, 2) : "-") << " | "
+       << (r.seam && r.seam->jump ? Fixed(*r.seam->jump, 2) : "-") << " | " << r.cost.slots << " | "
+       << (r.cost.profile.empty() ? "—" : r.cost.profile) << " |\n";
+  }
+  if (report.prop_path) {
+    const PropPath& p = *report.prop_path;
+    md << "\n## Prop path\n\n`" << p.prop << "` from (" << Fixed(p.from.x, 1) << ", " << Fixed(p.from.y, 1) << ", " << Fixed(p.from.z, 1)
+       << ") to (" << Fixed(p.to.x, 1) << ", " << Fixed(p.to.y, 1) << ", " << Fixed(p.to.z, 1) << ") in " << p.steps
+       << " positions, the camera moving with it; a step is the RMSE of the prop's reflection between consecutive frames over the pixels "
+          "that are the prop's in both.\n\n"
+       << "| scene | view | cubemap | blend | max step | at step | mean step |\n|---|---|---|---|---|---|---|\n";
+    for (const PropPathResult& r : report.prop_path_results)
+      md << "| " << r.scene << " | " << r.view << " | " << r.cubemap_size << " | " << r.blend << " | "
+         << (r.max_step ? Fixed(*r.max_step, 4) + " | " + std::to_string(r.max_at) + " | " + Fixed(*r.mean_step, 4) : "- | - | -") << " |\n";
   }
   md << "\n## Expected shape\n\n| claim | holds | measured |\n|---|---|---|\n";
   for (const ShapeCheck& c : CheckExpectedShape(report))
@@ -293,7 +510,7 @@ std::string TradeoffSvg(const TradeoffReport& report) {
     const double radius = 2.0 + std::log2(std::max(r.cubemap_size, 8)) - 3.0;
     svg << "<circle cx=\"" << Fixed(px, 1) << "\" cy=\"" << Fixed(py, 1) << "\" r=\"" << Fixed(radius, 1) << "\" fill=\""
         << colours[static_cast<int>(r.mode) % 6] << "\" fill-opacity=\"0.7\"><title>" << r.scene << " " << r.view << " "
-        << ParallaxModeName(r.mode) << " " << r.cubemap_size << "</title></circle>\n";
+        << ParallaxModeName(r.mode) << " " << r.cubemap_size << " blend " << r.blend << "</title></circle>\n";
   }
   for (int m = 0; m < 6; ++m) {
     const double y = top + 10 + 18 * m;
@@ -319,14 +536,15 @@ ContactSheetLayout TradeoffSheetLayout(const TradeoffReport& report) {
   layout.column_headers.push_back("reference (ray traced)");
   for (ParallaxMode m : modes) layout.column_headers.emplace_back(ParallaxModeName(m));
   for (const TradeoffView& v : report.views) {
-    const std::string where = v.scene + "\n" + v.view + "\ncubemap " + std::to_string(v.cubemap_size);
+    const std::string where = v.scene + "\n" + v.view + "\ncubemap " + std::to_string(v.cubemap_size) +
+                              (report.sheet_blend != 1 ? "\nblend " + std::to_string(report.sheet_blend) : std::string());
     layout.row_headers.push_back(where + "\n\nreflection");
     layout.row_headers.push_back(where + "\n\nerror");
     std::vector<SheetPanel> top{{v.reference, {"ray-traced reference"}}}, bottom{{v.mask, {"reflective pixels (white)"}}};
     for (ParallaxMode m : modes) {
       const std::string name(ParallaxModeName(m));
       const auto it = std::find_if(v.reflections.begin(), v.reflections.end(), [&](const auto& r) { return r.first == m; });
-      const TradeoffResult* r = FindResult(report, v.scene, v.view, m, v.cubemap_size);
+      const TradeoffResult* r = FindResult(report, v.scene, v.view, m, v.cubemap_size, report.sheet_blend);
       if (it == v.reflections.end() || r == nullptr) {
         // RunTradeoff's note "<scene>: <mode> not applicable (<why>)" says why, when there is one.
         std::string why = "not measured in this view";

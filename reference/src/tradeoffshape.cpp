@@ -1,6 +1,7 @@
-// CheckExpectedShape: the claims of issue 7's "expected shape", evaluated on a tradeoff report, so
-// every `parallax9 tradeoff` run says whether they held on this machine (the tests check the
-// accuracy claims; frame time is measured here only, never asserted by a test).
+// CheckExpectedShape: the claims of issue 7's "expected shape" and issue 16's blending claims,
+// evaluated on a tradeoff report, so every `parallax9 tradeoff` run says whether they held on this
+// machine (the tests check the accuracy claims; frame time is measured here only, never asserted
+// by a test).
 #include <algorithm>
 #include <set>
 
@@ -24,6 +25,20 @@ std::set<View> Views(const TradeoffReport& report) {
   return views;
 }
 
+// Issue 7's claims compare modes and sizes at one K: the smallest of the run (1 unless --blend
+// leaves it out).
+int BaseBlend(const TradeoffReport& report) {
+  int blend = 1 << 30;
+  for (const TradeoffResult& r : report.results) blend = std::min(blend, r.blend);
+  return report.results.empty() ? 1 : blend;
+}
+
+int LargestBlend(const TradeoffReport& report) {
+  int blend = 0;
+  for (const TradeoffResult& r : report.results) blend = std::max(blend, r.blend);
+  return blend;
+}
+
 int LargestSize(const TradeoffReport& report, const View& v) {
   int size = 0;
   for (const TradeoffResult& r : report.results)
@@ -40,8 +55,8 @@ void Beats(const TradeoffReport& report, const std::string& scene, ParallaxMode 
   for (const View& v : Views(report)) {
     if (v.scene != scene) continue;
     const int size = LargestSize(report, v);
-    const TradeoffResult* b = FindResult(report, v.scene, v.view, better, size);
-    const TradeoffResult* w = FindResult(report, v.scene, v.view, worse, size);
+    const TradeoffResult* b = FindResult(report, v.scene, v.view, better, size, BaseBlend(report));
+    const TradeoffResult* w = FindResult(report, v.scene, v.view, worse, size, BaseBlend(report));
     if (b == nullptr || w == nullptr) continue;
     const double gain = b->error.psnr_db - w->error.psnr_db;
     check.measured += (check.measured.empty() ? "" : "; ") + v.view + " at " + std::to_string(size) + ": " + Db(b->error.psnr_db) + " vs " +
@@ -61,12 +76,12 @@ ShapeCheck ErrorFallsWithSize(const TradeoffReport& report) {
     const int largest = LargestSize(report, v);
     const TradeoffResult* best = nullptr;
     for (const TradeoffResult& r : report.results) {
-      if (r.scene != v.scene || r.view != v.view) continue;
+      if (r.scene != v.scene || r.view != v.view || r.blend != BaseBlend(report)) continue;
       smallest = std::min(smallest, r.cubemap_size);
       if (r.cubemap_size == largest && (best == nullptr || r.error.psnr_db > best->error.psnr_db)) best = &r;
     }
     if (best == nullptr || smallest == largest) continue;
-    const TradeoffResult* small = FindResult(report, v.scene, v.view, best->mode, smallest);
+    const TradeoffResult* small = FindResult(report, v.scene, v.view, best->mode, smallest, BaseBlend(report));
     if (small == nullptr) continue;
     check.measured += (check.measured.empty() ? "" : "; ") + v.scene + " " + std::string(ParallaxModeName(best->mode)) + ": " +
                       Db(small->error.psnr_db) + " at " + std::to_string(smallest) + ", " + Db(best->error.psnr_db) + " at " +
@@ -83,8 +98,8 @@ ShapeCheck ObbCost(const TradeoffReport& report) {
   check.claim = "obb costs <= 1.3x none (median frame time)";
   for (const View& v : Views(report)) {
     const int size = LargestSize(report, v);
-    const TradeoffResult* obb = FindResult(report, v.scene, v.view, ParallaxMode::kObb, size);
-    const TradeoffResult* none = FindResult(report, v.scene, v.view, ParallaxMode::kNone, size);
+    const TradeoffResult* obb = FindResult(report, v.scene, v.view, ParallaxMode::kObb, size, BaseBlend(report));
+    const TradeoffResult* none = FindResult(report, v.scene, v.view, ParallaxMode::kNone, size, BaseBlend(report));
     if (obb == nullptr || none == nullptr || none->frame_ms.median <= 0) continue;
     const double ratio = obb->frame_ms.median / none->frame_ms.median;
     check.measured += (check.measured.empty() ? "" : "; ") + v.scene + " " + Ratio(ratio);
@@ -98,6 +113,52 @@ ShapeCheck ObbCost(const TradeoffReport& report) {
   return check;
 }
 
+bool Blended(const TradeoffReport& report) { return BaseBlend(report) == 1 && LargestBlend(report) > 1; }
+
+// seam_psnr_db at the run's largest K >= at K = 1, per scene/view/size/mode with a seam.
+ShapeCheck BlendingRaisesSeamPsnr(const TradeoffReport& report) {
+  ShapeCheck check;
+  const int k = LargestBlend(report);
+  check.claim = "blending raises seam_psnr_db (largest K vs K = 1)";
+  if (!Blended(report)) {
+    check.measured = "needs K = 1 and some K > 1 (--blend)";
+    return check;
+  }
+  for (const TradeoffResult& one : report.results) {
+    if (one.blend != 1 || !one.seam) continue;
+    const TradeoffResult* most = FindResult(report, one.scene, one.view, one.mode, one.cubemap_size, k);
+    if (most == nullptr || !most->seam) continue;
+    check.measured += (check.measured.empty() ? "" : "; ") + one.scene + " " + one.view + " " + std::to_string(one.cubemap_size) + " " +
+                      std::string(ParallaxModeName(one.mode)) + ": " + Db(one.seam->psnr_db) + " at 1, " + Db(most->seam->psnr_db) + " at " +
+                      std::to_string(k);
+    check.holds = check.holds.value_or(true) && most->seam->psnr_db >= one.seam->psnr_db;
+  }
+  if (!check.holds) check.measured = "no view has a K = 1 sample boundary";
+  return check;
+}
+
+// Every K = 1 row's reflection, rendered again at K = 1 after the blended rows, bit for bit.
+ShapeCheck SingleSampleUnchanged(const TradeoffReport& report) {
+  ShapeCheck check;
+  check.claim = "at K = 1 the images match the current output (bit for bit after a blended row)";
+  if (!Blended(report)) {
+    check.measured = "needs K = 1 and some K > 1 (--blend)";
+    return check;
+  }
+  int same = 0, rows = 0;
+  std::string differ;
+  for (const TradeoffResult& r : report.results) {
+    if (!r.rerender_identical) continue;
+    ++rows;
+    if (*r.rerender_identical) ++same;
+    else differ += (differ.empty() ? "; differ: " : ", ") + r.scene + " " + r.view + " " + std::to_string(r.cubemap_size) + " " +
+                   std::string(ParallaxModeName(r.mode));
+    check.holds = check.holds.value_or(true) && *r.rerender_identical;
+  }
+  check.measured = check.holds ? std::to_string(same) + " of " + std::to_string(rows) + " K = 1 rows identical" + differ : "not in this run";
+  return check;
+}
+
 }  // namespace
 
 std::vector<ShapeCheck> CheckExpectedShape(const TradeoffReport& report) {
@@ -108,6 +169,8 @@ std::vector<ShapeCheck> CheckExpectedShape(const TradeoffReport& report) {
   Beats(report, "l_room", ParallaxMode::kConcave, ParallaxMode::kConvex, 0.0, checks);
   checks.push_back(ErrorFallsWithSize(report));
   checks.push_back(ObbCost(report));
+  checks.push_back(BlendingRaisesSeamPsnr(report));
+  checks.push_back(SingleSampleUnchanged(report));
   return checks;
 }
 

@@ -60,7 +60,7 @@ TEST(Tradeoff, ConcaveBeatsEveryApplicableModeInTheLRoom) {
     EXPECT_GT(concave, Psnr(r, "l_room", mode)) << ParallaxModeName(mode);
   // The report's own check says the same, and cannot judge what this run did not measure.
   const std::vector<ShapeCheck> shape = CheckExpectedShape(r);
-  ASSERT_EQ(shape.size(), 6u);
+  ASSERT_EQ(shape.size(), 8u);
   for (const ShapeCheck& c : shape) {
     if (c.claim == "concave beats convex in l_room") {
       EXPECT_EQ(c.holds, std::optional<bool>(true)) << c.measured;

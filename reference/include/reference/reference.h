@@ -71,13 +71,18 @@ struct ReferenceView {
   int reflective_pixels = 0;
   int escaped_rays = 0;   // reflective pixels whose ray hit nothing (looked up by the reflection direction)
   int unmatched_origin = 0;  // reflective pixels whose sample origin matches no cubemap (left 0)
+  int reassigned = 0;     // hits the pixel's own sample cannot see, shaded from the nearest sample that can
+  int unseen_hits = 0;    // hits no sample sees (shaded from the pixel's own, as if it did)
   std::string error;      // non-empty: the reference could not be made (a cubemap file unreadable)
 };
 
 // Renders `camera`'s world position, normal and sample-origin buffers (every sample in its own
-// mode) and traces each reflective pixel's reflected ray: reflect(P - eye, N) from P, hit H, then
-// the pixel's cubemap (CompiledDir()/cubemaps/<name>.exr) sampled bilinearly along H - origin
-// (along the reflection itself when the ray escapes).
+// mode, at the scene's current Blend(): the draw's sample at K = 1) and traces each reflective
+// pixel's reflected ray: reflect(P - eye, N) from P, hit H, then the pixel's cubemap
+// (CompiledDir()/cubemaps/<name>.exr) sampled bilinearly along H - origin (along the reflection
+// itself when the ray escapes). The capture shaded H only if nothing lies between its origin and
+// H: when something does (another room's wall, a prop), the nearest sample that sees H shades it
+// instead (`reassigned`), so the reference is what is really at H, whichever sample a draw uses.
 ReferenceView ReferenceReflection(Renderer& renderer, const Camera& camera);
 // The same with a tracer built once for the scene (Triangles()) and cubemaps read once.
 class ReferenceTracer {
@@ -91,6 +96,11 @@ class ReferenceTracer {
   ReferenceView Trace(const Camera& camera);
 
  private:
+  // Whether nothing lies between `origin` and `hit` (what a capture at `origin` shows there).
+  bool Sees(const glm::dvec3& origin, const glm::dvec3& hit) const;
+  // `own` when its origin sees `hit`, else the nearest sample that does (counted in `out`).
+  int SampleThatSees(int own, const glm::dvec3& hit, ReferenceView& out) const;
+
   Renderer& renderer_;
   std::unique_ptr<RayTracer> tracer_;
   std::vector<std::optional<CubeImage>> cubes_;
