@@ -264,6 +264,8 @@ std::unique_ptr<Renderer> Renderer::Open(const RenderSetup& setup, Diagnostics& 
 
 IShaderAPI& Renderer::Device() { return *impl_->api; }
 
+ImageFormat ColorTargetFormat(RenderOutput output) { return output == RenderOutput::kColor ? ImageFormat::kRGBA16F : ImageFormat::kRGBA32F; }
+
 RenderedView Renderer::Render(const Camera& camera, std::optional<ParallaxMode> mode, bool trace, std::vector<std::string>* notes,
                               RenderOutput output) {
   IShaderAPI& api = *impl_->api;
@@ -274,7 +276,7 @@ RenderedView Renderer::Render(const Camera& camera, std::optional<ParallaxMode> 
   } else {
     scene.RestoreModes();
   }
-  impl_->Targets(camera.width, camera.height, output == RenderOutput::kColor ? ImageFormat::kRGBA16F : ImageFormat::kRGBA32F);
+  impl_->Targets(camera.width, camera.height, ColorTargetFormat(output));
   const ShaderAPITextureHandle_t color = impl_->color;
   api.SetRenderTarget(color, 0, impl_->depth);
   api.SetViewport(0, 0, camera.width, camera.height);

@@ -34,6 +34,9 @@ struct RenderSetup {
 // buffers the accuracy tools read back (alpha = 1 where a surface reflects a cubemap).
 enum class RenderOutput : int { kColor = 0, kReflection = 1, kWorldPosition = 2, kWorldNormal = 3, kSampleOrigin = 4 };
 
+// The render-target format Renderer::Render draws `output` into (and reads back).
+ImageFormat ColorTargetFormat(RenderOutput output);
+
 struct RenderedView {
   Image image;                     // linear colour, top row first
   std::vector<DrawRecord> trace;   // per device draw (when traced)
