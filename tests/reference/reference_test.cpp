@@ -16,6 +16,7 @@ TEST(Reference, BoxRoomMirrorFloor) {
   EXPECT_GT(reference.reflective_pixels, test::kWidth * test::kHeight / 5);
   EXPECT_EQ(reference.escaped_rays, 0);
   EXPECT_EQ(reference.unmatched_origin, 0);
+  EXPECT_EQ(reference.reassigned, 0);  // one sample in a convex room sees every hit
 
   const Image aabb = renderer->Render(camera, ParallaxMode::kAabb, false, nullptr, RenderOutput::kReflection).image;
   const Image none = renderer->Render(camera, ParallaxMode::kNone, false, nullptr, RenderOutput::kReflection).image;
@@ -31,6 +32,28 @@ TEST(Reference, BoxRoomMirrorFloor) {
   EXPECT_GT(exact.psnr_db, 26.0);
   EXPECT_GT(off.rmse, 2.5 * exact.rmse) << "none psnr " << off.psnr_db << ", aabb psnr " << exact.psnr_db;
   EXPECT_GT(exact.psnr_db - off.psnr_db, 8.0);
+}
+
+// two_rooms' floor is one face, which K = 1 draws with the hall's sample; most of what the square
+// room's floor reflects cannot be seen from the hall's origin, so the reference shades those hits
+// from the square room's sample, which sees them. So the reference is the same whichever sample
+// the raster chose: traced with K = 2's choice (each room's floor its own sample) it agrees.
+TEST(Reference, TwoRoomsHitsTheOwnSampleCannotSee) {
+  auto renderer = test::OpenScene("two_rooms", 16);
+  ASSERT_NE(renderer, nullptr);
+  const Camera camera = test::SceneCamera(*renderer, "two_rooms_camera");
+  ReferenceTracer tracer(*renderer);
+  ASSERT_EQ(tracer.Error(), "");
+  renderer->GetScene().SetBlend(1);
+  const ReferenceView one = tracer.Trace(camera);
+  renderer->GetScene().SetBlend(2);
+  const ReferenceView two = tracer.Trace(camera);
+  renderer->GetScene().SetBlend(1);
+  EXPECT_GT(one.reassigned, one.reflective_pixels / 3) << one.reflective_pixels;
+  EXPECT_LT(two.reassigned, one.reassigned / 2) << one.reassigned;
+  EXPECT_LT(one.unseen_hits, one.reflective_pixels / 100);
+  const ReflectionError between = CompareReflection(one.reflection, two.reflection, one.mask);
+  EXPECT_GT(between.psnr_db, 30.0) << "reassigned " << one.reassigned << " at K = 1, " << two.reassigned << " at K = 2";
 }
 
 TEST(Reference, CompareReflectionCountsOnlyMaskedPixels) {
