@@ -1,5 +1,6 @@
 // The reference on the box room's mirror floor: aabb is the exact correction for that room, so its
-// raster reflection must match the reference up to cube resolution; none must be far off.
+// raster reflection must match the reference up to cube resolution; none must be far off. And on
+// two_rooms, where a draw's sample cannot see much of what it reflects.
 #include "reference_fixture.h"
 
 namespace p9 {
