@@ -40,10 +40,19 @@ std::vector<std::string> Split(const std::string& text) {
   return out;
 }
 
-// The renderers, opened once per scene (compile and cubemaps into the build tree's bench-cache).
-Renderer* OpenScene(const std::string& scene) {
+// The renderers, opened once per scene (compile and cubemaps into the build tree's bench-cache),
+// and closed before main returns: a device torn down by static destructors after Mesa's own
+// exit handlers crashes.
+std::map<std::string, std::unique_ptr<Renderer>>& Renderers() {
   static std::map<std::string, std::unique_ptr<Renderer>> renderers;
-  auto& slot = renderers[scene];
+  return renderers;
+}
+
+struct Floor;
+std::unique_ptr<Floor>& FloorSlot();
+
+Renderer* OpenScene(const std::string& scene) {
+  auto& slot = Renderers()[scene];
   if (slot) return slot.get();
   RenderSetup setup;
   const std::filesystem::path cache = std::filesystem::path(P9_BINARY_DIR) / "bench-cache" / "frame";
@@ -91,10 +100,15 @@ struct Floor {
         quad(CreateFullscreenQuad(api)) {}
 };
 
+std::unique_ptr<Floor>& FloorSlot() {
+  static std::unique_ptr<Floor> floor;
+  return floor;
+}
+
 void BM_Floor(benchmark::State& state, Size size) {
   Renderer* r = OpenScene("box_room");  // any device: the floor draws nothing of the scene
   if (r == nullptr) return state.SkipWithError("no device");
-  static std::unique_ptr<Floor> floor;
+  std::unique_ptr<Floor>& floor = FloorSlot();
   if (!floor) floor = std::make_unique<Floor>(r->Device());
   IShaderAPI& api = floor->api;
   const ImageFormat format = ColorTargetFormat(RenderOutput::kColor);
@@ -204,6 +218,8 @@ int Main(int argc, char** argv) {
   benchmark::RunSpecifiedBenchmarks(&reporter);
   reporter.PrintRatios(cases);
   benchmark::Shutdown();
+  FloorSlot().reset();
+  Renderers().clear();
   return 0;
 }
 

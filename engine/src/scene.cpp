@@ -203,7 +203,10 @@ void Scene::Impl::UpdatePropInstances() {
 // The samples a blended draw used, for the trace (the layout of stdshaders/envmapblend.h).
 std::vector<SceneBlendSlot> Scene::Impl::BlendTrace(const Batch& b, const InstanceContext& instance) const {
   EnvmapBlendData data;
-  if (b.material->FindVar("$p9_blend", nullptr, false)->GetIntValue() < 2 || !UnpackEnvmapBlendData(instance.extension, data)) return {};
+  // The cheap test first: this runs for every draw of every view.
+  if (!IsEnvmapBlendData(instance.extension) || b.material->FindVar("$p9_blend", nullptr, false)->GetIntValue() < 2 ||
+      !UnpackEnvmapBlendData(instance.extension, data))
+    return {};
   const std::array<int, kMaxBlendSamples> by_mode = BlendSlotsByMode(data);
   std::vector<SceneBlendSlot> out;
   for (int k = 0; k < data.count; ++k) {
