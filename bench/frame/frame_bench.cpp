@@ -2,23 +2,30 @@
 //
 //   floor   one trivial full-screen quad (a constant colour) into the same render-target format
 //           as Renderer::Render's colour output, with the same readback (ReadRenderTarget);
+//   readback ReadRenderTarget alone, per render-target format;
 //   SCENE   Renderer::Render of a bundled scene (its first camera entity) in each mode, and the
 //           generated `large_map` (10,000 faces, 200 materials, 64 samples; large_map.h).
 //
 // Each case runs with Google Benchmark (5 repetitions of a fixed number of frames; the median of
 // the repetitions' mean frame); the run ends with one line per scene, mode and size,
-// `ratio SCENE MODE WxH R`, R = the case's median / the floor's median at that size.
+// `ratio SCENE MODE WxH R`, R = the case's median / the floor's median at that size, then one
+// `overdraw SCENE WxH rasterized R shaded S triangles T` line per scene and size (PrintOverdraw).
 // Options (before Google Benchmark's own): --scenes a,b (default: every bundled scene and
-// large_map), --sizes WxH,... (default 640x480,1280x720), --modes m,... (default all six).
+// large_map), --sizes WxH,... (default 640x480,1280x720), --modes m,... (default all six),
+// --frames N (frames per repetition, default 8).
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <cstdlib>
+#include <unistd.h>
 #include <map>
 #include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "engine/camera.h"
 #include "engine/renderer.h"
 #include "large_map.h"
 #include "shaderapi/fullscreenquad.h"
@@ -145,9 +152,84 @@ void BM_Scene(benchmark::State& state, const std::string& scene, ParallaxMode mo
   state.counters["draws"] = static_cast<double>(r->Render(*camera, mode, false).draws.size());
 }
 
+// Readback alone: ReadRenderTarget of a cleared target in `format` (what Renderer::Render pays after
+// drawing; the floor includes it too).
+void BM_Readback(benchmark::State& state, ImageFormat format, Size size) {
+  Renderer* r = OpenScene("box_room");
+  if (r == nullptr) return state.SkipWithError("no device");
+  IShaderAPI& api = r->Device();
+  const auto color = api.CreateTexture({"_rt_readback", TextureType::k2D, format, size.width, size.height, 1, true});
+  api.SetRenderTarget(color, 0, INVALID_SHADERAPI_TEXTURE_HANDLE);
+  const float clear[4] = {0.25f, 0.5f, 0.75f, 1};
+  api.ClearBuffers(true, false, clear, 1.0f);
+  for (auto _ : state) benchmark::DoNotOptimize(api.ReadRenderTarget(color).pixels.data());
+  api.SetRenderTarget(INVALID_SHADERAPI_TEXTURE_HANDLE, 0, INVALID_SHADERAPI_TEXTURE_HANDLE);
+  api.DeleteTexture(color);
+}
+
+// Depth complexity of a scene's view: every triangle the scene draws (Scene::TrianglesAsDrawn, in
+// draw order) counted per pixel with additive blending into an RGBA32F target, culled as the scene's
+// draws are (D3D9's counter-clockwise culling). `rasterized`: depth test off (every fragment);
+// `shaded`: depth test and write on, in draw order (the fragments that pass llvmpipe's early depth
+// test and are shaded). Means over the pixels covered.
+void PrintOverdraw(const std::string& scene, Size size) {
+  Renderer* r = OpenScene(scene);
+  if (r == nullptr) return;
+  std::optional<Camera> camera = FirstCamera(*r);
+  if (!camera) return;
+  camera->width = size.width, camera->height = size.height;
+  IShaderAPI& api = r->Device();
+  MeshDesc mesh;
+  const std::array<float, 3> eye{static_cast<float>(camera->origin.x), static_cast<float>(camera->origin.y), static_cast<float>(camera->origin.z)};
+  for (const auto& t : r->GetScene().TrianglesAsDrawn(eye))
+    for (const glm::vec3& v : t) mesh.vertices.insert(mesh.vertices.end(), {v.x, v.y, v.z});
+  const MeshHandle handle = api.CreateMesh(mesh);
+  const ShaderHandle vs = CreateShaderFromGlsl(api, "overdraw_vs", ShaderStage::kVertex,
+                                               "#version 450\nlayout(location = 0) in vec3 p;\n"
+                                               "layout(std140, binding = 0) uniform VS { layout(offset = 64) vec4 rows[4]; };\n"
+                                               "void main() { vec4 w = vec4(p, 1.0); gl_Position = vec4(dot(rows[0], w), dot(rows[1], w), "
+                                               "dot(rows[2], w), dot(rows[3], w)); }\n");
+  const ShaderHandle ps = CreateShaderFromGlsl(api, "overdraw_ps", ShaderStage::kPixel,
+                                               "#version 450\nlayout(location = 0) out vec4 o;\nvoid main() { o = vec4(1.0); }\n");
+  const auto color = api.CreateTexture({"_rt_overdraw", TextureType::k2D, ImageFormat::kRGBA32F, size.width, size.height, 1, true});
+  const auto depth = api.CreateTexture({"_rt_overdraw_depth", TextureType::k2D, ImageFormat::kDepth24, size.width, size.height, 1, true});
+  const auto rows = ViewProjection(*camera);
+  float constants[16];
+  for (int i = 0; i < 4; ++i)
+    for (int c = 0; c < 4; ++c) constants[4 * i + c] = rows[static_cast<std::size_t>(i)][c];
+  double means[2] = {0, 0};
+  for (int pass = 0; pass < 2; ++pass) {
+    api.SetRenderTarget(color, 0, depth);
+    api.SetViewport(0, 0, size.width, size.height);
+    const float clear[4] = {0, 0, 0, 0};
+    api.ClearBuffers(true, true, clear, 1.0f);
+    ShadowState shadow;
+    shadow.depth_test = shadow.depth_write = pass == 1;
+    shadow.blend = true;
+    shadow.src_blend = shadow.dst_blend = BlendFactor::kOne;
+    api.SetShadowState(shadow);
+    api.SetVertexShaderConstant(4, constants, 4);
+    api.SetVertexShader(vs);
+    api.SetPixelShader(ps);
+    api.Draw(handle);
+    const Image counts = api.ReadRenderTarget(color);
+    double sum = 0, covered = 0;
+    for (std::size_t i = 0; i < counts.pixels.size(); i += 4)
+      if (counts.pixels[i] > 0) sum += counts.pixels[i], covered += 1;
+    means[pass] = covered > 0 ? sum / covered : 0;
+  }
+  api.SetRenderTarget(INVALID_SHADERAPI_TEXTURE_HANDLE, 0, INVALID_SHADERAPI_TEXTURE_HANDLE);
+  api.DeleteTexture(color);
+  api.DeleteTexture(depth);
+  std::printf("overdraw %s %s rasterized %.2f shaded %.2f triangles %zu\n", scene.c_str(), size.Name().c_str(), means[0], means[1],
+              mesh.vertices.size() / 9);
+}
+
 // Keeps each case's median (of the repetitions) and prints the ratio lines at the end.
 class RatioReporter final : public benchmark::ConsoleReporter {
  public:
+  // Colour only on a terminal, so the ratio lines start the line when the output is piped.
+  RatioReporter() : ConsoleReporter(isatty(STDOUT_FILENO) ? OO_Defaults : OO_Tabular) {}
   void ReportRuns(const std::vector<Run>& runs) override {
     ConsoleReporter::ReportRuns(runs);
     for (const Run& run : runs)
@@ -180,6 +262,7 @@ int Main(int argc, char** argv) {
   const auto scenes = Split(TakeOption(args, "--scenes", "box_room,rotated_room,hex_room,l_room,curved_corridor,props_room,two_rooms,large_map"));
   const auto size_names = Split(TakeOption(args, "--sizes", "640x480,1280x720"));
   const auto mode_names = Split(TakeOption(args, "--modes", "none,sphere,aabb,obb,convex,concave"));
+  const int frames = std::max(1, std::atoi(TakeOption(args, "--frames", "8").c_str()));
   std::vector<Size> sizes;
   for (const std::string& s : size_names) {
     Size size;
@@ -201,10 +284,15 @@ int Main(int argc, char** argv) {
     modes.push_back(*mode);
   }
   std::vector<std::tuple<std::string, std::string, std::string, Size>> cases;
-  auto configure = [](benchmark::internal::Benchmark* b) {
-    b->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(8)->Repetitions(5)->ReportAggregatesOnly(true);
+  auto configure = [frames](benchmark::internal::Benchmark* b) {
+    b->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(frames)->Repetitions(5)->ReportAggregatesOnly(true);
   };
-  for (const Size& size : sizes) configure(benchmark::RegisterBenchmark(("floor/" + size.Name()).c_str(), BM_Floor, size));
+  for (const Size& size : sizes) {
+    configure(benchmark::RegisterBenchmark(("floor/" + size.Name()).c_str(), BM_Floor, size));
+    for (const auto& [format, name] : {std::pair{ImageFormat::kRGBA8, "rgba8"}, std::pair{ImageFormat::kRGBA16F, "rgba16f"},
+                                       std::pair{ImageFormat::kRGBA32F, "rgba32f"}})
+      configure(benchmark::RegisterBenchmark(("readback/" + std::string(name) + "/" + size.Name()).c_str(), BM_Readback, format, size));
+  }
   for (const std::string& scene : scenes)
     for (const ParallaxMode mode : modes)
       for (const Size& size : sizes) {
@@ -217,6 +305,8 @@ int Main(int argc, char** argv) {
   RatioReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
   reporter.PrintRatios(cases);
+  for (const std::string& scene : scenes)
+    for (const Size& size : sizes) PrintOverdraw(scene, size);
   benchmark::Shutdown();
   FloorSlot().reset();
   Renderers().clear();

@@ -4,6 +4,9 @@
 #include <limits>
 #include <map>
 
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+
 #include "engine/cubemapblend.h"
 #include "engine/cubemapselect.h"
 #include "vbsp/worldmesh.h"
@@ -26,6 +29,7 @@ struct Batch {
   // Blended draws (--blend K >= 2): the batch's own instance, carrying its samples.
   InstanceContext blend_instance;
   bool blended = false;
+  glm::vec3 lo{0.0f}, hi{0.0f};  // world bounds, for the front-to-back order
 };
 
 // World bounds of triangles.
@@ -105,6 +109,7 @@ struct Scene::Impl {
   int blend = 1;  // most samples per pixel (--blend K)
 
   void UpdateBlend();
+  std::vector<std::size_t> WorldOrder(const std::array<float, 3>& eye) const;
   std::vector<SceneBlendSlot> BlendTrace(const Batch& b, const InstanceContext& instance) const;
   int SampleOf(IMaterial* material) const;
   std::vector<const ICubemapTexture*> Candidates() const {
@@ -132,8 +137,9 @@ void Scene::Impl::BuildWorld(std::vector<WorldPart> parts) {
       for (std::uint32_t i = batch.first_index; i + 2 < batch.first_index + batch.index_count; i += 3)
         triangles.push_back({mesh.vertices[mesh.indices[i]].position, mesh.vertices[mesh.indices[i + 1]].position,
                              mesh.vertices[mesh.indices[i + 2]].position});
+      const auto [lo, hi] = Bounds(triangles);
       world.push_back({std::move(triangles), UploadBatch(api, mesh.vertices, mesh.indices, batch.first_index, batch.index_count, EmitWorldVertex),
-                       Material(batch.material, TEXTURE_GROUP_WORLD), batch.material, part.owner, {}, false});
+                       Material(batch.material, TEXTURE_GROUP_WORLD), batch.material, part.owner, {}, false, lo, hi});
     }
   }
   world_instance.lights = StrongestLights(lights.lights, glm::dvec3(0.0), static_cast<std::size_t>(kMaxInstanceLights));
@@ -162,7 +168,7 @@ void Scene::Impl::BuildProps(const std::vector<std::filesystem::path>& games, Di
         triangles.push_back({world_point(mesh.vertices[mesh.indices[i]].pos), world_point(mesh.vertices[mesh.indices[i + 1]].pos),
                              world_point(mesh.vertices[mesh.indices[i + 2]].pos)});
       draw.batches.push_back({std::move(triangles), UploadBatch(api, mesh.vertices, mesh.indices, batch.first_index, batch.index_count, EmitModelVertex),
-                              material, batch.material, {prop.classname, prop.targetname, prop.entity_id}, {}, false});
+                              material, batch.material, {prop.classname, prop.targetname, prop.entity_id}, {}, false, glm::vec3(0.0f), glm::vec3(0.0f)});
     }
     draw.cubemap = SelectCubemap(glm::vec3(draw.lighting_origin), prop.CubemapGeometry(), Candidates());
     draw.instance.model_to_world = prop.model_to_world;
@@ -198,6 +204,24 @@ void Scene::Impl::UpdatePropInstances() {
     p.instance.env_cubemap = c.texture->GetTextureHandle();
     p.instance.extension = PackEnvmapParallaxData(MakeEnvmapParallaxData(c.cubemap->GetParallaxParams(), c.cubemap->GetGeometryTexture()));
   }
+}
+
+// The world's batches nearest first (by the distance from the eye to each batch's bounds; ties
+// keep the map's order). The world is opaque, so the order changes no pixel, but llvmpipe's early
+// depth test then skips shading what nearer faces already cover (frame_bench's overdraw lines).
+std::vector<std::size_t> Scene::Impl::WorldOrder(const std::array<float, 3>& eye) const {
+  const glm::vec3 e(eye[0], eye[1], eye[2]);
+  std::vector<std::pair<float, std::size_t>> keyed;
+  keyed.reserve(world.size());
+  for (std::size_t i = 0; i < world.size(); ++i) {
+    const glm::vec3 d = glm::clamp(e, world[i].lo, world[i].hi) - e;
+    keyed.emplace_back(glm::dot(d, d), i);
+  }
+  std::stable_sort(keyed.begin(), keyed.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<std::size_t> order;
+  order.reserve(keyed.size());
+  for (const auto& k : keyed) order.push_back(k.second);
+  return order;
 }
 
 // The samples a blended draw used, for the trace (the layout of stdshaders/envmapblend.h).
@@ -351,10 +375,21 @@ void Scene::Draw(const MaterialViewState& view, std::vector<SceneDraw>* draws, b
     if (draws != nullptr)
       for (int i = 0; i < passes; ++i) draws->push_back({b.material_name, b.material->GetShaderName(), b.owner, impl_->BlendTrace(b, instance)});
   };
-  for (const Batch& b : impl_->world) draw(b, b.blended ? b.blend_instance : impl_->world_instance);
+  for (const std::size_t i : impl_->WorldOrder(view.eye_position)) {
+    const Batch& b = impl_->world[i];
+    draw(b, b.blended ? b.blend_instance : impl_->world_instance);
+  }
   if (skip_props) return;
   for (const PropDraw& p : impl_->props)
     for (const Batch& b : p.batches) draw(b, p.instance);
+}
+
+std::vector<std::array<glm::vec3, 3>> Scene::TrianglesAsDrawn(const std::array<float, 3>& eye) const {
+  std::vector<std::array<glm::vec3, 3>> out;
+  for (const std::size_t i : impl_->WorldOrder(eye)) out.insert(out.end(), impl_->world[i].triangles.begin(), impl_->world[i].triangles.end());
+  for (const PropDraw& p : impl_->props)
+    for (const Batch& b : p.batches) out.insert(out.end(), b.triangles.begin(), b.triangles.end());
+  return out;
 }
 
 std::vector<std::array<glm::vec3, 3>> Scene::Triangles() const {

@@ -141,9 +141,10 @@ int CMaterialSystem::DrawMesh(MeshHandle mesh, VertexFormat_t format, const Inst
   const auto resolve = [this](IShader& shader, const ProgramRef& ref, ShaderStage stage, std::string& error) {
     return ResolveProgram(shader, ref, stage, error);
   };
-  const std::string key = "draw:" + Lowercase(material->GetName());
-  const auto warn = [this, &key](const std::string& message) {
-    if (warned_.insert(key + ":" + message).second) Warning(message);
+  // The once-per-material key is built only when there is something to warn about: this runs
+  // for every draw.
+  const auto warn = [this, material](const std::string& message) {
+    if (warned_.insert("draw:" + Lowercase(material->GetName()) + ":" + message).second) Warning(message);
   };
   return material->Draw(api_, mesh, format, instance, view_.eye_position, view_.output_mode, resolve, warn);
 }

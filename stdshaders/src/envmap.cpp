@@ -1,6 +1,7 @@
 #include "envmap.h"
 
 #include <algorithm>
+#include <array>
 
 #include "materialsystem/itexture.h"
 #include "shaderapi/commandbuffer.h"
@@ -81,6 +82,24 @@ void EnableSamplers(IShaderShadow& shadow, bool envmap, bool geometry) {
   }
 }
 
+const CommandBuffer& InstanceCommandBuffer(InstanceCommands which) {
+  // Built on first use, after Connect registered the library's opcodes.
+  static const std::array<CInstanceCommandBufferBuilder, 5> buffers = [] {
+    std::array<CInstanceCommandBufferBuilder, 5> b;
+    for (std::size_t i = 0; i < b.size(); ++i) {
+      b[i].SetPixelShaderAmbientLightCube(5);
+      b[i].SetPixelShaderLocalLighting(11);
+    }
+    b[static_cast<std::size_t>(InstanceCommands::kModelEnvmap)].BindEnvCubemapTexture(kEnvmapSampler);
+    b[static_cast<std::size_t>(InstanceCommands::kModelEnvmap)].Emit(EnvCubemapParallaxOpcode(), {std::int32_t{kEnvmapParallaxFirstRegister}});
+    b[static_cast<std::size_t>(InstanceCommands::kBlend20b)].Emit(EnvCubemapBlendOpcode(), {std::int32_t{0}});
+    b[static_cast<std::size_t>(InstanceCommands::kBlend30)].Emit(EnvCubemapBlendOpcode(), {std::int32_t{1}});
+    for (auto& builder : b) builder.End();
+    return b;
+  }();
+  return buffers[static_cast<std::size_t>(which)].Buffer();
+}
+
 bool IsBlended(IMaterialVar** params, bool envmap) { return envmap && params[kBlend]->GetIntValue() >= 2; }
 
 void BlendShadow(IMaterialVar** params, IShaderShadow& shadow, bool ps30) {
@@ -108,13 +127,9 @@ void BlendDynamic(IMaterialVar** params, IShaderDynamicAPI& api, const ShaderDra
   api.SetVertexShaderIndex(0);
   if (context.instance == nullptr)
     return api.ReportError("a blended material was drawn without an instance: its samples travel in the instance (SET_ENV_CUBEMAP_BLEND)");
-  CInstanceCommandBufferBuilder commands;
-  commands.SetPixelShaderAmbientLightCube(5);
-  commands.SetPixelShaderLocalLighting(11);
-  commands.Emit(EnvCubemapBlendOpcode(), {std::int32_t{ps30 ? 1 : 0}});
-  commands.End();
   // A malformed buffer is reported by the device, which then skips this pass's draw.
-  static_cast<void>(api.ExecuteInstanceCommandBuffer(commands.Buffer(), *context.instance));
+  static_cast<void>(api.ExecuteInstanceCommandBuffer(InstanceCommandBuffer(ps30 ? InstanceCommands::kBlend30 : InstanceCommands::kBlend20b),
+                                                     *context.instance));
 }
 
 void SetCommonPixelConstants(IMaterialVar** params, IShaderDynamicAPI& api, const ShaderDrawContext& context) {

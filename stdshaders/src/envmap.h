@@ -52,6 +52,12 @@ bool IsBlended(IMaterialVar** params, bool envmap);
 void BlendShadow(IMaterialVar** params, IShaderShadow& shadow, bool ps30);
 void BlendDynamic(IMaterialVar** params, IShaderDynamicAPI& api, const ShaderDrawContext& context, bool ps30);
 
+// The per-instance buffers the shaders run, built once (their contents never change; the data
+// comes from the instance when they run): the lighting commands, then the cubemap's for a model
+// (`envmap`), or the blend command for a blended draw (`blend`, with ps30).
+enum class InstanceCommands { kLighting, kModel, kModelEnvmap, kBlend20b, kBlend30 };
+const CommandBuffer& InstanceCommandBuffer(InstanceCommands which);
+
 // c0 tint, c1 eye, c2 lighting control; lighting from the instance (the world passes one too).
 void SetCommonPixelConstants(IMaterialVar** params, IShaderDynamicAPI& api, const ShaderDrawContext& context);
 

@@ -87,11 +87,7 @@ class LightmappedGenericShader final : public IShader {
     api.SetVertexShaderIndex(0);
     api.SetPixelShaderIndex(0);
     if (context.instance != nullptr) {  // the world's lights, through the same commands models use
-      CInstanceCommandBufferBuilder lighting;
-      lighting.SetPixelShaderAmbientLightCube(5);
-      lighting.SetPixelShaderLocalLighting(11);
-      lighting.End();
-      static_cast<void>(api.ExecuteInstanceCommandBuffer(lighting.Buffer(), *context.instance));  // as above
+      static_cast<void>(api.ExecuteInstanceCommandBuffer(InstanceCommandBuffer(InstanceCommands::kLighting), *context.instance));  // as above
     }
   }
 };

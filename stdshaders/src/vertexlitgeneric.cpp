@@ -48,17 +48,10 @@ class VertexLitGenericShader final : public IShader {
       if (envmap && params[kEnvmap]->IsTexture()) api.BindTexture(kEnvmapSampler, params[kEnvmap]->GetTextureValue()->GetTextureHandle());
       return;
     }
-    CInstanceCommandBufferBuilder commands;
-    commands.SetPixelShaderAmbientLightCube(5);
-    commands.SetPixelShaderLocalLighting(11);
-    if (envmap) {
-      commands.BindEnvCubemapTexture(kEnvmapSampler);
-      commands.Emit(EnvCubemapParallaxOpcode(), {std::int32_t{kEnvmapParallaxFirstRegister}});
-    }
-    commands.End();
     // A malformed buffer is reported by the device, which then skips the next draw: this pass's,
     // which the shader still issues so the skip lands on it. Nothing is left for the shader to do.
-    static_cast<void>(api.ExecuteInstanceCommandBuffer(commands.Buffer(), *context.instance));
+    static_cast<void>(api.ExecuteInstanceCommandBuffer(InstanceCommandBuffer(envmap ? InstanceCommands::kModelEnvmap : InstanceCommands::kModel),
+                                                       *context.instance));
   }
 };
 

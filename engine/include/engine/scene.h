@@ -93,6 +93,9 @@ class Scene {
   [[nodiscard]] bool MoveProp(std::string_view targetname, const glm::vec3& origin);
   // World bounds of the props named `targetname`; nullopt when none has the name.
   std::optional<std::pair<glm::vec3, glm::vec3>> PropBounds(std::string_view targetname) const;
+  // The same in the order Draw issues them from `eye` (the world's batches nearest first, then the
+  // props), for measuring overdraw.
+  std::vector<std::array<glm::vec3, 3>> TrianglesAsDrawn(const std::array<float, 3>& eye) const;
   // Every drawn triangle in world space (world brushes and props), for ray tracing.
   std::vector<std::array<glm::vec3, 3>> Triangles() const;
 
