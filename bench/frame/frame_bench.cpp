@@ -147,7 +147,9 @@ void BM_Scene(benchmark::State& state, const std::string& scene, ParallaxMode mo
   std::optional<Camera> camera = FirstCamera(*r);
   if (!camera) return state.SkipWithError("no camera entity");
   camera->width = size.width, camera->height = size.height;
-  r->Render(*camera, mode, false);  // warm-up: snapshots, programs
+  std::vector<std::string> kept;
+  r->Render(*camera, mode, false, &kept);  // warm-up: snapshots, programs
+  if (!kept.empty()) return state.SkipWithError(("not applicable: " + kept.front()).c_str());
   for (auto _ : state) benchmark::DoNotOptimize(r->Render(*camera, mode, false).image.pixels.data());
   state.counters["draws"] = static_cast<double>(r->Render(*camera, mode, false).draws.size());
 }
