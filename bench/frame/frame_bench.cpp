@@ -131,6 +131,8 @@ void BM_Floor(benchmark::State& state, Size size) {
     api.SetShadowState(shadow);
     api.SetVertexShader(floor->vs);
     api.SetPixelShader(floor->ps);
+    api.SetVertexShaderIndex(0);
+    api.SetPixelShaderIndex(0);
     api.Draw(floor->quad);
     return api.ReadRenderTarget(color);
   };
@@ -213,6 +215,8 @@ void PrintOverdraw(const std::string& scene, Size size) {
     api.SetVertexShaderConstant(4, constants, 4);
     api.SetVertexShader(vs);
     api.SetPixelShader(ps);
+    api.SetVertexShaderIndex(0);  // a scene's last draw may have left a model's dynamic combo
+    api.SetPixelShaderIndex(0);
     api.Draw(handle);
     const Image counts = api.ReadRenderTarget(color);
     double sum = 0, covered = 0;
@@ -223,6 +227,7 @@ void PrintOverdraw(const std::string& scene, Size size) {
   api.SetRenderTarget(INVALID_SHADERAPI_TEXTURE_HANDLE, 0, INVALID_SHADERAPI_TEXTURE_HANDLE);
   api.DeleteTexture(color);
   api.DeleteTexture(depth);
+  for (const Diagnostic& x : r->Messages().All()) std::fprintf(stderr, "frame_bench: %s: %s\n", scene.c_str(), x.ToString().c_str());
   std::printf("overdraw %s %s rasterized %.2f shaded %.2f triangles %zu\n", scene.c_str(), size.Name().c_str(), means[0], means[1],
               mesh.vertices.size() / 9);
 }

@@ -117,6 +117,9 @@ struct Renderer::Impl {
   std::unique_ptr<IShaderAPI> api;
   std::unique_ptr<IMaterialSystem> materials;
   std::unique_ptr<Scene> scene;
+  // What the device and the material system report after the open (Renderer::Messages): the
+  // caller's Diagnostics is only promised to live through Open.
+  Diagnostics messages;
   // The view's render target and depth, kept between frames of the same size and format (making
   // them is not part of a frame's cost).
   ShaderAPITextureHandle_t color = INVALID_SHADERAPI_TEXTURE_HANDLE, depth = INVALID_SHADERAPI_TEXTURE_HANDLE;
@@ -259,8 +262,16 @@ std::unique_ptr<Renderer> Renderer::Open(const RenderSetup& setup, Diagnostics& 
       if (const std::string e = WriteFileAtomically(setup.cache / "build.stamp", impl->stamp); !e.empty())
         diagnostics.Warning({setup.cache.string(), 0, 0}, e);
   }
+  // From here on the handlers write to the renderer's own list: they used to keep writing to the
+  // caller's `diagnostics`, which frame_bench, render_bench and the tests' fixtures let go out of
+  // scope while the renderer drew on (a device error then wrote to a dead object).
+  Impl* self = impl.get();
+  impl->api->SetErrorHandler([self](std::string_view m) { self->messages.Error({"shaderapi", 0, 0}, std::string(m)); });
+  impl->materials->SetWarningHandler([self](std::string_view m) { self->messages.Warning({"materialsystem", 0, 0}, std::string(m)); });
   return std::unique_ptr<Renderer>(new Renderer(std::move(impl)));
 }
+
+const Diagnostics& Renderer::Messages() const { return impl_->messages; }
 
 IShaderAPI& Renderer::Device() { return *impl_->api; }
 

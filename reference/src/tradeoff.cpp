@@ -352,14 +352,21 @@ TradeoffReport RunTradeoff(const TradeoffOptions& options, Diagnostics& diagnost
     } else {
       continue;
     }
+    // What a renderer reports while it draws joins the run's diagnostics.
+    auto forward = [&](const Renderer& r) {
+      for (const Diagnostic& x : r.Messages().All()) diagnostics.Report(x.severity, x.where, x.message);
+    };
     for (int size : options.cubemap_sizes)
-      if (std::unique_ptr<Renderer> renderer = open(size, true))
+      if (std::unique_ptr<Renderer> renderer = open(size, true)) {
         MeasureScene(*renderer, rebuilt_scene, bsp ? "rebuilt" : "compiled", size, size == largest, reference_cubes, options, report, diagnostics);
+        forward(*renderer);
+      }
     if (!bsp) continue;
     if (std::unique_ptr<Renderer> renderer = open(0, false)) {
       const auto& cubemaps = renderer->GetScene().Compiled().cubemaps;
       const int baked = cubemaps.empty() ? 0 : cubemaps.front().vpd.size;
       MeasureScene(*renderer, name + " (baked)", "baked", baked, true, reference_cubes, options, report, diagnostics);
+      forward(*renderer);
     }
   }
   return report;

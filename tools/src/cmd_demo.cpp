@@ -106,6 +106,7 @@ int RunDemo(const DemoArgs& a) {
     written.push_back(path);
     layout.panels.push_back({std::move(view.image), mode ? ForcedCaption(*mode, kept) : AutoCaption(renderer->GetScene().Compiled())});
   }
+  for (const Diagnostic& x : renderer->Messages().All()) std::fprintf(stderr, "%s\n", x.ToString().c_str());
   SheetKey& key = layout.key;
   key.title = "Key";
   key.lines = {"auto: the mode the compile gave each sample: the cheapest exact one for its parallax volume, unless its keys force one.",

@@ -116,6 +116,7 @@ int RunRender(const RenderArgs& a) {
   std::vector<std::string> notes;
   const RenderedView view = renderer->Render(*camera, mode, !a.trace.empty(), &notes);
   for (const std::string& n : notes) std::printf("parallax9 render: note: %s\n", n.c_str());
+  for (const Diagnostic& x : renderer->Messages().All()) std::fprintf(stderr, "%s\n", x.ToString().c_str());
   if (const std::string e = WriteImageFile(a.out, view.image); !e.empty()) {
     CommandError("render", "cannot write --out " + QuoteValue(a.out) + ": " + e);
     return kExitUsage;

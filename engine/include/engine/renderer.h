@@ -60,6 +60,8 @@ class Renderer {
   RenderedView Render(const Camera& camera, std::optional<ParallaxMode> mode, bool trace, std::vector<std::string>* notes = nullptr,
                       RenderOutput output = RenderOutput::kColor);
   IShaderAPI& Device();
+  // Errors and warnings reported after Open (the device's, the material system's), in order.
+  const Diagnostics& Messages() const;
 
  private:
   struct Impl;
