@@ -249,3 +249,23 @@ TEST(SceneTrace, LoopBoundsAreTheSamplesOwnGeometryCounts) {
 
 }  // namespace
 }  // namespace p9
+
+namespace p9 {
+namespace {
+
+// What the device reports after Renderer::Open goes to the renderer's own list: the fixture's
+// Diagnostics is gone by now (it lived only through the open), and writing to it was a
+// use-after-scope that ASan catches.
+TEST(RendererMessages, DeviceErrorsAfterTheOpenAreTheRenderersOwn) {
+  auto renderer = test::OpenScene("box_room");
+  ASSERT_NE(renderer, nullptr);
+  const std::size_t before = renderer->Messages().All().size();
+  const float value[4] = {1, 2, 3, 4};
+  renderer->Device().SetPixelShaderConstant(100000, value, 1);  // out of range: reported, ignored
+  ASSERT_EQ(renderer->Messages().All().size(), before + 1);
+  EXPECT_NE(renderer->Messages().All().back().message.find("SetPixelShaderConstant"), std::string::npos)
+      << renderer->Messages().ToString();
+}
+
+}  // namespace
+}  // namespace p9
