@@ -285,10 +285,8 @@ void Scene::Impl::UpdateBlend() {
   };
   const std::vector<const ICubemapTexture*> candidates = Candidates();
   std::vector<Use> uses;
-  for (Batch& b : world) {
-    const auto [lo, hi] = Bounds(b.triangles);
-    uses.push_back({&b, &b.blend_instance, SampleOf(b.material), CUBEMAP_APPLY_BRUSHES, lo, hi});
-  }
+  for (Batch& b : world)  // the world's bounds were kept at build; only props move
+    uses.push_back({&b, &b.blend_instance, SampleOf(b.material), CUBEMAP_APPLY_BRUSHES, b.lo, b.hi});
   for (PropDraw& p : props)
     for (Batch& b : p.batches) {
       const auto [lo, hi] = Bounds(b.triangles);
