@@ -39,10 +39,16 @@ enum BspLump : int {
   kLumpPlanes = 1,
   kLumpTexdata = 2,
   kLumpVertexes = 3,
+  kLumpNodes = 5,
   kLumpTexinfo = 6,
   kLumpFaces = 7,
+  kLumpLighting = 8,
+  kLumpLeafs = 10,
   kLumpEdges = 12,
   kLumpSurfedges = 13,
+  kLumpModels = 14,
+  kLumpWorldlights = 15,
+  kLumpLeafFaces = 16,
   kLumpDispinfo = 26,
   kLumpDispVerts = 33,
   kLumpGameLump = 35,
@@ -51,6 +57,13 @@ enum BspLump : int {
   kLumpTexdataStringData = 43,
   kLumpTexdataStringTable = 44,
   kLumpDispTris = 48,
+  kLumpLeafAmbientIndexHdr = 51,
+  kLumpLeafAmbientIndex = 52,
+  kLumpLightingHdr = 53,
+  kLumpWorldlightsHdr = 54,
+  kLumpLeafAmbientLightingHdr = 55,
+  kLumpLeafAmbientLighting = 56,
+  kLumpFacesHdr = 58,
 };
 
 // bspfile.h's name for a lump without the LUMP_ prefix, lower case ("faces", "unused0"...).
@@ -62,6 +75,8 @@ inline constexpr std::int32_t kSurfSky = 0x4;
 inline constexpr std::int32_t kSurfNoDraw = 0x80;
 inline constexpr std::int32_t kSurfHint = 0x100;
 inline constexpr std::int32_t kSurfSkip = 0x200;
+inline constexpr std::int32_t kSurfNoLight = 0x400;
+inline constexpr std::int32_t kSurfBumpLight = 0x800;  // 4 lightmaps per style: flat, then the 3 bump-basis ones
 
 // One entry of the lump directory as the file gave it (lump_t), after order detection.
 struct BspLumpInfo {
@@ -160,6 +175,85 @@ struct BspCubemap {  // dcubemapsample_t, 16 bytes (int origin[3]; unsigned char
   int Pixels() const { return size <= 0 ? 32 : 1 << (size - 1); }
 };
 
+// ColorRGBExp32 (public/bspfile.h): linear = byte * 2^exponent / 255 (TexLightToLinear).
+struct BspColorRGBExp32 {
+  std::uint8_t r = 0, g = 0, b = 0;
+  std::int8_t exponent = 0;
+  glm::vec3 Linear() const;
+};
+
+struct BspCompressedLightCube {  // CompressedLightCube, 24 bytes: +X -X +Y -Y +Z -Z
+  std::array<BspColorRGBExp32, 6> color{};
+};
+
+struct BspModel {  // dmodel_t, 48 bytes: model 0 is the world, model N is a brush entity's "*N"
+  glm::vec3 mins{0.0f}, maxs{0.0f};
+  glm::vec3 origin{0.0f};  // unused by VBSP (the entity's own origin key places it)
+  std::int32_t headnode = 0;
+  std::int32_t firstface = 0, numfaces = 0;
+};
+
+struct BspNode {  // dnode_t, 32 bytes
+  std::int32_t planenum = 0;
+  std::array<std::int32_t, 2> children{};  // >= 0: a node; < 0: leaf -(child + 1)
+  std::array<std::int16_t, 3> mins{}, maxs{};
+  std::uint16_t firstface = 0, numfaces = 0;
+  std::int16_t area = 0;
+};
+
+struct BspLeaf {  // dleaf_t: 32 bytes (lump version 1), 56 with the inline ambient cube (version 0, BSP 19)
+  std::int32_t contents = 0;
+  std::int16_t cluster = -1;
+  std::int16_t area = 0;   // 9 bits
+  std::int16_t flags = 0;  // 7 bits
+  std::array<std::int16_t, 3> mins{}, maxs{};
+  std::uint16_t firstleafface = 0, numleaffaces = 0;
+  std::uint16_t firstleafbrush = 0, numleafbrushes = 0;
+  std::int16_t leaf_water_data_id = -1;
+  std::optional<BspCompressedLightCube> ambient;  // version 0 leaves carry their cube inline
+};
+
+struct BspLeafAmbientIndex {  // dleafambientindex_t, 4 bytes
+  std::uint16_t ambient_sample_count = 0;
+  std::uint16_t first_ambient_sample = 0;
+};
+
+struct BspLeafAmbientLighting {  // dleafambientlighting_t, 28 bytes
+  BspCompressedLightCube cube;
+  std::uint8_t x = 0, y = 0, z = 0;  // position in the leaf's bounds, 0..255 of mins..maxs
+  std::uint8_t pad = 0;
+};
+
+enum class BspEmitType : std::int32_t {  // emittype_t
+  kSurface = 0, kPoint = 1, kSpotlight = 2, kSkylight = 3, kQuakeLight = 4, kSkyAmbient = 5,
+};
+
+struct BspWorldLight {  // dworldlight_t, 88 bytes (100 with CS:GO's shadow_cast_offset, lump version 1)
+  glm::vec3 origin{0.0f};
+  glm::vec3 intensity{0.0f};  // linear, already scaled by VRAD
+  glm::vec3 normal{0.0f};     // spot and sky lights: the direction the light shines
+  std::int32_t cluster = 0;
+  BspEmitType type = BspEmitType::kPoint;
+  std::int32_t style = 0;
+  float stopdot = 0.0f, stopdot2 = 0.0f;  // spot: cos(inner), cos(outer)
+  float exponent = 0.0f;
+  float radius = 0.0f;  // 0: unbounded
+  float constant_attn = 0.0f, linear_attn = 0.0f, quadratic_attn = 0.0f;
+  std::int32_t flags = 0;
+  std::int32_t texinfo = 0;
+  std::int32_t owner = 0;
+};
+
+// The lighting lumps of one kind (LDR: lumps 8, 7, 15, 52, 56; HDR: 53, 58, 54, 51, 55).
+struct BspLighting {
+  std::vector<BspColorRGBExp32> samples;  // LUMP_LIGHTING(_HDR): a face's lightofs / 4 is its first luxel
+  std::vector<BspFace> faces;             // LUMP_FACES_HDR (HDR only; empty: the LDR faces apply)
+  std::vector<BspWorldLight> worldlights;
+  std::vector<BspLeafAmbientIndex> leaf_ambient_index;        // one per leaf (BSP 20+)
+  std::vector<BspLeafAmbientLighting> leaf_ambient_lighting;  // indexed by leaf_ambient_index
+  bool Empty() const { return samples.empty() && worldlights.empty() && leaf_ambient_lighting.empty(); }
+};
+
 // One entry of the game lump (dgamelump_t) with its data decompressed.
 struct BspGameLump {
   std::uint32_t id = 0;  // GAMELUMP_MAKE_CODE: 'sprp' is 0x73707270
@@ -215,6 +309,12 @@ struct BspFile {
   std::vector<BspTexinfo> texinfo;
   std::vector<BspFace> faces;
   std::vector<BspEdge> edges;
+  std::vector<BspModel> models;
+  std::vector<BspNode> nodes;
+  std::vector<BspLeaf> leafs;
+  int leaf_version = 1;  // 0: 56-byte leaves with an inline ambient cube (lump version 0)
+  std::vector<std::uint16_t> leaf_faces;  // LUMP_LEAFFACES
+  BspLighting ldr, hdr;
   std::vector<std::int32_t> surfedges;  // > 0: edge v[0] -> v[1]; < 0: edge -n reversed
   std::vector<BspDispInfo> dispinfo;
   std::vector<BspDispVert> disp_verts;
@@ -248,6 +348,15 @@ struct BspWriteOptions {
 // (bsplib's LUMP_ALIGNMENT). The string lumps are written from texdata_string_data/table as
 // they are (BuildTexdataStrings fills them from the texdata materials).
 std::vector<std::byte> WriteBsp(const BspFile& file, const BspWriteOptions& options = {});
+
+// The leaf containing `point`: dnode_t planes walked from node 0 (front: dot >= dist), as the
+// engine's CM_PointLeafnum. -1 when the map has no nodes or an index is out of range.
+int FindLeaf(const BspFile& file, const glm::vec3& point);
+
+// The ambient cube at `point` in its leaf from `lighting` (the HDR or LDR lumps): the sample of
+// the leaf nearest `point` (BSP 20+), or the leaf's only cube (version 0 leaves, or lump 56 one cube
+// per leaf without an index). nullopt when the map stores none for that leaf.
+std::optional<BspCompressedLightCube> LeafAmbientCube(const BspFile& file, const BspLighting& lighting, int leaf, const glm::vec3& point);
 
 // Rebuilds texdata_string_data and texdata_string_table from each texdata's `material` (one
 // entry per distinct name, in first-use order) and points name_string_table_id at them.
