@@ -58,6 +58,23 @@ std::string StageImageFile(StagedFiles& files, const std::filesystem::path& path
   return {};
 }
 
+float LinearToSrgb(float linear) {
+  const float v = linear > 0.0f ? std::min(linear, 1.0f) : 0.0f;  // NaN and negatives to 0
+  return v <= 0.0031308f ? 12.92f * v : 1.055f * std::pow(v, 1.0f / 2.4f) - 0.055f;
+}
+
+float SrgbToLinear(float encoded) {
+  const float v = std::clamp(encoded, 0.0f, 1.0f);
+  return v <= 0.04045f ? v / 12.92f : std::pow((v + 0.055f) / 1.055f, 2.4f);
+}
+
+Image DisplayEncode(const Image& linear, float tonemap_scale) {
+  Image out = linear;
+  for (std::size_t i = 0; i < out.pixels.size(); ++i)
+    out.pixels[i] = i % 4 == 3 ? std::clamp(out.pixels[i], 0.0f, 1.0f) : LinearToSrgb(out.pixels[i] * tonemap_scale);
+  return out;
+}
+
 std::string WriteImageFile(const std::string& path, const Image& image) {
   StagedFiles files;
   if (std::string error = StageImageFile(files, path, image); !error.empty()) return error;

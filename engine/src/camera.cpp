@@ -21,10 +21,16 @@ std::string Number(double value) {
   return out.str();
 }
 
+bool IsSpawnClass(std::string_view classname) {
+  for (const std::string_view c : kSpawnClassnames)
+    if (EqualsIgnoreCase(classname, c)) return true;
+  return false;
+}
+
 bool IsCameraClass(std::string_view classname) {
   for (const std::string_view c : kCameraClassnames)
     if (EqualsIgnoreCase(classname, c)) return true;
-  return false;
+  return IsSpawnClass(classname);
 }
 
 std::string Describe(const VmfEntity& e) {
@@ -40,7 +46,7 @@ std::string AvailableCameras(const VmfMap& map) {
     list += list.empty() ? "" : ", ";
     list += Describe(e);
   }
-  return list.empty() ? "the map has no point_camera, info_player_start, info_observer_point or info_target" : "camera entities: " + list;
+  return list.empty() ? "the map has no point_camera, player spawn (info_player_*), info_observer_point or info_target" : "camera entities: " + list;
 }
 
 // Parses "a<sep>b<sep>c" for the command line, spaces around each number allowed.
@@ -62,6 +68,9 @@ std::optional<glm::dvec3> ParseCommaTriple(std::string_view text) {
 }
 
 }  // namespace
+
+// One camera entity's view (origin, angles, fov), errors reported naming the entity.
+std::optional<Camera> CameraOf(const VmfMap& map, const VmfEntity& e, Diagnostics& diagnostics);
 
 AngleBasis AngleVectors(const glm::dvec3& angles) {
   const double sy = std::sin(Radians(angles[kYaw])), cy = std::cos(Radians(angles[kYaw]));
@@ -136,6 +145,28 @@ std::optional<Camera> CameraFromEntity(const VmfMap& map, std::string_view name,
   if (found.size() > 1)
     diagnostics.Warning(where, std::to_string(found.size()) + " camera entities are named " + QuoteForMessage(name) + "; using " +
                                    Describe(e));
+  return CameraOf(map, e, diagnostics);
+}
+
+std::optional<DefaultCamera> DefaultCameraOf(const VmfMap& map, bool spawn_first, Diagnostics& diagnostics) {
+  std::vector<std::string_view> order;
+  if (!spawn_first) order.push_back("point_camera");
+  order.insert(order.end(), kSpawnClassnames.begin(), kSpawnClassnames.end());
+  if (spawn_first) order.push_back("point_camera");
+  order.insert(order.end(), {"info_observer_point", "info_target"});
+  for (const std::string_view cls : order)
+    for (const VmfEntity& e : map.entities)
+      if (EqualsIgnoreCase(e.classname, cls)) {
+        auto camera = CameraOf(map, e, diagnostics);
+        if (!camera) return std::nullopt;
+        return DefaultCamera{*camera, Describe(e)};
+      }
+  diagnostics.Error({map.file, 0, 0}, "no camera: give --camera X,Y,Z or --camera-entity NAME (" + AvailableCameras(map) + ")");
+  return std::nullopt;
+}
+
+std::optional<Camera> CameraOf(const VmfMap& map, const VmfEntity& e, Diagnostics& diagnostics) {
+  const SourceLocation where{map.file, 0, 0};
   const std::string what = Describe(e) + ": ";
   Camera camera;
   const auto origin_text = e.Get("origin");
@@ -145,7 +176,7 @@ std::optional<Camera> CameraFromEntity(const VmfMap& map, std::string_view name,
     return std::nullopt;
   }
   camera.origin = *origin;
-  if (EqualsIgnoreCase(e.classname, "info_player_start")) camera.origin.z += kPlayerEyeHeight;
+  if (IsSpawnClass(e.classname)) camera.origin.z += kPlayerEyeHeight;  // the player's eye (VEC_VIEW)
   if (const auto angles_text = e.Get("angles"); angles_text && !angles_text->empty()) {
     const auto angles = detail::ParseTripleKey(*angles_text);
     if (!angles) {

@@ -120,6 +120,7 @@ struct Renderer::Impl {
   // What the device and the material system report after the open (Renderer::Messages): the
   // caller's Diagnostics is only promised to live through Open.
   Diagnostics messages;
+  Tonemap tonemap;
   // The view's render target and depth, kept between frames of the same size and format (making
   // them is not part of a frame's cost).
   ShaderAPITextureHandle_t color = INVALID_SHADERAPI_TEXTURE_HANDLE, depth = INVALID_SHADERAPI_TEXTURE_HANDLE;
@@ -262,6 +263,7 @@ std::unique_ptr<Renderer> Renderer::Open(const RenderSetup& setup, Diagnostics& 
       if (const std::string e = WriteFileAtomically(setup.cache / "build.stamp", impl->stamp); !e.empty())
         diagnostics.Warning({setup.cache.string(), 0, 0}, e);
   }
+  impl->tonemap = MapTonemap(impl->scene->Map(), diagnostics);
   // From here on the handlers write to the renderer's own list: they used to keep writing to the
   // caller's `diagnostics`, which frame_bench, render_bench and the tests' fixtures let go out of
   // scope while the renderer drew on (a device error then wrote to a dead object).
@@ -274,6 +276,50 @@ std::unique_ptr<Renderer> Renderer::Open(const RenderSetup& setup, Diagnostics& 
 const Diagnostics& Renderer::Messages() const { return impl_->messages; }
 
 IShaderAPI& Renderer::Device() { return *impl_->api; }
+const Tonemap& Renderer::GetTonemap() const { return impl_->tonemap; }
+
+namespace {
+
+// An output "target,input,param,delay,times" (a VMF's connection, or a BSP entity key, whose fields
+// newer compilers separate with ESC instead of commas) split into its fields.
+std::vector<std::string_view> OutputFields(std::string_view value) {
+  std::vector<std::string_view> fields;
+  const char separator = value.find('\x1b') != std::string_view::npos ? '\x1b' : ',';
+  for (std::size_t start = 0;;) {
+    const std::size_t end = value.find(separator, start);
+    fields.push_back(value.substr(start, end == std::string_view::npos ? std::string_view::npos : end - start));
+    if (end == std::string_view::npos) return fields;
+    start = end + 1;
+  }
+}
+
+}  // namespace
+
+Tonemap MapTonemap(const VmfMap& map, Diagnostics& diagnostics) {
+  auto is_controller = [&](std::string_view name) {
+    for (const VmfEntity& e : map.entities)
+      if (EqualsIgnoreCase(e.classname, "env_tonemap_controller") && EqualsIgnoreCase(e.GetOr("targetname", ""), name)) return true;
+    return false;
+  };
+  for (const VmfEntity& e : map.entities) {
+    if (!EqualsIgnoreCase(e.classname, "logic_auto")) continue;
+    std::vector<VmfKeyValue> outputs = e.connections;  // a VMF's; a BSP keeps outputs as keys
+    outputs.insert(outputs.end(), e.keys.begin(), e.keys.end());
+    for (const VmfKeyValue& o : outputs) {
+      if (!EqualsIgnoreCase(o.key, "OnMapSpawn") && !EqualsIgnoreCase(o.key, "OnNewGame")) continue;
+      const std::vector<std::string_view> f = OutputFields(o.value);
+      if (f.size() < 3 || !EqualsIgnoreCase(f[1], "SetTonemapScale") || !is_controller(f[0])) continue;
+      const std::string what = "logic_auto id " + std::to_string(e.id) + " " + o.key + " " + QuoteForMessage(o.value);
+      const auto scale = ParseFiniteNumber(f[2]);
+      if (!scale || *scale < 0) {
+        diagnostics.Warning({map.file, 0, 0}, what + ": SetTonemapScale parameter " + QuoteForMessage(f[2]) + " is not a number >= 0; ignored");
+        continue;
+      }
+      return {static_cast<float>(*scale), what};
+    }
+  }
+  return {};
+}
 
 ImageFormat ColorTargetFormat(RenderOutput output) { return output == RenderOutput::kColor ? ImageFormat::kRGBA16F : ImageFormat::kRGBA32F; }
 

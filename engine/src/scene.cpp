@@ -11,6 +11,7 @@
 #include "engine/cubemapblend.h"
 #include "engine/cubemapselect.h"
 #include "engine/lightmap.h"
+#include "engine/sky.h"
 #include "vbsp/worldmesh.h"
 #include "scenelights.h"
 #include "shaderapi/commandbuffer.h"
@@ -169,6 +170,7 @@ struct Scene::Impl {
   ITexture* geometry = nullptr;
   ITexture* lightmap = nullptr;  // the world's baked lighting (null: lit per pixel)
   int blend = 1;  // most samples per pixel (--blend K)
+  std::unique_ptr<SkyBox> sky;  // worldspawn's skyname (engine/sky.h), drawn first; null: none
 
   void UpdateBlend();
   std::vector<std::size_t> WorldOrder(const std::array<float, 3>& eye) const;
@@ -180,6 +182,11 @@ struct Scene::Impl {
     return out;
   }
 
+  void DrawSky(const MaterialViewState& view, std::vector<SceneDraw>* draws) {
+    std::vector<std::pair<std::string, std::string>> drawn;
+    sky->Draw(materials, view, draws != nullptr ? &drawn : nullptr);
+    for (auto& [material, shader] : drawn) draws->push_back({std::move(material), std::move(shader), {"worldspawn", "", map.world.id}, {}});
+  }
   void BuildWorld(std::vector<WorldPart> parts, Diagnostics& diagnostics);
   void BuildProps(const std::vector<std::filesystem::path>& games, Diagnostics& diagnostics);
   void UploadGeometry();
@@ -442,6 +449,7 @@ std::unique_ptr<Scene> Scene::FromSource(MapSource source, const std::vector<std
   impl->BuildWorld(std::move(source.world), diagnostics);
   impl->BuildProps(games, diagnostics);
   impl->UpdatePropInstances();
+  impl->sky = SkyBox::Load(impl->map, materials, api, diagnostics);
   return std::unique_ptr<Scene>(new Scene(std::move(impl)));
 }
 
@@ -461,6 +469,7 @@ void Scene::Draw(const MaterialViewState& view, std::vector<SceneDraw>* draws, b
     if (draws != nullptr)
       for (int i = 0; i < passes; ++i) draws->push_back({b.material_name, b.material->GetShaderName(), b.owner, impl_->BlendTrace(b, instance)});
   };
+  if (impl_->sky) impl_->DrawSky(view, draws);  // behind everything: depth neither tested nor written
   for (const std::size_t i : impl_->WorldOrder(view.eye_position)) {
     const Batch& b = impl_->world[i];
     if (!BoxInView(view.view_projection, b.lo, b.hi)) continue;  // nothing of it can reach the target

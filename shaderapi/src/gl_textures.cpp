@@ -47,6 +47,17 @@ GLint MinFilter(TextureFilter min, TextureFilter mip) {
   return GL_LINEAR;
 }
 
+// The sRGB variant of an S3TC format (GL_EXT_texture_sRGB); other formats are kept.
+GLenum SrgbStorage(GLenum format) {
+  switch (format) {
+    case 0x83F0: return 0x8C4C;  // COMPRESSED_RGB_S3TC_DXT1 -> COMPRESSED_SRGB_S3TC_DXT1
+    case 0x83F1: return 0x8C4D;  // RGBA DXT1 -> SRGB_ALPHA DXT1
+    case 0x83F2: return 0x8C4E;  // DXT3
+    case 0x83F3: return 0x8C4F;  // DXT5
+    default: return format;
+  }
+}
+
 int FullMipCount(int width, int height) {
   int levels = 1;
   for (int size = std::max(width, height); size > 1; size /= 2) ++levels;
@@ -120,6 +131,9 @@ void CShaderAPIOSMesa::UploadCompressedTexture(ShaderAPITextureHandle_t handle, 
                                                std::span<const std::byte> blocks, int width, int height) {
   GlTexture* texture = FindTexture(handle, "UploadCompressedTexture");
   if (texture == nullptr) return;
+  // S3TC is stored as its sRGB variant, as RGBA8 is (see ToGl), so D3DSAMP_SRGBTEXTURE decides
+  // whether a read decodes it; the blocks are the same bytes either way.
+  gl_internal_format = SrgbStorage(gl_internal_format);
   if (gl_internal_format != texture->internal_format) {
     // Compressed storage must be allocated with its own format: recreate the texture once.
     gl_.DeleteTextures(1, &texture->id);

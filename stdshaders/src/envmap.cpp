@@ -66,6 +66,10 @@ void EnableSamplers(IShaderShadow& shadow, bool envmap, bool geometry) {
   SamplerState base;
   shadow.EnableTexture(SHADER_SAMPLER0, true);
   shadow.SetSamplerState(SHADER_SAMPLER0, base);
+  // The base texture is sRGB-encoded and the renderer is linear (HDR): decode on read, as the
+  // SDK's HDR path does (lightmappedgeneric_dx9_helper.cpp, EnableSRGBRead(SHADER_SAMPLER0, true)).
+  // Float textures are linear already; GL ignores the decode for them, as D3D9's float formats.
+  shadow.EnableSRGBRead(SHADER_SAMPLER0, true);
   if (envmap) {
     SamplerState cube;
     cube.address_u = cube.address_v = cube.address_w = TextureAddress::kClamp;

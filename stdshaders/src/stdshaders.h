@@ -10,6 +10,7 @@ namespace p9::stdshaders {
 IShader& UnlitGeneric();
 IShader& LightmappedGeneric();
 IShader& VertexLitGeneric();
+IShader& Sky();
 
 // The opcode of SET_ENV_CUBEMAP_PARALLAX, registered by the library's Connect.
 std::uint32_t EnvCubemapParallaxOpcode();

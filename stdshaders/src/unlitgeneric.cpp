@@ -25,6 +25,7 @@ class UnlitGenericShader final : public IShader {
     if (shadow != nullptr) {
       shadow->EnableTexture(SHADER_SAMPLER0, true);
       shadow->SetSamplerState(SHADER_SAMPLER0, SamplerState{});
+      shadow->EnableSRGBRead(SHADER_SAMPLER0, true);  // sRGB base texture into the linear renderer (as envmap.cpp)
       shadow->VertexShaderVertexFormat(VERTEX_POSITION | VERTEX_TEXCOORD_SIZE(0, 2));
       shadow->SetVertexShader("stdshaders_vs20", 0);
       shadow->SetPixelShader("unlitgeneric_ps20b", unlitgeneric_ps20b_Static_Index().GetIndex());

@@ -99,6 +99,7 @@ int RunDemo(const DemoArgs& a) {
       continue;
     }
     const std::string path = (out_dir / (stem + "_" + name + ".png")).string();
+    view.image = DisplayEncode(view.image, renderer->GetTonemap().scale);  // as `render` writes a PNG (docs/output.md)
     if (const std::string e = WriteImageFile(path, view.image); !e.empty()) {
       CommandError("demo", e);
       return kExitUsage;

@@ -3,6 +3,7 @@
 // [--blend K] [--queued] [--rebuild-cubemaps] -o OUT.png|OUT.exr [--trace TRACE.json]`: one view of a map,
 // compiling it and building its cubemaps into a cache first when they are stale; a BSP is drawn as
 // VBSP compiled it, with its pakfile's cubemaps and patched materials.
+#include <cctype>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -27,6 +28,12 @@ struct RenderArgs {
   bool rebuild_cubemaps = false;
 };
 
+std::string FormatScale(float scale) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", static_cast<double>(scale));
+  return text;
+}
+
 bool ParseSize(const std::string& text, int& w, int& h) {
   char x = 0;
   std::istringstream in(text);
@@ -45,22 +52,21 @@ std::optional<Camera> CameraFromOptions(const RenderArgs& a, std::string& error)
   return camera;
 }
 
-// The view's camera: --camera-entity, else --camera/--angles (`given`), else the map's first
-// camera entity.
-std::optional<Camera> ChooseCamera(const RenderArgs& a, const std::optional<Camera>& given, const VmfMap& map, Diagnostics& d) {
-  std::optional<Camera> camera;
+// The view's camera: --camera-entity, else --camera/--angles (`given`), else the map's default view
+// (DefaultCameraOf: a BSP starts where a player spawns). `used` names where it came from.
+std::optional<Camera> ChooseCamera(const RenderArgs& a, const std::optional<Camera>& given, const VmfMap& map, Diagnostics& d, std::string& used) {
   if (!a.camera_entity.empty()) {
-    camera = CameraFromEntity(map, a.camera_entity, d);
-  } else if (given) {
-    camera = given;
-  } else {
-    for (std::string_view cls : kCameraClassnames) {
-      Diagnostics quiet;
-      if ((camera = CameraFromEntity(map, cls, quiet))) break;
-    }
-    if (!camera) d.Error({map.file, 0, 0}, "no camera: give --camera X,Y,Z or --camera-entity NAME (the map has no camera entity)");
+    used = "--camera-entity " + QuoteValue(a.camera_entity);
+    return CameraFromEntity(map, a.camera_entity, d);
   }
-  return camera;
+  if (given) {
+    used = "--camera";
+    return given;
+  }
+  auto chosen = DefaultCameraOf(map, IsBspPath(a.input), d);
+  if (!chosen) return std::nullopt;
+  used = chosen->entity;
+  return chosen->camera;
 }
 
 int RunRender(const RenderArgs& a) {
@@ -102,7 +108,8 @@ int RunRender(const RenderArgs& a) {
   setup.progress = [](const std::string& s) { std::printf("parallax9 render: %s\n", s.c_str()); };
   Diagnostics d;
   std::unique_ptr<Renderer> renderer = Renderer::Open(setup, d);
-  std::optional<Camera> camera = renderer ? ChooseCamera(a, given_camera, renderer->GetScene().Map(), d) : std::nullopt;
+  std::string camera_used;
+  std::optional<Camera> camera = renderer ? ChooseCamera(a, given_camera, renderer->GetScene().Map(), d, camera_used) : std::nullopt;
   for (const Diagnostic& x : d.All()) std::fprintf(stderr, "%s\n", x.ToString().c_str());
   if (!camera) return kExitFailed;
   renderer->GetScene().SetBlend(a.blend);
@@ -117,11 +124,17 @@ int RunRender(const RenderArgs& a) {
   const RenderedView view = renderer->Render(*camera, mode, !a.trace.empty(), &notes);
   for (const std::string& n : notes) std::printf("parallax9 render: note: %s\n", n.c_str());
   for (const Diagnostic& x : renderer->Messages().All()) std::fprintf(stderr, "%s\n", x.ToString().c_str());
-  if (const std::string e = WriteImageFile(a.out, view.image); !e.empty()) {
+  // PNG: what Source's LDR output shows (tonemap scale, clamp, sRGB); EXR: the linear buffer (docs/output.md).
+  const Tonemap tonemap = renderer->GetTonemap();
+  std::string ext = std::filesystem::path(a.out).extension().string();
+  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  const bool png = ext == ".png";
+  if (const std::string e = WriteImageFile(a.out, png ? DisplayEncode(view.image, tonemap.scale) : view.image); !e.empty()) {
     CommandError("render", "cannot write --out " + QuoteValue(a.out) + ": " + e);
     return kExitUsage;
   }
-  std::printf("parallax9 render: wrote %s (%dx%d, %zu draws)\n", a.out.c_str(), w, h, view.draws.size());
+  std::printf("parallax9 render: wrote %s (%dx%d, %zu draws, camera %s, %s)\n", a.out.c_str(), w, h, view.draws.size(), camera_used.c_str(),
+              png ? ("sRGB, tonemap scale " + FormatScale(tonemap.scale) + " (" + tonemap.source + ")").c_str() : "linear");
   if (!a.trace.empty()) {
     if (const std::string e = WriteFileAtomically(a.trace, RenderTraceJson(view).dump(1) + "\n"); !e.empty()) {
       CommandError("render", "cannot write --trace " + QuoteValue(a.trace) + ": " + e);

@@ -20,6 +20,15 @@ namespace p9 {
 // StageImageFile and Commit for one image. Empty string on success, else an error naming the path.
 [[nodiscard]] std::string WriteImageFile(const std::string& path, const Image& image);
 
+// A linear render as Source's LDR output shows it (docs/output.md): each colour channel times
+// `tonemap_scale`, clamped to 0..1, then sRGB-encoded (IEC 61966-2-1: 12.92 v below 0.0031308, else
+// 1.055 v^(1/2.4) - 0.055); alpha is clamped, not encoded. The PNG a render writes holds this image
+// (StageImageFile then rounds v * 255); the EXR holds the linear image itself.
+Image DisplayEncode(const Image& linear, float tonemap_scale = 1.0f);
+// The sRGB transfer function of one value in 0..1, and its inverse (the decode of an sRGB texture).
+float LinearToSrgb(float linear);
+float SrgbToLinear(float encoded);
+
 // Reads any format OpenImageIO reads into RGBA floats (missing channels: 0, alpha 1).
 [[nodiscard]] std::string ReadImageFile(const std::string& path, Image& image);
 

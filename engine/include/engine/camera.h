@@ -68,13 +68,33 @@ std::array<glm::vec4, 4> ViewProjection(const Camera& camera);
 // The classnames a camera can come from, in the order CameraFromEntity lists them.
 inline constexpr std::array<std::string_view, 4> kCameraClassnames = {"point_camera", "info_player_start",
                                                                       "info_observer_point", "info_target"};
+// Where a player spawns, in the order the default view tries them (HL2's info_player_start first,
+// then HL2DM's teleport destination, Counter-Strike's two team spawns and HL2DM's deathmatch spawn).
+// Each camera sits kPlayerEyeHeight above the entity's origin with its angles.
+inline constexpr std::array<std::string_view, 5> kSpawnClassnames = {"info_player_start", "info_player_teleport",
+                                                                     "info_player_counterterrorist", "info_player_terrorist",
+                                                                     "info_player_deathmatch"};
+
+// The view a render starts from without --camera/--camera-entity, and the entity it came from.
+struct DefaultCamera {
+  Camera camera;
+  std::string entity;  // e.g. "info_player_start (no targetname) id 12"
+};
+
+// The default view of `map` (docs/entities.md, "Default view"): a compiled map (`spawn_first`) starts
+// where a player spawns, the first entity of the first class of kSpawnClassnames the map has, then
+// falls back to the first point_camera, info_observer_point, info_target; a VMF tries point_camera
+// first (the view its author placed), then the spawn classes, then info_observer_point and
+// info_target. nullopt when the map has none of them (reported, naming the map) or when the chosen
+// entity's keys are bad (reported as CameraFromEntity does).
+[[nodiscard]] std::optional<DefaultCamera> DefaultCameraOf(const VmfMap& map, bool spawn_first, Diagnostics& diagnostics);
 
 // The camera of the entity whose targetname is `name` (case-insensitive), among point_camera,
-// info_player_start, info_observer_point and info_target. When no such entity has that
+// info_observer_point, info_target and the spawn classes (kSpawnClassnames). When no such entity has that
 // targetname and `name` is one of those classnames, the first entity of that class is used (maps
 // rarely name their info_player_start). Keys: "origin" (x y z, required), "angles" (pitch yaw roll,
 // default 0 0 0), and for point_camera and info_observer_point "FOV"/"fov" when positive (else 90).
-// info_player_start's camera sits kPlayerEyeHeight above its origin (the player's eye).
+// A spawn point's camera sits kPlayerEyeHeight above its origin (the player's eye).
 // width/height/z_near/z_far keep Camera's defaults; the caller sets the image size.
 // Errors (reported to `diagnostics` with the map file; nullopt returned): no such entity — the
 // message lists the available camera entities (classname, targetname, id) — and bad key values,

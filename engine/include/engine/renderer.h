@@ -43,6 +43,17 @@ struct RenderedView {
   std::vector<SceneDraw> draws;    // what each device draw was for, same order
 };
 
+// The tonemap scale the LDR output applies (docs/output.md). Source's env_tonemap_controller has no
+// key for it: the scale is set through its SetTonemapScale input (which sets mat_hdr_tonemapscale),
+// so a static render honours the input when a logic_auto fires it at map spawn (OnMapSpawn or
+// OnNewGame), the connection naming the controller's targetname; otherwise 1.
+struct Tonemap {
+  float scale = 1.0f;
+  std::string source = "default";  // or the connection it came from
+};
+// The map's tonemap; a SetTonemapScale whose parameter is not a finite number >= 0 is a warning and ignored.
+Tonemap MapTonemap(const VmfMap& map, Diagnostics& diagnostics);
+
 class Renderer {
  public:
   // Compiles and builds cubemaps as needed (progress reported), then loads the scene; a BSP is
@@ -60,6 +71,8 @@ class Renderer {
   RenderedView Render(const Camera& camera, std::optional<ParallaxMode> mode, bool trace, std::vector<std::string>* notes = nullptr,
                       RenderOutput output = RenderOutput::kColor);
   IShaderAPI& Device();
+  // The map's tonemap (MapTonemap, found at Open).
+  const Tonemap& GetTonemap() const;
   // Errors and warnings reported after Open (the device's, the material system's), in order.
   const Diagnostics& Messages() const;
 
