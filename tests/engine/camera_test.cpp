@@ -240,6 +240,60 @@ TEST(CameraFromEntity, AMissingNameListsTheCameraEntities) {
   EXPECT_NE(empty.ToString().find("has no point_camera"), std::string::npos) << empty.ToString();
 }
 
+// A compiled map starts where a player spawns, in kSpawnClassnames' order, 64 units above the
+// spawn's origin with its angles, whatever else the map holds; a VMF starts at its point_camera.
+TEST(DefaultCamera, CompiledMapsStartAtThePlayerSpawnInOrder) {
+  VmfMap map = CameraMap();
+  map.entities.push_back(Entity(7, "info_player_deathmatch", {{"origin", "5 5 5"}, {"angles", "0 45 0"}}));
+  map.entities.push_back(Entity(8, "info_player_terrorist", {{"origin", "1 1 1"}, {"angles", "0 10 0"}}));
+  Diagnostics d;
+  auto c = DefaultCameraOf(map, true, d);
+  ASSERT_TRUE(c) << d.ToString();
+  EXPECT_EQ(c->entity, "info_player_start (no targetname) id 3");
+  ExpectNear(c->camera.origin, {-64, 0, 64});
+  ExpectNear(c->camera.angles, {0, 180, 0});
+
+  map.entities.erase(map.entities.begin() + 1);  // no info_player_start: the next class that exists
+  c = DefaultCameraOf(map, true, d);
+  ASSERT_TRUE(c) << d.ToString();
+  EXPECT_EQ(c->entity, "info_player_terrorist (no targetname) id 8") << "terrorist before deathmatch";
+  ExpectNear(c->camera.origin, {1, 1, 65});
+  ExpectNear(c->camera.angles, {0, 10, 0});
+
+  c = DefaultCameraOf(map, false, d);  // a VMF: its point_camera
+  ASSERT_TRUE(c) << d.ToString();
+  EXPECT_EQ(c->entity, "Point_Camera 'Cam1' id 2");
+  ExpectNear(c->camera.origin, {10, 20, 30});
+}
+
+TEST(DefaultCamera, WithoutSpawnsFallsBackToCameraEntitiesThenFails) {
+  VmfMap map = test::EmptyMap("m.bsp");
+  map.entities.push_back(Entity(4, "info_target", {{"targetname", "look"}, {"origin", "1 2 3"}}));
+  map.entities.push_back(Entity(5, "info_observer_point", {{"origin", "0 0 128"}}));
+  Diagnostics d;
+  auto c = DefaultCameraOf(map, true, d);
+  ASSERT_TRUE(c) << d.ToString();
+  EXPECT_EQ(c->entity, "info_observer_point (no targetname) id 5") << "info_observer_point before info_target";
+  ExpectNear(c->camera.origin, {0, 0, 128});  // no eye height for a non-spawn
+  map.entities.pop_back();
+  c = DefaultCameraOf(map, true, d);
+  ASSERT_TRUE(c);
+  EXPECT_EQ(c->entity, "info_target 'look' id 4");
+  Diagnostics none;
+  EXPECT_FALSE(DefaultCameraOf(test::EmptyMap("m.bsp"), true, none));
+  EXPECT_NE(none.ToString().find("m.bsp"), std::string::npos) << none.ToString();
+  EXPECT_NE(none.ToString().find("no camera: give --camera"), std::string::npos) << none.ToString();
+}
+
+TEST(DefaultCamera, BadKeysOfTheChosenSpawnAreReported) {
+  VmfMap map = test::EmptyMap("m.bsp");
+  map.entities.push_back(Entity(9, "info_player_teleport", {{"origin", "1 x 2"}}));
+  Diagnostics d;
+  EXPECT_FALSE(DefaultCameraOf(map, true, d));
+  EXPECT_NE(d.ToString().find("info_player_teleport (no targetname) id 9: \"origin\" '1 x 2' is not three numbers"), std::string::npos)
+      << d.ToString();
+}
+
 TEST(CameraFromEntity, BadKeysAreQuoted) {
   VmfMap map = test::EmptyMap();
   map.entities.push_back(Entity(2, "point_camera", {{"targetname", "a"}, {"origin", "1 2"}}));

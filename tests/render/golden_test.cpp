@@ -15,15 +15,10 @@ namespace {
 constexpr float kTolerance = 4.0f / 255.0f;
 constexpr double kFailingFraction = 0.005;
 
-// Goldens are 8-bit PNGs, so the rendered (half-float, possibly over 1) image is compared as it
-// would be stored: clamped to 0..1.
-Image Clamped(Image image) {
-  for (float& v : image.pixels) v = std::clamp(v, 0.0f, 1.0f);
-  return image;
-}
-
+// Goldens are 8-bit PNGs of what `parallax9 render` writes: the linear render through the output
+// transform (DisplayEncode: clamped, sRGB-encoded; docs/output.md).
 void CheckGolden(const std::string& name, const Image& rendered) {
-  const Image image = Clamped(rendered);
+  const Image image = DisplayEncode(rendered);
   const auto golden = test::SourceDir() / "tests" / "golden" / "render" / (name + ".png");
   if (std::getenv("P9_UPDATE_GOLDEN") != nullptr) {
     ASSERT_EQ(WriteImageFile(golden.string(), image), "");
