@@ -1,6 +1,6 @@
 # reference — the ray-traced reflection reference (Embree) and the CPU cube sampler the accuracy
 # tools (`parallax9 tradeoff`) compare the raster reflections against.
-p9_library(reference TYPE SHARED SOURCES src/cubesampler.cpp src/raytracer.cpp src/reference.cpp)
+p9_library(reference TYPE SHARED SOURCES src/capture.cpp src/cubesampler.cpp src/raytracer.cpp src/reference.cpp)
 target_link_libraries(reference PUBLIC p9::engine p9::shaderapi glm::glm PRIVATE embree OpenImageIO::OpenImageIO)
 
 # The tradeoff run (timing, reference error, validator cost). Static: it links shadercompile (a

@@ -51,8 +51,15 @@ std::vector<glm::vec3> Polygon(const BspFile& f, const BspFace& face) {
   return points;
 }
 
+glm::vec2 LuxelCoord(const FaceContext& c, const glm::vec3& p) {
+  const glm::vec4& s = c.texinfo.lightmap_vecs[0];
+  const glm::vec4& t = c.texinfo.lightmap_vecs[1];
+  const auto& mins = c.face.lightmap_texture_mins_in_luxels;
+  return {glm::dot(p, glm::vec3(s)) + s.w - static_cast<float>(mins[0]), glm::dot(p, glm::vec3(t)) + t.w - static_cast<float>(mins[1])};
+}
+
 void BuildBrushFace(const FaceContext& c, const std::vector<glm::vec3>& polygon, BspDrawFace& out) {
-  for (const glm::vec3& p : polygon) out.vertices.push_back({p, out.normal, TexCoord(c, p)});
+  for (const glm::vec3& p : polygon) out.vertices.push_back({p, out.normal, TexCoord(c, p), LuxelCoord(c, p)});
   // A fan keeps the polygon's winding; Source's face windings are clockwise seen from the front.
   for (std::uint32_t i = 1; i + 1 < polygon.size(); ++i) out.indices.insert(out.indices.end(), {0u, i, i + 1});
 }
@@ -106,13 +113,15 @@ bool BuildDisplacement(const FaceContext& c, const std::vector<glm::vec3>& polyg
   for (std::size_t i = 0; i < 4; ++i) p[i] = polygon[(i + start) % 4];
   const int s = d.VertsPerSide();
   const float n = static_cast<float>(s - 1);
+  const auto& size = c.face.lightmap_texture_size_in_luxels;
   for (int r = 0; r < s; ++r) {
     const glm::vec3 a = p[0] + (p[1] - p[0]) * (static_cast<float>(r) / n);
     const glm::vec3 b = p[3] + (p[2] - p[3]) * (static_cast<float>(r) / n);
     for (int col = 0; col < s; ++col) {
       const glm::vec3 flat = a + (b - a) * (static_cast<float>(col) / n);
       const BspDispVert& v = c.file.disp_verts[static_cast<std::size_t>(d.disp_vert_start + r * s + col)];
-      out.vertices.push_back({flat + v.vec * v.dist, out.normal, TexCoord(c, flat)});
+      const glm::vec2 luxel(static_cast<float>(col) / n * static_cast<float>(size[0]), static_cast<float>(r) / n * static_cast<float>(size[1]));
+      out.vertices.push_back({flat + v.vec * v.dist, out.normal, TexCoord(c, flat), luxel});
     }
   }
   DispIndices(static_cast<std::uint32_t>(s), out.indices);

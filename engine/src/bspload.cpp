@@ -1,5 +1,6 @@
 // LoadBspMapSource: a compiled BSP becomes the same MapSource parallax9's own compile does.
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <sstream>
 
@@ -7,6 +8,8 @@
 #include <glm/matrix.hpp>
 
 #include "engine/bspmap.h"
+#include "engine/bsplighting.h"
+#include "engine/camera.h"
 #include "vbsp/vpd.h"
 
 namespace p9 {
@@ -96,28 +99,111 @@ VmfMap EntitiesAsVmf(const BspMap& map) {
   return out;
 }
 
-// One part (worldspawn: VBSP has merged func_detail into the world), batched by material.
-WorldPart WorldFromFaces(const std::vector<BspDrawFace>& faces, const VmfEntity& world) {
-  std::map<std::string, std::vector<const BspDrawFace*>> by_material;
-  std::vector<std::string> order;
-  for (const BspDrawFace& f : faces) {
-    auto [it, added] = by_material.try_emplace(f.material);
-    if (added) order.push_back(f.material);
-    it->second.push_back(&f);
+// Which entity draws each drawn face: model 0's faces are the world's (VBSP has merged
+// func_detail into it), model N's the entity whose "model" is "*N" (Source: a brush entity's
+// model_t). Faces of a model no entity names are not drawn, as in the engine. A map without
+// LUMP_MODELS draws every face as the world's.
+struct FaceOwners {
+  std::vector<int> model_of_face;      // per BspFile face; -1: in no model
+  std::vector<const VmfEntity*> entity_of_model;  // per model; null: none names it
+};
+
+FaceOwners OwnersOf(const BspFile& file, const VmfMap& map) {
+  FaceOwners out;
+  out.model_of_face.assign(file.faces.size(), file.models.empty() ? 0 : -1);
+  for (std::size_t m = 0; m < file.models.size(); ++m) {
+    const BspModel& model = file.models[m];
+    for (std::int64_t f = model.firstface; f < std::int64_t{model.firstface} + model.numfaces; ++f)
+      if (f >= 0 && f < static_cast<std::int64_t>(file.faces.size()) && out.model_of_face[static_cast<std::size_t>(f)] < 0)
+        out.model_of_face[static_cast<std::size_t>(f)] = static_cast<int>(m);
   }
-  WorldPart part{{"worldspawn", std::string(world.GetOr("targetname", "")), world.id}, {}};
-  WorldMesh& mesh = part.mesh;
-  for (const std::string& material : order) {
-    MeshBatch batch{material, static_cast<std::uint32_t>(mesh.indices.size()), 0};
-    for (const BspDrawFace* f : by_material[material]) {
-      const auto base = static_cast<std::uint32_t>(mesh.vertices.size());
-      for (const BspFaceVertex& v : f->vertices) mesh.vertices.push_back({v.position, v.normal, v.uv});
-      for (std::uint32_t i : f->indices) mesh.indices.push_back(base + i);
+  out.entity_of_model.assign(std::max<std::size_t>(file.models.size(), 1), nullptr);
+  out.entity_of_model[0] = &map.world;
+  for (const VmfEntity& e : map.entities) {
+    const std::string_view model = e.GetOr("model", "");
+    if (model.size() < 2 || model[0] != '*') continue;
+    const auto n = ParseFiniteNumber(model.substr(1));
+    if (!n || *n < 1 || *n >= static_cast<double>(out.entity_of_model.size()) || *n != std::floor(*n)) continue;
+    const auto index = static_cast<std::size_t>(*n);
+    if (out.entity_of_model[index] == nullptr) out.entity_of_model[index] = &e;
+  }
+  return out;
+}
+
+// A brush entity's model-to-world transform: its "angles" (Source's AngleMatrix) then its
+// "origin"; VBSP moved the entity's brushes to be relative to that origin.
+struct Placement {
+  glm::dmat3 rotation{1.0};
+  glm::dvec3 origin{0.0};
+};
+
+Placement PlacementOf(const VmfEntity& e) {
+  Placement p;
+  auto vector = [&](std::string_view key) -> std::optional<glm::dvec3> {
+    std::istringstream in{std::string(e.GetOr(key, ""))};
+    glm::dvec3 v(0.0);
+    for (int i = 0; i < 3; ++i) {
+      std::string token;
+      const auto n = (in >> token) ? ParseFiniteNumber(token) : std::nullopt;
+      if (!n) return std::nullopt;
+      v[i] = *n;
     }
-    batch.index_count = static_cast<std::uint32_t>(mesh.indices.size()) - batch.first_index;
-    mesh.batches.push_back(std::move(batch));
+    return v;
+  };
+  if (EqualsIgnoreCase(e.classname, "worldspawn")) return p;
+  p.origin = vector("origin").value_or(glm::dvec3(0.0));
+  p.rotation = AngleMatrix(vector("angles").value_or(glm::dvec3(0.0)));
+  return p;
+}
+
+DrawOwner OwnerOf(const VmfEntity& e) { return {e.classname, std::string(e.GetOr("targetname", "")), e.id}; }
+
+// One part per drawing entity (the world first, then the brush entities in model order), each
+// batched by material, and each triangle's lightmap coordinates in the order BuildWorld reads
+// them (parts, batches, triangles).
+void BuildParts(const BspMap& map, const VmfMap& entities, const BspLightmapPage* page, MapSource& source) {
+  const FaceOwners owners = OwnersOf(map.file, entities);
+  std::vector<std::vector<std::size_t>> faces_of_model(owners.entity_of_model.size());
+  for (std::size_t f = 0; f < map.faces.size(); ++f) {
+    const int model = owners.model_of_face[static_cast<std::size_t>(map.faces[f].face)];
+    if (model >= 0 && owners.entity_of_model[static_cast<std::size_t>(model)] != nullptr) faces_of_model[static_cast<std::size_t>(model)].push_back(f);
   }
-  return part;
+  std::vector<std::array<glm::vec2, 3>> uvs;
+  for (std::size_t m = 0; m < faces_of_model.size(); ++m) {
+    if (faces_of_model[m].empty()) continue;
+    const VmfEntity& entity = *owners.entity_of_model[m];
+    const Placement place = PlacementOf(entity);
+    std::map<std::string, std::vector<std::size_t>> by_material;
+    std::vector<std::string> order;
+    for (std::size_t f : faces_of_model[m]) {
+      auto [it, added] = by_material.try_emplace(map.faces[f].material);
+      if (added) order.push_back(map.faces[f].material);
+      it->second.push_back(f);
+    }
+    WorldPart part{OwnerOf(entity), {}};
+    WorldMesh& mesh = part.mesh;
+    for (const std::string& material : order) {
+      MeshBatch batch{material, static_cast<std::uint32_t>(mesh.indices.size()), 0};
+      for (std::size_t f : by_material[material]) {
+        const BspDrawFace& face = map.faces[f];
+        const auto base = static_cast<std::uint32_t>(mesh.vertices.size());
+        for (const BspFaceVertex& v : face.vertices)
+          mesh.vertices.push_back({glm::vec3(place.rotation * glm::dvec3(v.position) + place.origin), glm::vec3(place.rotation * glm::dvec3(v.normal)), v.uv});
+        for (std::size_t i = 0; i + 2 < face.indices.size(); i += 3) {
+          for (std::size_t k = 0; k < 3; ++k) mesh.indices.push_back(base + face.indices[i + k]);
+          if (page != nullptr)
+            uvs.push_back({page->uvs[f][face.indices[i]], page->uvs[f][face.indices[i + 1]], page->uvs[f][face.indices[i + 2]]});
+        }
+      }
+      batch.index_count = static_cast<std::uint32_t>(mesh.indices.size()) - batch.first_index;
+      mesh.batches.push_back(std::move(batch));
+    }
+    source.world.push_back(std::move(part));
+  }
+  if (page != nullptr) {
+    source.lightmap = page->page;
+    source.lightmap->uvs = std::move(uvs);
+  }
 }
 
 void ReportStaticProps(const BspMap& map, Diagnostics& diagnostics) {
@@ -157,7 +243,13 @@ std::optional<MapSource> LoadBspMapSource(BspMap& map, const BspLoadOptions& opt
     if (cubemap != nullptr) cubemap->SetParallaxParams(ParallaxParamsFromVpd(vpd));
     source.compiled.cubemaps.push_back({std::move(vpd), texture, cubemap});
   }
-  source.world.push_back(WorldFromFaces(map.faces, source.map.world));
+  std::string error;
+  const std::optional<BspLightmapPage> page = BuildBspLightmap(map.file, map.faces, error);
+  if (!page) diagnostics.Warning({map.path.string(), 0, 0}, "the map's lightmaps: " + error + "; the world is lit from its light entities instead");
+  BuildParts(map, source.map, page ? &*page : nullptr, source);
+  // A map VRAD lit brings its models' light; one without it keeps the light entities'.
+  if (const BspLighting* lit = ChosenLighting(map.file, SummarizeBspLighting(map.file).source, nullptr); lit && !lit->Empty())
+    source.model_lighting = std::make_shared<BspModelLighting>(map.file, SummarizeBspLighting(map.file).source);
   ReportStaticProps(map, diagnostics);
   return source;
 }

@@ -169,6 +169,14 @@ struct Scene::Impl {
   ITexture* geometry = nullptr;
   ITexture* lightmap = nullptr;  // the world's baked lighting (null: lit per pixel)
   int blend = 1;  // most samples per pixel (--blend K)
+  std::shared_ptr<const BspModelLighting> model_lighting;  // null: models lit from the light entities
+
+  // A model's ambient cube and lights at its lighting origin (Source's light cache).
+  void LightModel(const glm::dvec3& origin, InstanceContext& instance) const {
+    if (model_lighting) return model_lighting->Light(origin, lights.ambient, instance);
+    instance.lights = StrongestLights(lights.lights, origin, static_cast<std::size_t>(kMaxInstanceLights));
+    instance.ambient_cube = lights.ambient;
+  }
 
   void UpdateBlend();
   std::vector<std::size_t> WorldOrder(const std::array<float, 3>& eye) const;
@@ -180,7 +188,7 @@ struct Scene::Impl {
     return out;
   }
 
-  void BuildWorld(std::vector<WorldPart> parts, Diagnostics& diagnostics);
+  void BuildWorld(std::vector<WorldPart> parts, std::optional<Lightmap> own, Diagnostics& diagnostics);
   void BuildProps(const std::vector<std::filesystem::path>& games, Diagnostics& diagnostics);
   void UploadGeometry();
   void UpdatePropInstances();
@@ -191,7 +199,7 @@ struct Scene::Impl {
   }
 };
 
-void Scene::Impl::BuildWorld(std::vector<WorldPart> parts, Diagnostics& diagnostics) {
+void Scene::Impl::BuildWorld(std::vector<WorldPart> parts, std::optional<Lightmap> own, Diagnostics& diagnostics) {
   world_instance.lights = StrongestLights(lights.lights, glm::dvec3(0.0), static_cast<std::size_t>(kMaxInstanceLights));
   world_instance.ambient_cube = lights.ambient;
   // The world's lighting, baked with exactly the lights its draws would get (engine/lightmap.h).
@@ -208,7 +216,8 @@ void Scene::Impl::BuildWorld(std::vector<WorldPart> parts, Diagnostics& diagnost
                        faces[t]});
       }
     }
-  LightmapResult baked = BakeLightmap(lit, world_instance);
+  // A map that brings its own lightmap (a BSP's VRAD luxels) is drawn with it; a VMF's is baked.
+  LightmapResult baked = own && own->uvs.size() == lit.size() ? LightmapResult{std::move(own), ""} : BakeLightmap(lit, world_instance);
   std::vector<std::array<glm::vec2, 3>> uvs(lit.size());
   if (baked.lightmap) {
     Lightmap& page = *baked.lightmap;
@@ -260,8 +269,7 @@ void Scene::Impl::BuildProps(const std::vector<std::filesystem::path>& games, Di
     }
     draw.cubemap = SelectCubemap(glm::vec3(draw.lighting_origin), prop.CubemapGeometry(), Candidates());
     draw.instance.model_to_world = prop.model_to_world;
-    draw.instance.lights = StrongestLights(lights.lights, draw.lighting_origin, static_cast<std::size_t>(kMaxInstanceLights));
-    draw.instance.ambient_cube = lights.ambient;
+    LightModel(draw.lighting_origin, draw.instance);
     draw.prop = std::move(prop);
     props.push_back(std::move(draw));
   }
@@ -437,9 +445,10 @@ std::unique_ptr<Scene> Scene::FromSource(MapSource source, const std::vector<std
   auto impl = std::make_unique<Impl>(materials, api);
   impl->map = std::move(source.map);
   impl->compiled = std::move(source.compiled);
+  impl->model_lighting = std::move(source.model_lighting);
   impl->lights = CollectLights(impl->map, diagnostics);
   impl->UploadGeometry();
-  impl->BuildWorld(std::move(source.world), diagnostics);
+  impl->BuildWorld(std::move(source.world), std::move(source.lightmap), diagnostics);
   impl->BuildProps(games, diagnostics);
   impl->UpdatePropInstances();
   return std::unique_ptr<Scene>(new Scene(std::move(impl)));
@@ -530,7 +539,7 @@ bool Scene::MoveProp(std::string_view targetname, const glm::vec3& origin) {
         for (glm::vec3& v : t) v += delta;
     p.lighting_origin += glm::dvec3(delta);
     p.cubemap = SelectCubemap(glm::vec3(p.lighting_origin), p.prop.CubemapGeometry(), impl_->Candidates());
-    p.instance.lights = StrongestLights(impl_->lights.lights, p.lighting_origin, static_cast<std::size_t>(kMaxInstanceLights));
+    impl_->LightModel(p.lighting_origin, p.instance);
     moved = true;
   }
   if (!moved) return false;

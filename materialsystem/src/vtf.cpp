@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "materialsystem/textureflags.h"
+#include "dxt.h"
 
 namespace p9 {
 namespace {
@@ -235,6 +236,11 @@ std::uint32_t VtfFile::GlCompressedFormat() const {
     case VtfImageFormat::kDXT5: return kGlCompressedRgbaDxt5;
     default: return 0;
   }
+}
+
+Image VtfFile::DecodedSurface(int frame, int mip, int face) const {
+  const VtfSurface& s = Surface(frame, mip, face);
+  return GlCompressedFormat() == 0 ? s.image : DecodeDxt(GlCompressedFormat(), s.blocks, s.width, s.height);
 }
 
 std::string ParseVtf(std::span<const std::byte> data, const std::string& name, VtfFile& out) {

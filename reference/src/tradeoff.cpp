@@ -313,6 +313,25 @@ void MeasureScene(Renderer& renderer, const std::string& scene, const std::strin
   if (keep_images && options.prop_path) MeasurePropPaths(renderer, scene, size, cameras, views, options, report, progress);
 }
 
+// Like with like: each sample's cube rebuilt at its baked size against the baked VTF, one
+// rebuild per size the map's samples have.
+template <typename Open, typename Forward>
+void CompareCaptures(const std::filesystem::path& input, Open& open, Forward& forward, TradeoffReport& report) {
+  Diagnostics read;  // the map opened above; its messages were reported then
+  const std::optional<BspMap> map = ReadBspMap(input, read);
+  if (!map) return;
+  std::map<int, std::vector<const BspCubemapSample*>> by_size;
+  for (const BspCubemapSample& s : map->cubemaps) by_size[s.size].push_back(&s);
+  for (const auto& [size, samples] : by_size) {
+    std::unique_ptr<Renderer> renderer = open(size, true);
+    if (!renderer) continue;
+    for (const BspCubemapSample* s : samples)
+      report.captures.push_back(
+          CompareCapture(*map, *s, renderer->CompiledDir() / "cubemaps" / (std::filesystem::path(s->texture).filename().string() + ".exr")));
+    forward(*renderer);
+  }
+}
+
 }  // namespace
 
 TradeoffReport RunTradeoff(const TradeoffOptions& options, Diagnostics& diagnostics) {
@@ -368,6 +387,7 @@ TradeoffReport RunTradeoff(const TradeoffOptions& options, Diagnostics& diagnost
       MeasureScene(*renderer, name + " (baked)", "baked", baked, true, reference_cubes, options, report, diagnostics);
       forward(*renderer);
     }
+    CompareCaptures(input, open, forward, report);
   }
   return report;
 }
@@ -382,6 +402,24 @@ const TradeoffResult* FindResult(const TradeoffReport& report, const std::string
 namespace {
 
 nlohmann::json Optional(const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); }
+
+nlohmann::json CaptureJson(const TradeoffReport& report) {
+  static const char* const kFaces[6] = {"+x", "-x", "+y", "-y", "+z", "-z"};
+  nlohmann::json out = nlohmann::json::array();
+  for (const CaptureComparison& c : report.captures) {
+    nlohmann::json faces = nlohmann::json::array();
+    for (std::size_t f = 0; f < 6 && c.problem.empty(); ++f)
+      faces.push_back({{"face", kFaces[f]}, {"rmse", c.faces[f].rmse}, {"psnr_db", c.faces[f].psnr_db}, {"max_error", c.faces[f].max_error}});
+    nlohmann::json entry = {{"sample", c.sample}, {"size", c.size}, {"baked", c.baked}, {"faces", faces}};
+    if (c.problem.empty()) {
+      entry["rmse"] = c.overall.rmse, entry["psnr_db"] = c.overall.psnr_db, entry["max_error"] = c.overall.max_error;
+    } else {
+      entry["rmse"] = nullptr, entry["psnr_db"] = nullptr, entry["max_error"] = nullptr, entry["problem"] = c.problem;
+    }
+    out.push_back(std::move(entry));
+  }
+  return out;
+}
 
 nlohmann::json PropPathJson(const TradeoffReport& report) {
   nlohmann::json out = nlohmann::json::array();
@@ -435,6 +473,7 @@ nlohmann::json TradeoffJson(const TradeoffReport& report) {
   nlohmann::json out = {{"results", results}, {"reference_cubemap_size", report.reference_size}, {"skipped", report.skipped},
                         {"expected_shape", shape}, {"seam_band_half_width_px", kSeamBandHalfWidth}};
   if (report.prop_path) out["prop_path"] = PropPathJson(report);
+  if (!report.captures.empty()) out["capture"] = CaptureJson(report);
   return out;
 }
 
@@ -475,6 +514,22 @@ std::string TradeoffMarkdown(const TradeoffReport& report, const std::string& co
     for (const PropPathResult& r : report.prop_path_results)
       md << "| " << r.scene << " | " << r.view << " | " << r.cubemap_size << " | " << r.blend << " | "
          << (r.max_step ? Fixed(*r.max_step, 4) + " | " + std::to_string(r.max_at) + " | " + Fixed(*r.mean_step, 4) : "- | - | -") << " |\n";
+  }
+  if (!report.captures.empty()) {
+    md << "\n## Rebuilt against baked captures\n\nEach sample's cube as parallax9 rebuilds it, at the baked one's size, against the VTF "
+          "the engine baked into the pakfile (HDR where the map has it): how closely the emulated pipeline reproduces the engine's own "
+          "capture. Without the game's content, missing textures draw as the error texture and lower it (docs/accuracy.md).\n\n"
+       << "| sample | size | baked | PSNR dB | RMSE | worst face PSNR dB |\n|---|---|---|---|---|---|\n";
+    for (const CaptureComparison& c : report.captures) {
+      if (!c.problem.empty()) {
+        md << "| " << c.sample << " | " << c.size << " | " << c.baked << " | - | - | " << c.problem << " |\n";
+        continue;
+      }
+      double worst = 1e30;
+      for (const ReflectionError& f : c.faces) worst = std::min(worst, f.psnr_db);
+      md << "| " << c.sample << " | " << c.size << " | " << c.baked << " | " << Fixed(c.overall.psnr_db, 2) << " | " << Fixed(c.overall.rmse, 4)
+         << " | " << Fixed(worst, 2) << " |\n";
+    }
   }
   md << "\n## Expected shape\n\n| claim | holds | measured |\n|---|---|---|\n";
   for (const ShapeCheck& c : CheckExpectedShape(report))

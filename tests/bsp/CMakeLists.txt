@@ -2,7 +2,7 @@
 # and patched materials, inspected and compared from the command line. The maps are written by the
 # tests (bsp_fixture.h), with bspfile's writer, libzip and the VTF and VPK test writers.
 p9_test(bsp_tests
-  SOURCES bsp_map_test.cpp bsp_tradeoff_test.cpp
+  SOURCES bsp_map_test.cpp bsp_tradeoff_test.cpp bsp_lighting_test.cpp
   LIBS p9::engine p9::bspfile p9::filesystem p9::tradeoff
   COST 20)
 add_dependencies(bsp_tests stdshaders)

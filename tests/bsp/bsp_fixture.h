@@ -15,6 +15,7 @@
 
 #include "../filesystem/vpk_writer.h"
 #include "../materialsystem/vtf_writer.h"
+#include "bsp_lighting_fixture.h"
 #include "bspfile/bspfile.h"
 #include "filesystem/zip.h"
 
@@ -27,6 +28,12 @@ struct BspFixtureOptions {
   bool placeholder = false;   // black cubemaps: buildcubemaps never ran
   bool hdr = true;            // the pakfile has the .hdr.vtf
   std::string name = "p9_box";
+  // What VRAD and the brush entities add (bsp_lighting_fixture.h). With lighting, the walls are
+  // white, so a drawn wall pixel is its lightmap's value.
+  FixtureLighting lighting = FixtureLighting::kNone;
+  bool tree = false;          // nodes, leaves and (with lighting) their ambient samples
+  bool brush_entity = false;  // a func_brush drawing model 1
+  bool prop = false;          // a prop_dynamic with an OBJ cube at (100, 100, 32)
 };
 
 inline constexpr int kFixtureCubemapPixels = 16;  // dcubemapsample_t size 5
@@ -74,6 +81,14 @@ inline std::vector<std::byte> CubemapVtf(bool hdr, bool black) {
     }
   return WriteVtf(spec, b.data);
 }
+
+// A 16-unit cube standing on its origin (Source model space, faces counter-clockwise from outside,
+// as OBJ writes them), its material p9/cube.
+inline constexpr const char* kFixtureCubeObj =
+    "v -8 -8 0\nv 8 -8 0\nv 8 8 0\nv -8 8 0\nv -8 -8 16\nv 8 -8 16\nv 8 8 16\nv -8 8 16\nvt 0 0\n"
+    "vn 0 0 1\nvn 0 0 -1\nvn 1 0 0\nvn -1 0 0\nvn 0 1 0\nvn 0 -1 0\nusemtl p9/cube\n"
+    "f 5/1/1 6/1/1 7/1/1 8/1/1\nf 1/1/2 4/1/2 3/1/2 2/1/2\nf 2/1/3 3/1/3 7/1/3 6/1/3\nf 1/1/4 5/1/4 8/1/4 4/1/4\n"
+    "f 3/1/5 4/1/5 8/1/5 7/1/5\nf 1/1/6 2/1/6 6/1/6 5/1/6\n";
 
 struct BspFixture {
   std::filesystem::path bsp;
@@ -159,6 +174,14 @@ inline BspFixture WriteBspFixture(const std::filesystem::path& dir, const BspFix
   f.entities.push_back({{{"classname", "info_target"}, {"targetname", "view_main"}, {"origin", "-200 -200 160"},
                          {"angles", "30 45 0"}, {"hammerid", "3"}}});
   AddRoom(f, out.floor_material);
+  AddFixtureLightmaps(f, o.lighting);
+  if (o.tree) AddFixtureTree(f, o.lighting);
+  if (o.brush_entity) AddFixtureBrushEntity(f);
+  if (o.prop)
+    f.entities.push_back({{{"classname", "prop_dynamic"}, {"model", "models/p9/cube.obj"}, {"targetname", "p9_cube"}, {"origin", "100 100 24"},
+                           {"hammerid", "41"}}});
+  f.entities.push_back({{{"classname", "info_target"}, {"targetname", "view_bumped"}, {"origin", "200 0 128"}, {"angles", "0 180 0"}, {"hammerid", "4"}}});
+  f.entities.push_back({{{"classname", "info_target"}, {"targetname", "view_up"}, {"origin", "0 0 64"}, {"angles", "-89 0 0"}, {"hammerid", "5"}}});
   BuildTexdataStrings(f);
   f.cubemaps.push_back({{0, 0, 64}, 5});
   f.static_props.version = 10;
@@ -191,10 +214,19 @@ inline BspFixture WriteBspFixture(const std::filesystem::path& dir, const BspFix
   Bytes texels;
   for (int i = 0; i < 16; ++i) texels.U8(128), texels.U8(128), texels.U8(128), texels.U8(255);
   const std::vector<std::byte> grey_vtf = WriteVtf(grey, texels.data);
+  Bytes white;
+  for (int i = 0; i < 64; ++i) white.U8(255);
+  const std::vector<std::byte> white_vtf = WriteVtf(grey, white.data);
+  const std::string wall_texture = o.lighting != FixtureLighting::kNone ? "dev/p9_white" : "dev/p9_grey";
   WriteVpk(out.game / "base_dir.vpk", 2,
            {{"materials/dev/p9_floor.vmt", "\"LightmappedGeneric\"\n{\n\t\"$basetexture\" \"dev/p9_grey\"\n\t\"$envmaptint\" \"[1 1 1]\"\n}\n"},
-            {"materials/dev/p9_wall.vmt", "\"LightmappedGeneric\"\n{\n\t\"$basetexture\" \"dev/p9_grey\"\n}\n"},
-            {"materials/dev/p9_grey.vtf", std::string(reinterpret_cast<const char*>(grey_vtf.data()), grey_vtf.size())}});
+            {"materials/dev/p9_wall.vmt", "\"LightmappedGeneric\"\n{\n\t\"$basetexture\" \"" + wall_texture + "\"\n}\n"},
+            {"materials/dev/p9_grey.vtf", std::string(reinterpret_cast<const char*>(grey_vtf.data()), grey_vtf.size())},
+            {"materials/dev/p9_white.vtf", std::string(reinterpret_cast<const char*>(white_vtf.data()), white_vtf.size())},
+            {"materials/p9/cube.vmt", "\"VertexLitGeneric\"\n{\n\t\"$basetexture\" \"dev/p9_white\"\n}\n"}});
+  // OBJ models are found as loose files under the game folders (engine/props.h).
+  std::filesystem::create_directories(out.game / "models" / "p9");
+  std::ofstream(out.game / "models" / "p9" / "cube.obj") << kFixtureCubeObj;
   return out;
 }
 

@@ -20,6 +20,12 @@ struct BspFaceVertex {
   glm::vec3 position{0.0f};
   glm::vec3 normal{0.0f};
   glm::vec2 uv{0.0f};  // u = (dot(p, s.xyz) + s.w) / texdata width, v likewise with t and height
+  // Where the vertex falls in the face's lightmap, in luxels from its first one: luxel (i, j) is
+  // at (i, j), so the face's (w + 1) x (h + 1) luxels cover 0..w, 0..h. A brush face: the
+  // texinfo's lightmapVecsLuxelsPerWorldUnits minus m_LightmapTextureMinsInLuxels (Source:
+  // SurfComputeLightmapCoordinate). A displacement: its corners at (0, 0), (0, h), (w, h), (w, 0)
+  // from corner 0, interpolated over the grid (Source: BuildDispSurfInit, CalcDispSurfCoords).
+  glm::vec2 luxel{0.0f};
 };
 
 struct BspDrawFace {

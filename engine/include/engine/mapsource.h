@@ -5,10 +5,13 @@
 #pragma once
 
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "engine/bsplighting.h"
+#include "engine/lightmap.h"
 #include "engine/mapload.h"
 #include "materialsystem/imaterialsystem.h"
 #include "vbsp/worldmesh.h"
@@ -33,6 +36,13 @@ struct MapSource {
   VmfMap map;          // entities (worldspawn's keys, lights, props, cameras); solids only from a VMF
   LoadedMap compiled;  // cubemap samples with their textures and parallax data
   std::vector<WorldPart> world;
+  // The world's lightmap when the map brings its own (a BSP's VRAD luxels, engine/bsplighting.h),
+  // its `uvs` per triangle in the order of `world`'s parts, batches and triangles; otherwise the
+  // scene bakes one from the light entities (engine/lightmap.h).
+  std::optional<Lightmap> lightmap;
+  // How models are lit when the map says (a BSP's leaf ambient samples and world lights);
+  // null: from the light entities, as a VMF.
+  std::shared_ptr<const BspModelLighting> model_lighting;
 };
 
 // A VMF and its compile output: brushes rebuilt from the VMF (the compile output keeps no mesh),

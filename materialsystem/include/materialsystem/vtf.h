@@ -84,6 +84,9 @@ struct VtfFile {
   // GL internal format of a compressed file (0 when uncompressed). DXT1 is RGB, as Source's
   // IMAGE_FORMAT_DXT1 (DXT1_ONEBITALPHA keeps the alpha bit).
   std::uint32_t GlCompressedFormat() const;
+  // A surface as RGBA float pixels whatever its format (S3TC blocks decoded), for tools that
+  // compare texels (tradeoff's capture comparison).
+  Image DecodedSurface(int frame, int mip, int face) const;
 };
 
 inline constexpr int kVtfMaxDimension = 16384;

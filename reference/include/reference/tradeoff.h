@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bitmap/contactsheet.h"
+#include "reference/capture.h"
 #include "reference/reference.h"
 #include "tier1/diagnostic.h"
 
@@ -150,6 +151,8 @@ struct TradeoffReport {
   std::optional<PropPath> prop_path;
   std::vector<PropPathResult> prop_path_results;
   std::vector<std::string> skipped;  // "l_room: convex not applicable (...)"
+  // BSP inputs: each sample's rebuilt cube against the engine's baked one (reference/capture.h).
+  std::vector<CaptureComparison> captures;
 };
 
 // The bundled scenes (scenes/*.vmf of the source tree, sorted) and their game directory.

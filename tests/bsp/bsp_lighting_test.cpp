@@ -1,0 +1,252 @@
+// A compiled map drawn with its own light: VRAD's luxels in the linear output pixel for pixel
+// (white walls, so a wall pixel is its lightmap), HDR chosen over LDR, the bumped face's flat
+// lightmap, displacements through their own lightmap coordinates, unlit faces fullbright, models
+// lit by their leaf's nearest ambient sample, and brush entities drawn at their origin and
+// angles. The expected values come from the fixture's literals (bsp_lighting_fixture.h) and the
+// test's own ray casting through each pixel, not from the renderer.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <optional>
+
+#include <glm/trigonometric.hpp>
+
+#include "bsp_fixture.h"
+#include "engine/bsplighting.h"
+#include "engine/bspmap.h"
+#include "engine/renderer.h"
+#include "scratch_dir.h"
+#include "trace_lookup.h"
+
+namespace p9 {
+namespace {
+
+RenderSetup SetupOf(const test::BspFixture& fx, const std::filesystem::path& cache) {
+  RenderSetup setup;
+  setup.input = fx.bsp;
+  setup.games = {fx.game};
+  setup.cache = cache;
+  return setup;
+}
+
+Camera CameraOf(Renderer& r, const std::string& name, int width, int height) {
+  Diagnostics d;
+  Camera c = CameraFromEntity(r.GetScene().Map(), name, d).value_or(Camera{});
+  EXPECT_FALSE(d.HasErrors()) << d.ToString();
+  c.width = width, c.height = height;
+  return c;
+}
+
+// The fixture's faces and their extents, built in memory by the fixture's own code (no reader).
+BspFile FixtureFaces(test::FixtureLighting lighting) {
+  BspFile f;
+  test::AddRoom(f, "floor");
+  test::AddFixtureLightmaps(f, lighting);
+  return f;
+}
+
+// The ray through pixel (x, y)'s centre: D3DXMatrixPerspectiveFovLH with the horizontal fov.
+std::pair<glm::dvec3, glm::dvec3> PixelRay(const Camera& c, int x, int y) {
+  const AngleBasis b = AngleVectors(c.angles);
+  const double t = std::tan(glm::radians(c.fov_x_degrees) / 2);
+  const double nx = (x + 0.5) / c.width * 2 - 1, ny = 1 - (y + 0.5) / c.height * 2;
+  return {c.origin, glm::normalize(b.forward + b.right * (nx * t) + b.up * (ny * t * c.height / c.width))};
+}
+
+// The ceiling displacement's triangles as the fixture builds them: the 5 x 5 grid from corner
+// (-256, -256) with rows along +x and columns along +y, the centre 16 units down, the cells'
+// alternating diagonals (CDispInfo).
+std::optional<glm::dvec3> HitCeiling(const glm::dvec3& o, const glm::dvec3& d) {
+  auto vertex = [](int r, int c) { return glm::dvec3(-256 + 128 * r, -256 + 128 * c, r == 2 && c == 2 ? 240 : 256); };
+  std::optional<glm::dvec3> best;
+  double nearest = 1e30;
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) {
+      const bool odd = (r * 5 + c) % 2 == 1;
+      const std::array<std::array<glm::dvec3, 3>, 2> tris =
+          odd ? std::array<std::array<glm::dvec3, 3>, 2>{{{vertex(r, c), vertex(r + 1, c), vertex(r, c + 1)}, {vertex(r, c + 1), vertex(r + 1, c), vertex(r + 1, c + 1)}}}
+              : std::array<std::array<glm::dvec3, 3>, 2>{{{vertex(r, c), vertex(r + 1, c), vertex(r + 1, c + 1)}, {vertex(r, c), vertex(r + 1, c + 1), vertex(r, c + 1)}}};
+      for (const auto& t : tris) {  // Moller-Trumbore
+        const glm::dvec3 e1 = t[1] - t[0], e2 = t[2] - t[0], p = glm::cross(d, e2);
+        const double det = glm::dot(e1, p);
+        if (std::abs(det) < 1e-12) continue;
+        const glm::dvec3 s = o - t[0];
+        const double u = glm::dot(s, p) / det;
+        const glm::dvec3 q = glm::cross(s, e1);
+        const double v = glm::dot(d, q) / det, dist = glm::dot(e2, q) / det;
+        if (u < 0 || v < 0 || u + v > 1 || dist <= 0 || dist >= nearest) continue;
+        nearest = dist, best = o + d * dist;
+      }
+    }
+  return best;
+}
+
+// Which face pixel (x, y) shows and where (the room's planes, the ceiling's triangles); -1 where
+// it is near an edge, on the floor (which reflects) or nowhere.
+std::pair<int, glm::dvec3> PixelFace(const Camera& c, int x, int y) {
+  const auto [o, d] = PixelRay(c, x, y);
+  double nearest = 1e30;
+  int face = -1;
+  glm::dvec3 at(0.0);
+  const std::array<std::pair<int, glm::dvec4>, 5> planes = {{{2, {1, 0, 0, -256}}, {3, {1, 0, 0, 256}}, {4, {0, 1, 0, -256}}, {5, {0, 1, 0, 256}}, {0, {0, 0, 1, 0}}}};
+  for (const auto& [index, plane] : planes) {
+    const double denom = glm::dot(glm::dvec3(plane), d);
+    if (std::abs(denom) < 1e-9) continue;
+    const double dist = (plane.w - glm::dot(glm::dvec3(plane), o)) / denom;
+    if (dist > 0 && dist < nearest) nearest = dist, face = index, at = o + d * dist;
+  }
+  if (const auto ceiling = HitCeiling(o, d); ceiling && glm::length(*ceiling - o) < nearest) face = 1, at = *ceiling;
+  const double margin = 3;  // keep clear of the edges, where a pixel may show either face
+  auto near_edge = [&](double v) { return std::abs(std::abs(v) - 256) < margin; };
+  const bool wall_x = face == 2 || face == 3, wall_y = face == 4 || face == 5;
+  if (face <= 0 || (!wall_x && near_edge(at.x)) || (!wall_y && near_edge(at.y)) || (face != 1 && (at.z < margin || at.z > 240 - margin)) ||
+      std::abs(at.x) > 256 + 1 || std::abs(at.y) > 256 + 1)
+    return {-1, at};
+  return {face, at};
+}
+
+// The fixture's luxels of `face` bilinearly sampled at luxel coordinate q, linear RGB.
+glm::dvec3 Luxels(const BspFile& f, int face, glm::dvec2 q, bool hdr) {
+  const BspFace& rec = f.faces[static_cast<std::size_t>(face)];
+  const int w = rec.lightmap_texture_size_in_luxels[0], h = rec.lightmap_texture_size_in_luxels[1];
+  q = glm::clamp(q, glm::dvec2(0.0), glm::dvec2(w, h));
+  const int i = std::min(static_cast<int>(std::floor(q.x)), w - 1), j = std::min(static_cast<int>(std::floor(q.y)), h - 1);
+  const double fx = q.x - i, fy = q.y - j;
+  auto at = [&](int a, int b) {
+    const BspColorRGBExp32 c = test::FixtureLuxel(face, 0, a, b, hdr);
+    return glm::dvec3(test::FixtureLuxelLinear(c.r, c.exponent), test::FixtureLuxelLinear(c.g, c.exponent), test::FixtureLuxelLinear(c.b, c.exponent));
+  };
+  return (at(i, j) * (1 - fx) + at(i + 1, j) * fx) * (1 - fy) + (at(i, j + 1) * (1 - fx) + at(i + 1, j + 1) * fx) * fy;
+}
+
+// Where a world point falls in its face's lightmap: the texinfo's vectors for a brush face, the
+// grid's corner mapping for the displaced ceiling (corner 0 (-256, -256) at luxel (0, 0), corner
+// 1 (256, -256) at (0, h), corner 3 (-256, 256) at (w, 0)).
+glm::dvec2 LuxelOf(const BspFile& f, int face, const glm::dvec3& p) {
+  const BspFace& rec = f.faces[static_cast<std::size_t>(face)];
+  if (face == 1)
+    return {(p.y + 256) / 512 * rec.lightmap_texture_size_in_luxels[0], (p.x + 256) / 512 * rec.lightmap_texture_size_in_luxels[1]};
+  const glm::dvec2 q = test::FixtureLuxelCoord(f.texinfo[static_cast<std::size_t>(rec.texinfo)], p);
+  return q - glm::dvec2(rec.lightmap_texture_mins_in_luxels[0], rec.lightmap_texture_mins_in_luxels[1]);
+}
+
+TEST(BspLighting, WallsShowTheirLuxelsInTheLinearOutput) {
+  for (const auto lighting : {test::FixtureLighting::kBoth, test::FixtureLighting::kLdr}) {
+    const bool hdr = lighting == test::FixtureLighting::kBoth;
+    const std::string what = hdr ? "hdr" : "ldr";
+    const auto dir = test::ScratchDir("bsp_tests", "luxels_" + what);
+    test::BspFixtureOptions o;
+    o.lighting = lighting;
+    const test::BspFixture fx = test::WriteBspFixture(dir, o);
+    Diagnostics d;
+    auto renderer = Renderer::Open(SetupOf(fx, dir / "cache"), d);
+    ASSERT_NE(renderer, nullptr) << d.ToString();
+    const BspFile faces = FixtureFaces(lighting);
+    std::array<int, 6> seen{};
+    for (const char* view : {"view_main", "view_bumped", "view_up"}) {
+      const Camera camera = CameraOf(*renderer, view, 96, 72);
+      const Image image = renderer->Render(camera, std::nullopt, false).image;
+      for (int y = 0; y < camera.height; ++y)
+        for (int x = 0; x < camera.width; ++x) {
+          const auto [face, at] = PixelFace(camera, x, y);
+          if (face < 0) continue;
+          const glm::dvec3 want = face == test::kFixtureUnlitFace ? glm::dvec3(1.0) : Luxels(faces, face, LuxelOf(faces, face, at), hdr);
+          const float* p = image.At(x, y);
+          for (int k = 0; k < 3; ++k)
+            ASSERT_NEAR(p[k], want[k], 0.01 + 0.01 * want[k]) << what << " " << view << " pixel " << x << "," << y << " face " << face << " at " << at.x
+                                                              << "," << at.y << "," << at.z << " channel " << k;
+          ++seen[static_cast<std::size_t>(face)];
+        }
+    }
+    for (int face = 1; face < 6; ++face) EXPECT_GT(seen[static_cast<std::size_t>(face)], 50) << what << " face " << face;
+  }
+}
+
+TEST(BspLighting, SummaryNamesTheLumpsTheFacesAndTheStyles) {
+  struct Case {
+    test::FixtureLighting lighting;
+    BspLightingSource source;
+    int lit;
+  };
+  for (const Case c : {Case{test::FixtureLighting::kNone, BspLightingSource::kNone, 0}, Case{test::FixtureLighting::kLdr, BspLightingSource::kLdr, 5},
+                       Case{test::FixtureLighting::kHdr, BspLightingSource::kHdr, 5}, Case{test::FixtureLighting::kBoth, BspLightingSource::kHdr, 5}}) {
+    test::BspFixtureOptions o;
+    o.lighting = c.lighting;
+    const test::BspFixture fx = test::WriteBspFixture(test::ScratchDir("bsp_tests", "summary_" + std::to_string(static_cast<int>(c.lighting))), o);
+    Diagnostics d;
+    const auto map = ReadBspMap(fx.bsp, d);
+    ASSERT_TRUE(map.has_value()) << d.ToString();
+    EXPECT_FALSE(d.HasErrors()) << d.ToString();
+    const BspLightingSummary s = SummarizeBspLighting(map->file);
+    EXPECT_EQ(s.source, c.source) << static_cast<int>(c.lighting);
+    EXPECT_EQ(s.faces_lit, c.lit) << "six faces, one unlit";
+    EXPECT_EQ(s.styles, c.lighting == test::FixtureLighting::kNone ? std::vector<int>{} : std::vector<int>({0, 5}));
+  }
+}
+
+// c5..c10: the ambient cube (SETPIXELSHADERAMBIENTLIGHTCUBE), +X -X +Y -Y +Z -Z.
+void ExpectAmbientCube(const RenderedView& view, const std::string& material, const BspCompressedLightCube& want, const std::string& what) {
+  int draws = 0;
+  for (std::size_t i = 0; i < view.trace.size(); ++i) {
+    if (view.draws[i].material != material) continue;
+    ++draws;
+    for (int k = 0; k < 6; ++k) {
+      const TracedConstant* c = test::PixelConstant(view.trace[i], 5 + k);
+      ASSERT_NE(c, nullptr) << what << " c" << 5 + k;
+      const BspColorRGBExp32& e = want.color[static_cast<std::size_t>(k)];
+      EXPECT_NEAR(c->value[0], test::FixtureLuxelLinear(e.r, e.exponent), 1e-5) << what << " face " << k;
+      EXPECT_NEAR(c->value[1], test::FixtureLuxelLinear(e.g, e.exponent), 1e-5) << what << " face " << k;
+      EXPECT_NEAR(c->value[2], test::FixtureLuxelLinear(e.b, e.exponent), 1e-5) << what << " face " << k;
+    }
+  }
+  EXPECT_GT(draws, 0) << what;
+}
+
+TEST(BspLighting, APropTakesTheNearestAmbientSampleOfItsLeaf) {
+  const auto dir = test::ScratchDir("bsp_tests", "leaf_ambient");
+  test::BspFixtureOptions o;
+  o.lighting = test::FixtureLighting::kBoth;
+  o.tree = true, o.prop = true;
+  const test::BspFixture fx = test::WriteBspFixture(dir, o);
+  Diagnostics d;
+  auto renderer = Renderer::Open(SetupOf(fx, dir / "cache"), d);
+  ASSERT_NE(renderer, nullptr) << d.ToString();
+  const Camera camera = CameraOf(*renderer, "view_main", 32, 24);
+  // The cube's lighting origin (its bounds' centre, (100, 100, 32)) is in leaf 1 (x >= 0), nearest
+  // its first sample (~(100, 100, 32)), not its second (the far corner): HDR, as the map has both.
+  ExpectAmbientCube(renderer->Render(camera, std::nullopt, true), "p9/cube", test::FixtureCube(1, 0, true), "leaf 1");
+  ASSERT_TRUE(renderer->GetScene().MoveProp("p9_cube", glm::vec3(-100, 100, 24)));
+  ExpectAmbientCube(renderer->Render(camera, std::nullopt, true), "p9/cube", test::FixtureCube(2, 0, true), "leaf 2");
+  ASSERT_TRUE(renderer->GetScene().MoveProp("p9_cube", glm::vec3(240, -240, 230)));
+  ExpectAmbientCube(renderer->Render(camera, std::nullopt, true), "p9/cube", test::FixtureCube(1, 1, true), "leaf 1, far corner");
+}
+
+TEST(BspLighting, ABrushEntityIsDrawnAtItsOriginAndAngles) {
+  const auto dir = test::ScratchDir("bsp_tests", "brush_entity");
+  test::BspFixtureOptions o;
+  o.brush_entity = true;
+  const test::BspFixture fx = test::WriteBspFixture(dir, o);
+  Diagnostics d;
+  auto renderer = Renderer::Open(SetupOf(fx, dir / "cache"), d);
+  ASSERT_NE(renderer, nullptr) << d.ToString();
+  // Model space x 4..36, y -8..8, z 0; yaw 90 then the origin (0, 0, 100): x -8..8, y 4..36, z 100.
+  glm::dvec3 lo(1e30), hi(-1e30);
+  int panel = 0;
+  for (const auto& t : renderer->GetScene().Triangles())
+    for (const glm::vec3& v : t)
+      if (std::abs(v.z - 100.0f) < 1e-3f) lo = glm::min(lo, glm::dvec3(v)), hi = glm::max(hi, glm::dvec3(v)), ++panel;
+  ASSERT_EQ(panel, 6) << "the panel's two triangles, at z = 100";
+  EXPECT_NEAR(lo.x, -8, 1e-4);
+  EXPECT_NEAR(hi.x, 8, 1e-4);
+  EXPECT_NEAR(lo.y, 4, 1e-4);
+  EXPECT_NEAR(hi.y, 36, 1e-4);
+  // Its draw belongs to the func_brush, not to worldspawn.
+  const RenderedView view = renderer->Render(CameraOf(*renderer, "view_up", 32, 24), std::nullopt, true);
+  bool drawn = false;
+  for (const SceneDraw& draw : view.draws)
+    if (draw.entity.classname == "func_brush") drawn = draw.entity.targetname == "p9_panel" && draw.entity.id == 40;
+  EXPECT_TRUE(drawn) << "a draw owned by func_brush p9_panel (hammerid 40)";
+}
+
+}  // namespace
+}  // namespace p9
