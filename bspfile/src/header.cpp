@@ -44,6 +44,12 @@ constexpr Limit kLimits[] = {
     {kLumpDispVerts, 2048 * 289, "MAX_MAP_DISP_VERTS"}, {kLumpDispTris, 2048 * 512, "MAX_MAP_DISPINFO * MAX_DISPTRIS"},
     {kLumpCubemaps, 1024, "MAX_MAP_CUBEMAPSAMPLES"}, {kLumpTexdataStringData, 256000, "MAX_MAP_TEXDATA_STRING_DATA"},
     {kLumpTexdataStringTable, 65536, "MAX_MAP_TEXDATA_STRING_TABLE"}, {kLumpEntities, 8192, "MAX_MAP_ENTITIES"},
+    {kLumpNodes, 65536, "MAX_MAP_NODES"},            {kLumpLeafs, 65536, "MAX_MAP_LEAFS"},
+    {kLumpLeafFaces, 65536, "MAX_MAP_LEAFFACES"},    {kLumpModels, 1024, "MAX_MAP_MODELS"},
+    {kLumpFacesHdr, 65536, "MAX_MAP_FACES"},         {kLumpWorldlights, 8192, "MAX_MAP_WORLDLIGHTS"},
+    {kLumpWorldlightsHdr, 8192, "MAX_MAP_WORLDLIGHTS"},
+    // MAX_MAP_LIGHTING (0x1000000) is in bytes: 4-byte ColorRGBExp32 samples.
+    {kLumpLighting, 0x1000000 / 4, "MAX_MAP_LIGHTING / 4"}, {kLumpLightingHdr, 0x1000000 / 4, "MAX_MAP_LIGHTING / 4"},
 };
 
 const Limit* FindLimit(int lump) {

@@ -6,15 +6,6 @@
 namespace p9::bsp {
 namespace {
 
-// Calls read(reader, offset) for each whole record of a lump.
-template <typename Read>
-void ForEachRecord(const ParseContext& context, int lump, std::size_t size, const char* record_name, Read read) {
-  const std::vector<std::byte>& bytes = context.lumps[static_cast<std::size_t>(lump)];
-  const ByteReader in(bytes);
-  const std::size_t count = RecordCount(context, lump, size, record_name);
-  for (std::size_t i = 0; i < count; ++i) read(in, i * size);
-}
-
 BspFace ReadFace(const ByteReader& in, std::size_t at) {
   BspFace f;
   f.planenum = in.U16(at);
@@ -82,6 +73,9 @@ void ReadGeometry(ParseContext& context) {
                 [&](const ByteReader& in, std::size_t at) { file.texinfo.push_back(ReadTexinfo(in, at)); });
   ForEachRecord(context, kLumpFaces, kFaceSize, "dface_t",
                 [&](const ByteReader& in, std::size_t at) { file.faces.push_back(ReadFace(in, at)); });
+  // LUMP_FACES_HDR is a second dface_t array (bsplib's dfaces_hdr) whose lightofs index LUMP_LIGHTING_HDR.
+  ForEachRecord(context, kLumpFacesHdr, kFaceSize, "dface_t",
+                [&](const ByteReader& in, std::size_t at) { file.hdr.faces.push_back(ReadFace(in, at)); });
   ForEachRecord(context, kLumpEdges, kEdgeSize, "dedge_t", [&](const ByteReader& in, std::size_t at) {
     file.edges.push_back({{in.U16(at), in.U16(at + 2)}});
   });

@@ -13,6 +13,9 @@ bool IsDecoded(int lump) {
     case kLumpEntities: case kLumpPlanes: case kLumpTexdata: case kLumpVertexes: case kLumpTexinfo: case kLumpFaces:
     case kLumpEdges: case kLumpSurfedges: case kLumpDispinfo: case kLumpDispVerts: case kLumpGameLump: case kLumpPakfile:
     case kLumpCubemaps: case kLumpTexdataStringData: case kLumpTexdataStringTable: case kLumpDispTris:
+    case kLumpNodes: case kLumpLeafs: case kLumpLeafFaces: case kLumpModels: case kLumpFacesHdr:
+    case kLumpLighting: case kLumpWorldlights: case kLumpLeafAmbientIndex: case kLumpLeafAmbientLighting:
+    case kLumpLightingHdr: case kLumpWorldlightsHdr: case kLumpLeafAmbientIndexHdr: case kLumpLeafAmbientLightingHdr:
       return true;
     default:
       return false;
@@ -29,10 +32,12 @@ std::optional<BspFile> ParseBsp(std::span<const std::byte> data, const std::stri
   bsp::ReadEntities(context);
   bsp::ReadGeometry(context);
   bsp::ReadTexdataStrings(context);
+  bsp::ReadTree(context);
+  bsp::ReadLighting(context);
   bsp::ReadGameLump(context, data);
   file.pakfile = std::move(context.lumps[kLumpPakfile]);
   for (int i = 0; i < kBspLumpCount; ++i)
-    if (!IsDecoded(i) && !context.lumps[static_cast<std::size_t>(i)].empty())
+    if ((!IsDecoded(i) || context.keep_raw[static_cast<std::size_t>(i)]) && !context.lumps[static_cast<std::size_t>(i)].empty())
       file.other_lumps.emplace_back(i, std::move(context.lumps[static_cast<std::size_t>(i)]));
   bsp::ValidateIndices(context);
   return file;

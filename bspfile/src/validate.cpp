@@ -10,12 +10,6 @@
 namespace p9::bsp {
 namespace {
 
-std::string OutOfRange(const char* what, std::int64_t value, std::size_t count, const char* of) {
-  return std::string(what) + " " + std::to_string(value) + " is out of range (" + std::to_string(count) + " " + of + ")";
-}
-
-bool InRange(std::int64_t index, std::size_t count) { return index >= 0 && index < static_cast<std::int64_t>(count); }
-
 void CheckStrings(const ParseContext& c, BspFile& f) {
   for (std::size_t i = 0; i < f.texdata_string_table.size(); ++i) {
     std::int32_t& offset = f.texdata_string_table[i];
@@ -76,25 +70,25 @@ std::vector<bool> CheckEdges(const ParseContext& c, const BspFile& f) {
   return surfedge_ok;
 }
 
-void CheckFace(const ParseContext& c, BspFile& f, std::size_t i, const std::vector<bool>& surfedge_ok) {
-  BspFace& face = f.faces[i];
+// One face of LUMP_FACES or LUMP_FACES_HDR (`lump`).
+void CheckFace(const ParseContext& c, const BspFile& f, BspFace& face, int lump, std::size_t i, const std::vector<bool>& surfedge_ok) {
   const std::string at = "face " + std::to_string(i) + ": ";
   if (!InRange(face.texinfo, f.texinfo.size()) && face.texinfo != -1) {
-    c.Error(kLumpFaces, at + OutOfRange("texinfo", face.texinfo, f.texinfo.size(), "texinfo") + "; the face is not drawn");
+    c.Error(lump, at + OutOfRange("texinfo", face.texinfo, f.texinfo.size(), "texinfo") + "; the face is not drawn");
     face.texinfo = -1;
   }
   if (!InRange(face.dispinfo, f.dispinfo.size()) && face.dispinfo != -1) {
-    c.Error(kLumpFaces, at + OutOfRange("dispinfo", face.dispinfo, f.dispinfo.size(), "dispinfo") + "; the face is not drawn");
+    c.Error(lump, at + OutOfRange("dispinfo", face.dispinfo, f.dispinfo.size(), "dispinfo") + "; the face is not drawn");
     face.dispinfo = -1;
     face.numedges = 0;
   }
   if (!InRange(face.planenum, f.planes.size())) {
-    c.Error(kLumpFaces, at + OutOfRange("planenum", face.planenum, f.planes.size(), "planes") + "; the face is not drawn");
+    c.Error(lump, at + OutOfRange("planenum", face.planenum, f.planes.size(), "planes") + "; the face is not drawn");
     face.numedges = 0;
   }
   const std::int64_t end = std::int64_t{face.firstedge} + face.numedges;
   if (face.firstedge < 0 || face.numedges < 0 || end > static_cast<std::int64_t>(f.surfedges.size())) {
-    c.Error(kLumpFaces, at + "surfedges " + std::to_string(face.firstedge) + "+" + std::to_string(face.numedges) +
+    c.Error(lump, at + "surfedges " + std::to_string(face.firstedge) + "+" + std::to_string(face.numedges) +
                             " are out of range (" + std::to_string(f.surfedges.size()) + " surfedges); the face is not drawn");
     face.firstedge = 0;
     face.numedges = 0;
@@ -102,7 +96,7 @@ void CheckFace(const ParseContext& c, BspFile& f, std::size_t i, const std::vect
   }
   for (std::int64_t k = face.firstedge; k < end; ++k)
     if (!surfedge_ok[static_cast<std::size_t>(k)]) {
-      c.Error(kLumpFaces, at + "surfedge " + std::to_string(k) + " is invalid; the face is not drawn");
+      c.Error(lump, at + "surfedge " + std::to_string(k) + " is invalid; the face is not drawn");
       face.numedges = 0;
       return;
     }
@@ -154,9 +148,12 @@ void ValidateIndices(ParseContext& context) {
   CheckStrings(context, f);
   CheckTexinfo(context, f);
   const std::vector<bool> surfedge_ok = CheckEdges(context, f);
-  for (std::size_t i = 0; i < f.faces.size(); ++i) CheckFace(context, f, i, surfedge_ok);
+  for (std::size_t i = 0; i < f.faces.size(); ++i) CheckFace(context, f, f.faces[i], kLumpFaces, i, surfedge_ok);
+  for (std::size_t i = 0; i < f.hdr.faces.size(); ++i) CheckFace(context, f, f.hdr.faces[i], kLumpFacesHdr, i, surfedge_ok);
   CheckDispinfo(context, f);
   CheckCubemaps(context, f);
+  ValidateTree(context, f);
+  ValidateLighting(context, f);
 }
 
 }  // namespace p9::bsp

@@ -4,6 +4,7 @@
 #include "bytes.h"
 #include "layout.h"
 #include "lzma_codec.h"
+#include "records.h"
 #include "staticprops.h"
 #include "tier1/keyvalues.h"
 
@@ -43,9 +44,20 @@ void WriteDispInfo(const BspDispInfo& d, ByteWriter& out) {
   for (const std::uint8_t b : d.neighbors) out.U8(b);
 }
 
-// Every lump but the game lump, uncompressed.
+const std::vector<std::byte>* RawLump(const BspFile& f, int lump) {
+  for (const auto& [index, bytes] : f.other_lumps)
+    if (index == lump) return &bytes;
+  return nullptr;
+}
+
+// Every lump but the game lump, uncompressed; a lump in other_lumps is written from there.
 std::vector<std::byte> EncodeLump(const BspFile& f, int lump) {
   ByteWriter out;
+  if (const std::vector<std::byte>* raw = RawLump(f, lump)) {
+    out.Append(*raw);
+    return std::move(out.Bytes());
+  }
+  if (bsp::EncodeTreeLump(f, lump, out) || bsp::EncodeLightingLump(f, lump, out)) return std::move(out.Bytes());
   switch (lump) {
     case kLumpEntities: WriteEntities(f, out); break;
     case kLumpPlanes: for (const BspPlane& p : f.planes) out.Vec3(p.normal), out.F32(p.dist), out.I32(p.type); break;
@@ -62,6 +74,7 @@ std::vector<std::byte> EncodeLump(const BspFile& f, int lump) {
       }
       break;
     case kLumpFaces: for (const BspFace& face : f.faces) WriteFace(face, out); break;
+    case kLumpFacesHdr: for (const BspFace& face : f.hdr.faces) WriteFace(face, out); break;
     case kLumpEdges: for (const BspEdge& e : f.edges) out.U16(e.v[0]), out.U16(e.v[1]); break;
     case kLumpSurfedges: for (const std::int32_t s : f.surfedges) out.I32(s); break;
     case kLumpDispinfo: for (const BspDispInfo& d : f.dispinfo) WriteDispInfo(d, out); break;
@@ -74,10 +87,7 @@ std::vector<std::byte> EncodeLump(const BspFile& f, int lump) {
     case kLumpTexdataStringData: out.Append(std::as_bytes(std::span(f.texdata_string_data))); break;
     case kLumpTexdataStringTable: for (const std::int32_t o : f.texdata_string_table) out.I32(o); break;
     case kLumpPakfile: out.Append(f.pakfile); break;
-    default:
-      for (const auto& [index, bytes] : f.other_lumps)
-        if (index == lump) out.Append(bytes);
-      break;
+    default: break;
   }
   return std::move(out.Bytes());
 }
@@ -121,7 +131,9 @@ std::vector<std::byte> WriteBsp(const BspFile& file, const BspWriteOptions& opti
       uncompressed = static_cast<std::uint32_t>(bytes.size());
       bytes = bsp::EncodeValveLzma(bytes);
     }
-    const std::int32_t version = file.lumps[static_cast<std::size_t>(i)].version;
+    // The leaf layout written is leaf_version's (bsplib's LoadLeafs reads it from the lump version).
+    const bool leafs = i == kLumpLeafs && !file.leafs.empty() && !RawLump(file, i);
+    const std::int32_t version = leafs ? file.leaf_version : file.lumps[static_cast<std::size_t>(i)].version;
     const std::size_t at = 8 + static_cast<std::size_t>(i) * 16;
     const auto ofs = static_cast<std::uint32_t>(bytes.empty() ? 0 : offset);
     const auto len = static_cast<std::uint32_t>(bytes.size());

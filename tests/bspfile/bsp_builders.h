@@ -91,6 +91,86 @@ inline BspFile BoxRoom() {
   return b.Finish();
 }
 
+// BoxRoom with a tree, a model, lightmaps, world lights and leaf ambient samples, every value
+// chosen here (docs/bspfile.md's layouts):
+// * planes 9 (x = 0) and 10 (y = 0); node 0 splits on plane 9: front (x >= 0) leaf 1, back node 1;
+//   node 1 splits on plane 10: front (y >= 0) leaf 2, back leaf 3. Leaf 0 is the solid outside.
+// * leaf 1 = x 0..64, leaf 2 = x -64..0 y 0..64, leaf 3 = x -64..0 y -64..0 (z 0..128); leaf 1 has
+//   area 5, flags 3; leaf faces: leaf 1 {0, 3}, leaf 2 {2, 5}, leaf 3 {1, 4}; model 0: all 9 faces.
+// * lightmaps: the floor 2 x 2 luxels 1 style at lightofs 0; the ceiling 3 x 1 luxels 2 styles at
+//   16; the walls (their texinfo SURF_BUMPLIGHT) 1 luxel x 4 at 40, 56, 72, 88: 26 samples, sample
+//   k = (k, 2k, 255 - k, exponent k % 3 - 1); HDR: the same faces, exponent + 1.
+// * LDR world lights: a point light and a spot; HDR: the point light.
+// * leaf ambient: leaf 0 borrows leaf 1 (count 0, first 1); leaf 1 samples 0, 1 at fractions
+//   (0,0,0) and (255,255,255); leaf 2 sample 2 at (128,128,128); leaf 3 sample 3 at (0,255,0);
+//   sample k's cube side j = (10k + j, 0, 0, exponent 0). HDR the same.
+inline BspFile LitBoxRoom() {
+  BspFile f = BoxRoom();
+  f.planes.push_back({{1, 0, 0}, 0, 0});
+  f.planes.push_back({{0, 1, 0}, 0, 1});
+  f.nodes.push_back({9, {-2, 1}, {-64, -64, 0}, {64, 64, 128}, 0, 9, 0});
+  f.nodes.push_back({10, {-3, -4}, {-64, -64, 0}, {0, 64, 128}, 0, 0, 0});
+  BspLeaf solid;
+  solid.contents = 1;
+  f.leafs.push_back(solid);
+  const auto leaf = [&](std::int16_t x0, std::int16_t y0, std::int16_t x1, std::int16_t y1, std::uint16_t first) {
+    BspLeaf l;
+    l.cluster = static_cast<std::int16_t>(f.leafs.size() - 1);
+    l.mins = {x0, y0, 0};
+    l.maxs = {x1, y1, 128};
+    l.firstleafface = first;
+    l.numleaffaces = 2;
+    f.leafs.push_back(l);
+  };
+  leaf(0, -64, 64, 64, 0);
+  leaf(-64, 0, 0, 64, 2);
+  leaf(-64, -64, 0, 0, 4);
+  f.leafs[1].area = 5;
+  f.leafs[1].flags = 3;
+  f.leaf_faces = {0, 3, 2, 5, 1, 4};
+  f.models.push_back({{-64, -64, 0}, {64, 64, 128}, {0, 0, 0}, 0, 0, 9});
+
+  f.texinfo[1].flags |= kSurfBumpLight;  // the walls
+  f.faces[0].lightofs = 0, f.faces[0].styles = {0, 255, 255, 255}, f.faces[0].lightmap_texture_size_in_luxels = {1, 1};
+  f.faces[1].lightofs = 16, f.faces[1].styles = {0, 1, 255, 255}, f.faces[1].lightmap_texture_size_in_luxels = {2, 0};
+  for (std::size_t i = 2; i < 6; ++i)
+    f.faces[i].lightofs = static_cast<std::int32_t>(40 + 16 * (i - 2)), f.faces[i].styles = {0, 255, 255, 255};
+  for (int k = 0; k < 26; ++k)
+    f.ldr.samples.push_back({static_cast<std::uint8_t>(k), static_cast<std::uint8_t>(2 * k), static_cast<std::uint8_t>(255 - k),
+                             static_cast<std::int8_t>(k % 3 - 1)});
+  f.hdr.samples = f.ldr.samples;
+  for (BspColorRGBExp32& c : f.hdr.samples) c.exponent = static_cast<std::int8_t>(c.exponent + 1);
+  f.hdr.faces = f.faces;
+
+  BspWorldLight point;
+  point.origin = {0, 0, 100};
+  point.intensity = {50, 40, 30};
+  point.type = BspEmitType::kPoint;
+  point.quadratic_attn = 1;
+  point.cluster = 1;
+  BspWorldLight spot = point;
+  spot.type = BspEmitType::kSpotlight;
+  spot.normal = {0, 0, -1};
+  spot.stopdot = 0.9f, spot.stopdot2 = 0.8f, spot.exponent = 1;
+  spot.style = 32, spot.flags = 1, spot.texinfo = -1, spot.owner = 3;
+  f.ldr.worldlights = {point, spot};
+  f.hdr.worldlights = {point};
+
+  f.ldr.leaf_ambient_index = {{0, 1}, {2, 0}, {1, 2}, {1, 3}};
+  const std::uint8_t positions[4][3] = {{0, 0, 0}, {255, 255, 255}, {128, 128, 128}, {0, 255, 0}};
+  for (int k = 0; k < 4; ++k) {
+    BspLeafAmbientLighting s;
+    for (int j = 0; j < 6; ++j) s.cube.color[static_cast<std::size_t>(j)] = {static_cast<std::uint8_t>(10 * k + j), 0, 0, 0};
+    s.x = positions[k][0], s.y = positions[k][1], s.z = positions[k][2];
+    f.ldr.leaf_ambient_lighting.push_back(s);
+  }
+  f.hdr.leaf_ambient_index = f.ldr.leaf_ambient_index;
+  f.hdr.leaf_ambient_lighting = f.ldr.leaf_ambient_lighting;
+  f.lumps[kLumpLighting].version = 1;  // LUMP_LIGHTING_VERSION
+  f.lumps[kLumpLeafAmbientLighting].version = 1;  // LUMP_LEAF_AMBIENT_LIGHTING_VERSION
+  return f;
+}
+
 // A power-2 displacement on the floor square (0,0,0)..(64,64,0), polygon
 // (0,0) (0,64) (64,64) (64,0) (clockwise from above), startPosition (64,64,0): corner 0 is
 // (64,64). disp_vert (r, c) = vec (0,0,1) * dist (10 r + c).
@@ -152,5 +232,11 @@ inline std::uint32_t GetU32(const std::vector<std::byte>& bytes, std::size_t at)
 }
 // Directory entry field of a standard-order file: 0 fileofs, 1 filelen, 2 version, 3 fourCC.
 inline std::size_t LumpField(int lump, int field) { return 8 + static_cast<std::size_t>(lump) * 16 + static_cast<std::size_t>(field) * 4; }
+
+// The bytes of `lump` in a standard-order file, as its directory entry gives them.
+inline std::vector<std::byte> LumpBytes(const std::vector<std::byte>& file, int lump) {
+  const std::size_t offset = GetU32(file, LumpField(lump, 0)), length = GetU32(file, LumpField(lump, 1));
+  return {file.begin() + static_cast<std::ptrdiff_t>(offset), file.begin() + static_cast<std::ptrdiff_t>(offset + length)};
+}
 
 }  // namespace p9::test

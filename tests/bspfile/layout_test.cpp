@@ -92,7 +92,9 @@ TEST(BspLayout, HandAssembledFaceTexinfoAndDispinfoFields) {
   EXPECT_EQ(f.numedges, 0);  // neutralised: plane 3, texinfo 2 and surfedges 5+4 do not exist
   EXPECT_EQ(f.texinfo, -1);
   EXPECT_EQ(f.dispinfo, -1);
-  EXPECT_EQ(f.lightofs, 100);
+  EXPECT_EQ(f.lightofs, -1);  // neutralised too: lightofs 100 (read at @20) needs a lighting lump
+  EXPECT_NE(diagnostics.ToString().find("face 0: lightofs 100: samples 25+110 (10 x 11 luxels x 1 styles x 1) are out of range (0 samples"),
+            std::string::npos) << diagnostics.ToString();
   EXPECT_EQ(f.area, 16384.0f);
   EXPECT_EQ(f.lightmap_texture_size_in_luxels[1], 10);
   EXPECT_EQ(f.orig_face, 77);

@@ -15,7 +15,7 @@ BspFile FullMap() {
   file.static_props = test::Props(10);
   file.game_lumps.push_back({0x64707270 /* 'dprp' */, 0, 4, {std::byte{1}, std::byte{2}, std::byte{3}, std::byte{4}}});
   file.pakfile = {std::byte{'P'}, std::byte{'K'}, std::byte{5}, std::byte{6}};
-  file.other_lumps.push_back({8, std::vector<std::byte>(24, std::byte{0x7F})});  // lighting
+  file.other_lumps.push_back({4, std::vector<std::byte>(24, std::byte{0x7F})});  // visibility (not decoded)
   file.lumps[kLumpFaces].version = 1;
   return file;
 }
@@ -85,7 +85,7 @@ TEST(BspLzma, CompressedLumpsAndGameLumpsReadBack) {
   const BspFile original = FullMap();
   BspWriteOptions options;
   options.compress = {kLumpEntities, kLumpPlanes, kLumpVertexes, kLumpTexinfo, kLumpFaces, kLumpEdges, kLumpSurfedges,
-                      kLumpGameLump, kLumpTexdataStringData, kLumpTexdataStringTable, 8};
+                      kLumpGameLump, kLumpTexdataStringData, kLumpTexdataStringTable, 4};
   const std::vector<std::byte> bytes = WriteBsp(original, options);
   // Source's lzma_header_t at the start of the planes lump, and lump_t's fourCC = the uncompressed size.
   const std::size_t planes = test::GetU32(bytes, test::LumpField(kLumpPlanes, 0));

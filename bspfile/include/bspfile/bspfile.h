@@ -171,8 +171,9 @@ struct BspDispTri {  // CDispTri, 2 bytes
 struct BspCubemap {  // dcubemapsample_t, 16 bytes (int origin[3]; unsigned char size; 3 padding)
   glm::ivec3 origin{0};
   int size = 0;  // 0: default; otherwise the faces are 1 << (size - 1) pixels
-  // Face size in pixels: 32 (Source's default) for size 0, else 1 << (size - 1).
-  int Pixels() const { return size <= 0 ? 32 : 1 << (size - 1); }
+  // Face size in pixels: 32 (Source's default) for size 0, else 1 << (size - 1). ParseBsp turns a
+  // size over 15 into 0; a size it cannot shift (over 31, undefined behaviour) also gives 32 here.
+  int Pixels() const { return size <= 0 || size > 31 ? 32 : 1 << (size - 1); }
 };
 
 // ColorRGBExp32 (public/bspfile.h): linear = byte * 2^exponent / 255 (TexLightToLinear).
@@ -232,6 +233,7 @@ struct BspWorldLight {  // dworldlight_t, 88 bytes (100 with CS:GO's shadow_cast
   glm::vec3 origin{0.0f};
   glm::vec3 intensity{0.0f};  // linear, already scaled by VRAD
   glm::vec3 normal{0.0f};     // spot and sky lights: the direction the light shines
+  glm::vec3 shadow_cast_offset{0.0f};  // CS:GO's lump version 1 only (kept for the rewrite)
   std::int32_t cluster = 0;
   BspEmitType type = BspEmitType::kPoint;
   std::int32_t style = 0;
@@ -248,9 +250,14 @@ struct BspWorldLight {  // dworldlight_t, 88 bytes (100 with CS:GO's shadow_cast
 struct BspLighting {
   std::vector<BspColorRGBExp32> samples;  // LUMP_LIGHTING(_HDR): a face's lightofs / 4 is its first luxel
   std::vector<BspFace> faces;             // LUMP_FACES_HDR (HDR only; empty: the LDR faces apply)
-  std::vector<BspWorldLight> worldlights;
-  std::vector<BspLeafAmbientIndex> leaf_ambient_index;        // one per leaf (BSP 20+)
-  std::vector<BspLeafAmbientLighting> leaf_ambient_lighting;  // indexed by leaf_ambient_index
+  std::vector<BspWorldLight> worldlights;  // 88-byte records; 100 when lumps[15 or 54].version is 1
+  // One per leaf (BSP 20+). ambient_sample_count 0: first_ambient_sample is a leaf whose samples
+  // this (solid) leaf borrows (VRAD's NearestNeighborWithLight).
+  std::vector<BspLeafAmbientIndex> leaf_ambient_index;
+  // Indexed by leaf_ambient_index. With no index lump (older version-20 maps, bsplib's
+  // LoadLeafAmbientLighting) the lump holds one 24-byte CompressedLightCube per leaf: read here one
+  // per leaf with x = y = z = 0, and written back in that layout while leaf_ambient_index is empty.
+  std::vector<BspLeafAmbientLighting> leaf_ambient_lighting;
   bool Empty() const { return samples.empty() && worldlights.empty() && leaf_ambient_lighting.empty(); }
 };
 
@@ -312,7 +319,9 @@ struct BspFile {
   std::vector<BspModel> models;
   std::vector<BspNode> nodes;
   std::vector<BspLeaf> leafs;
-  int leaf_version = 1;  // 0: 56-byte leaves with an inline ambient cube (lump version 0)
+  // LUMP_LEAFS' version, which picks the layout (bsplib's LoadLeafs): 0: 56-byte leaves with an
+  // inline ambient cube, 1: 32 bytes. The writer writes lump 10 with this version, not lumps[10].
+  int leaf_version = 1;
   std::vector<std::uint16_t> leaf_faces;  // LUMP_LEAFFACES
   BspLighting ldr, hdr;
   std::vector<std::int32_t> surfedges;  // > 0: edge v[0] -> v[1]; < 0: edge -n reversed
@@ -325,7 +334,9 @@ struct BspFile {
   std::vector<BspGameLump> game_lumps;        // every game lump except sprp, which is `static_props`
   BspStaticProps static_props;
   std::vector<std::byte> pakfile;             // a zip archive, raw
-  // Every other non-empty lump, decompressed and undecoded, so a write keeps it.
+  // Every other non-empty lump, decompressed and undecoded, so a write keeps it (also a decoded
+  // lump in a layout the reader does not know, e.g. leaves of version 2; a lump here is written
+  // from here).
   std::vector<std::pair<int, std::vector<std::byte>>> other_lumps;
 };
 
@@ -354,9 +365,17 @@ std::vector<std::byte> WriteBsp(const BspFile& file, const BspWriteOptions& opti
 int FindLeaf(const BspFile& file, const glm::vec3& point);
 
 // The ambient cube at `point` in its leaf from `lighting` (the HDR or LDR lumps): the sample of
-// the leaf nearest `point` (BSP 20+), or the leaf's only cube (version 0 leaves, or lump 56 one cube
-// per leaf without an index). nullopt when the map stores none for that leaf.
+// the leaf nearest `point` (BSP 20+; a sample sits at mins + (maxs - mins) * x / 255 per axis; a
+// leaf with no samples uses the leaf its index names), or the leaf's only cube (lump 56 one cube
+// per leaf without an index, or the version 0 leaf's inline cube when `lighting` has neither).
+// nullopt when the map stores none for that leaf.
 std::optional<BspCompressedLightCube> LeafAmbientCube(const BspFile& file, const BspLighting& lighting, int leaf, const glm::vec3& point);
+
+// What Source reconstructs from the same samples (vrad's Mod_LeafAmbientColorAtPos, which the
+// engine shares): every sample of the leaf weighted by 1 / (squared distance + 1), per side
+// (+X -X +Y -Y +Z -Z), in Linear() units. VRAD drops the samples this blend predicts, so the
+// nearest sample alone can be far off. nullopt where LeafAmbientCube is.
+std::optional<std::array<glm::vec3, 6>> LeafAmbientBlend(const BspFile& file, const BspLighting& lighting, int leaf, const glm::vec3& point);
 
 // Rebuilds texdata_string_data and texdata_string_table from each texdata's `material` (one
 // entry per distinct name, in first-use order) and points name_string_table_id at them.
