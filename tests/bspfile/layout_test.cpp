@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <bit>
+#include <cstring>
 
 #include "bsp_builders.h"
 
@@ -178,6 +179,138 @@ TEST(BspLayout, HandAssembledStaticPropsV10Source2013) {
   const std::vector<std::byte> out = WriteBsp(written);
   ASSERT_EQ(out.size(), a.bytes.size());
   for (std::size_t i = 0; i < out.size(); ++i) EXPECT_EQ(out[i], a.bytes[i]) << "byte " << i;
+}
+
+// The tree and lighting records: the writer's bytes against buffers assembled from
+// public/bspfile.h's fields, and hand-written bytes read back.
+TEST(BspLayout, NodeLeafModelAndLeafFaceRecords) {
+  BspFile f;
+  f.nodes.push_back({7, {3, -5}, {-1, -2, -3}, {4, 5, 6}, 8, 9, 10});
+  BspLeaf leaf;
+  leaf.contents = 0x21, leaf.cluster = 2, leaf.area = 5, leaf.flags = 3;
+  leaf.mins = {-8, -9, -10}, leaf.maxs = {11, 12, 13};
+  leaf.firstleafface = 14, leaf.numleaffaces = 15, leaf.firstleafbrush = 16, leaf.numleafbrushes = 17, leaf.leaf_water_data_id = -1;
+  f.leafs = {leaf};
+  f.models.push_back({{1, 2, 3}, {4, 5, 6}, {7, 8, 9}, -2, 10, 11});
+  f.leaf_faces = {0x1234, 7};
+  const std::vector<std::byte> bytes = WriteBsp(f);
+  // dnode_t: planenum, children[2], short mins[3], maxs[3], u16 firstface, numfaces, short area, 2 padding.
+  Assembler node;
+  node.U32(7), node.U32(3), node.U32(static_cast<std::uint32_t>(-5));
+  for (const int v : {-1, -2, -3, 4, 5, 6}) node.U16(static_cast<std::uint16_t>(v));
+  node.U16(8), node.U16(9), node.U16(10), node.Zeros(2);
+  EXPECT_EQ(test::LumpBytes(bytes, kLumpNodes), node.bytes);
+  // dleaf_t: contents, cluster, area:9 (low bits) flags:7 = 5 | 3 << 9 = 0x0605, mins, maxs,
+  // firstleafface, numleaffaces, firstleafbrush, numleafbrushes, leafWaterDataID, 2 padding.
+  Assembler l;
+  l.U32(0x21), l.U16(2), l.U16(0x0605);
+  for (const int v : {-8, -9, -10, 11, 12, 13}) l.U16(static_cast<std::uint16_t>(v));
+  l.U16(14), l.U16(15), l.U16(16), l.U16(17), l.U16(0xFFFF), l.Zeros(2);
+  EXPECT_EQ(test::LumpBytes(bytes, kLumpLeafs), l.bytes);
+  EXPECT_EQ(test::GetU32(bytes, test::LumpField(kLumpLeafs, 2)), 1u);  // LUMP_LEAFS_VERSION
+  // dmodel_t: mins, maxs, origin, headnode, firstface, numfaces.
+  Assembler m;
+  for (int v = 1; v <= 9; ++v) m.F32(static_cast<float>(v));
+  m.U32(static_cast<std::uint32_t>(-2)), m.U32(10), m.U32(11);
+  EXPECT_EQ(test::LumpBytes(bytes, kLumpModels), m.bytes);
+  Assembler lf;
+  lf.U16(0x1234), lf.U16(7);
+  EXPECT_EQ(test::LumpBytes(bytes, kLumpLeafFaces), lf.bytes);
+}
+
+TEST(BspLayout, LeafAreaIsTheLowNineBitsAndFlagsTheHighSeven) {
+  BspFile f;
+  f.leafs.resize(1);
+  std::vector<std::byte> bytes = WriteBsp(f);
+  const std::size_t at = test::GetU32(bytes, test::LumpField(kLumpLeafs, 0)) + 6;
+  // A compiler's own bit-fields (GCC, like MSVC, allocates from the least significant bit on x86).
+  struct Bits {
+    std::int16_t area : 9;
+    std::int16_t flags : 7;
+  };
+  const Bits bits{200, 42};  // signed fields: area up to 255, flags up to 63
+  std::uint16_t packed = 0;
+  std::memcpy(&packed, &bits, 2);
+  EXPECT_EQ(packed, 200 | 42 << 9);
+  bytes[at] = static_cast<std::byte>(packed & 0xFF), bytes[at + 1] = static_cast<std::byte>(packed >> 8);
+  Diagnostics diagnostics;
+  const std::optional<BspFile> read = ParseBsp(bytes, "leaf.bsp", diagnostics);
+  ASSERT_TRUE(read);
+  EXPECT_EQ(read->leafs[0].area, 200);
+  EXPECT_EQ(read->leafs[0].flags, 42);
+}
+
+TEST(BspLayout, VersionZeroLeafHasItsCubeAtByte30) {
+  BspFile f;
+  f.leaf_version = 0;
+  BspLeaf leaf;
+  leaf.leaf_water_data_id = 0x0102;
+  BspCompressedLightCube cube;
+  for (std::size_t i = 0; i < 6; ++i) cube.color[i] = {static_cast<std::uint8_t>(i), 0x80, 0xFF, static_cast<std::int8_t>(-static_cast<int>(i))};
+  leaf.ambient = cube;
+  f.leafs = {leaf};
+  const std::vector<std::byte> bytes = WriteBsp(f);
+  const std::vector<std::byte> record = test::LumpBytes(bytes, kLumpLeafs);
+  ASSERT_EQ(record.size(), 56u);
+  EXPECT_EQ(test::GetU32(bytes, test::LumpField(kLumpLeafs, 2)), 0u);
+  EXPECT_EQ(record[28], std::byte{0x02});  // leafWaterDataID
+  for (std::size_t i = 0; i < 6; ++i) {
+    EXPECT_EQ(record[30 + 4 * i], static_cast<std::byte>(i));
+    EXPECT_EQ(record[31 + 4 * i], std::byte{0x80});
+    EXPECT_EQ(record[32 + 4 * i], std::byte{0xFF});
+    EXPECT_EQ(record[33 + 4 * i], static_cast<std::byte>(static_cast<std::uint8_t>(-static_cast<int>(i))));
+  }
+  EXPECT_EQ(record[54], std::byte{0});
+  EXPECT_EQ(record[55], std::byte{0});
+}
+
+// dworldlight_t with every field distinct; CS:GO's version 1 inserts shadow_cast_offset at 36.
+TEST(BspLayout, WorldLightRecordsInBothVersions) {
+  BspWorldLight w;
+  w.origin = {1, 2, 3}, w.intensity = {4, 5, 6}, w.normal = {7, 8, 9}, w.shadow_cast_offset = {10, 11, 12};
+  w.cluster = 13, w.type = BspEmitType::kSkyAmbient, w.style = 14;
+  w.stopdot = 15, w.stopdot2 = 16, w.exponent = 17, w.radius = 18, w.constant_attn = 19, w.linear_attn = 20, w.quadratic_attn = 21;
+  w.flags = 22, w.texinfo = 23, w.owner = 24;
+  for (const int version : {0, 1}) {
+    BspFile f;
+    f.ldr.worldlights = {w};
+    f.lumps[kLumpWorldlights].version = version;
+    Assembler a;
+    for (int v = 1; v <= (version == 1 ? 12 : 9); ++v) a.F32(static_cast<float>(v));
+    a.U32(13), a.U32(5), a.U32(14);
+    for (int v = 15; v <= 21; ++v) a.F32(static_cast<float>(v));
+    a.U32(22), a.U32(23), a.U32(24);
+    ASSERT_EQ(a.bytes.size(), version == 1 ? 100u : 88u);
+    EXPECT_EQ(test::LumpBytes(WriteBsp(f), kLumpWorldlights), a.bytes) << version;
+  }
+}
+
+TEST(BspLayout, LightingSamplesAndLeafAmbientRecords) {
+  BspFile f;
+  f.leafs.resize(1);
+  f.hdr.samples = {{1, 2, 3, -4}};
+  f.ldr.leaf_ambient_index = {{2, 0x0304}};
+  BspLeafAmbientLighting s;
+  for (std::size_t i = 0; i < 6; ++i) s.cube.color[i] = {static_cast<std::uint8_t>(10 + i), 0, 0, 1};
+  s.x = 0x41, s.y = 0x42, s.z = 0x43, s.pad = 0;
+  f.ldr.leaf_ambient_lighting = {s, s};
+  f.hdr.leaf_ambient_lighting = {s};  // no HDR index: the older 24-byte cube per leaf
+  const std::vector<std::byte> bytes = WriteBsp(f);
+  Assembler sample;
+  sample.U8(1), sample.U8(2), sample.U8(3), sample.U8(0xFC);  // ColorRGBExp32: r, g, b, signed exponent
+  EXPECT_EQ(test::LumpBytes(bytes, kLumpLightingHdr), sample.bytes);
+  Assembler index;  // dleafambientindex_t: ambientSampleCount, firstAmbientSample
+  index.U16(2), index.U16(0x0304);
+  EXPECT_EQ(test::LumpBytes(bytes, kLumpLeafAmbientIndex), index.bytes);
+  Assembler cube;
+  for (std::uint8_t i = 0; i < 6; ++i) cube.U8(static_cast<std::uint8_t>(10 + i)), cube.U8(0), cube.U8(0), cube.U8(1);
+  Assembler lighting;  // dleafambientlighting_t: cube, x, y, z, pad
+  for (int k = 0; k < 2; ++k) {
+    lighting.bytes.insert(lighting.bytes.end(), cube.bytes.begin(), cube.bytes.end());
+    lighting.U8(0x41), lighting.U8(0x42), lighting.U8(0x43), lighting.U8(0);
+  }
+  EXPECT_EQ(test::LumpBytes(bytes, kLumpLeafAmbientLighting), lighting.bytes);
+  EXPECT_EQ(test::LumpBytes(bytes, kLumpLeafAmbientLightingHdr), cube.bytes);
 }
 
 }  // namespace
