@@ -16,6 +16,7 @@
 #include "engine/buildcubemaps.h"
 #include "vbsp/mapcompile.h"
 #include "engine/mapload.h"
+#include "engine/sky.h"
 #include "materialsystem/vmt.h"
 #include "shaderapi/queuedshaderapi.h"
 #include "tier1/atomicfile.h"
@@ -234,6 +235,7 @@ bool Renderer::Impl::LoadBsp(const RenderSetup& setup, Diagnostics& diagnostics)
   if (setup.rebuild_cubemaps) options.rebuilt = setup.cache;
   auto source = LoadBspMapSource(*bsp, options, *materials, diagnostics);
   if (!source) return false;
+  source->skybox3d = LoadSkybox3D(*bsp, source->map, source->lightmap.has_value(), diagnostics);
   scene = Scene::FromSource(std::move(*source), setup.games, *materials, *api, diagnostics);
   return scene != nullptr;
 }

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -13,8 +14,13 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include "bspfile/bspfaces.h"
+#include "engine/bsplighting.h"
+#include "engine/bspmap.h"
+#include "engine/mapsource.h"
 #include "materialsystem/imaterialsystem.h"
 #include "tier1/diagnostic.h"
+#include "vbsp/worldmesh.h"
 #include "vmf/vmf.h"
 
 namespace p9 {
@@ -51,26 +57,81 @@ std::array<SkyVertex, 4> SkyFaceQuad(int face);
 // 16384 (half of Camera's default far plane) when the rows are not such a projection.
 float SkyDistance(const std::array<float, 16>& view_projection);
 
+// ---- the 3D skybox (sky_camera; docs/entities.md "3D skybox") -------------------------------
+// Source's CSkyboxView draws the map's skybox room from eye_s = origin + eye / scale with the
+// main view's angles. A room point p then shows where the world point scale (p - origin) would,
+// seen from the eye: that is the transform the room is drawn with here (SkyboxToWorld).
+struct SkyCamera {
+  glm::dvec3 origin{0.0};
+  double scale = 16;  // the entity's "scale", 16 when missing or 0
+  DrawOwner owner;
+};
+// The first sky_camera (nullopt when none; a bad "origin" or "scale" is a warning and nullopt).
+[[nodiscard]] std::optional<SkyCamera> FindSkyCamera(const VmfMap& map, Diagnostics& diagnostics);
+
+// The world faces of the 3D skybox: those LUMP_LEAFFACES lists for every leaf in the area of the
+// leaf that contains `point` (the engine draws the sky view from there; areas are separated by
+// areaportals and the skybox room is an area of its own). Ascending, once each. Empty with
+// `problem` set when the point is outside the tree or in a solid leaf, or an index is bad.
+[[nodiscard]] std::vector<int> SkyboxAreaFaces(const BspFile& file, const glm::vec3& point, std::string& problem);
+
+// The skybox room as drawn geometry: the drawn faces among `area_faces`, batched by material, with
+// each triangle's coordinates in the map's own lightmap page when `page` is given.
+struct Skybox3D {
+  SkyCamera camera;
+  WorldMesh mesh;
+  std::vector<std::array<glm::vec2, 3>> lightmap_uvs;  // per triangle; empty: the room is lit per pixel
+};
+Skybox3D BuildSkybox3D(const SkyCamera& camera, const std::vector<BspDrawFace>& faces, const std::vector<int>& area_faces,
+                       const BspLightmapPage* page);
+
+// A compiled map's 3D skybox (FindSkyCamera, SkyboxAreaFaces, BuildSkybox3D; the lightmap page is
+// rebuilt as LoadBspMapSource builds it when `lit`); null without a sky_camera. Problems are one
+// warning naming the map and the sky_camera, and give null.
+[[nodiscard]] std::shared_ptr<const Skybox3D> LoadSkybox3D(const BspMap& map, const VmfMap& entities, bool lit, Diagnostics& diagnostics);
+
+// scale * (p - origin) as matrix3x4_t rows (InstanceContext::model_to_world).
+std::array<float, 12> SkyboxToWorld(const glm::dvec3& origin, double scale);
+// `rows` (a ViewProjection) with its far plane `scale` times as far: the sky room is drawn
+// `scale` times larger, and Source's sky view keeps the far plane in room units.
+std::array<float, 16> SkyboxViewProjection(const std::array<float, 16>& rows, double scale);
+
 class SkyBox {
  public:
-  // The sky of worldspawn's "skyname" (none: nullptr, silently). This renderer is HDR, so the
-  // "<name>_hdr" faces are used when all six exist, else "<name>"'s. A missing face is one warning
-  // naming its material, and nullptr: the sky is not drawn (black, the view's clear colour).
-  [[nodiscard]] static std::unique_ptr<SkyBox> Load(const VmfMap& map, IMaterialSystem& materials, IShaderAPI& api, Diagnostics& diagnostics);
+  // The sky of worldspawn's "skyname" and the 3D skybox `room` (a BSP's, LoadSkybox3D; null for
+  // a VMF, whose sky_camera is then one warning: a VMF has no leaves or areas). This renderer is
+  // HDR, so the "<name>_hdr" faces are used when all six exist, else "<name>"'s. A missing face is
+  // one warning naming its material, and the 2D sky is not drawn (black, the view's clear colour).
+  // nullptr when there is neither sky.
+  [[nodiscard]] static std::unique_ptr<SkyBox> Load(const VmfMap& map, std::shared_ptr<const Skybox3D> room, IMaterialSystem& materials,
+                                                    IShaderAPI& api, Diagnostics& diagnostics);
   ~SkyBox();
   SkyBox(const SkyBox&) = delete;
   SkyBox& operator=(const SkyBox&) = delete;
 
   const std::string& Name() const { return name_; }
-  // Draws the six faces around view.eye_position (the view state must already be set). Appends
-  // (material, shader) per device draw to `drawn` when given.
-  void Draw(IMaterialSystem& materials, const MaterialViewState& view, std::vector<std::pair<std::string, std::string>>* drawn) const;
+  bool HasRoom() const { return room_ != nullptr; }
+  // Draws the six faces around view.eye_position (depth neither tested nor written), then the 3D
+  // skybox room (SkyboxToWorld, SkyboxViewProjection, the world's `instance` for its lighting)
+  // and clears depth, as Source clears it between the sky view and the world; the view state is
+  // `view` again after. Appends (material, shader, owner) per device draw to `drawn` when given.
+  struct Drawn {
+    std::string material, shader;
+    DrawOwner owner;
+  };
+  void Draw(const MaterialViewState& view, const InstanceContext& instance, std::vector<Drawn>* drawn) const;
 
  private:
-  SkyBox() = default;
-  std::string name_;
+  SkyBox(IMaterialSystem& materials, IShaderAPI& api) : materials_(materials), api_(api) {}
+  void DrawRoom(const MaterialViewState& view, const InstanceContext& instance, std::vector<Drawn>* drawn) const;
+  IMaterialSystem& materials_;
+  IShaderAPI& api_;
+  std::string name_;  // empty: no 2D sky
+  DrawOwner world_;
   std::array<IMaterial*, 6> faces_{};
   std::array<MeshHandle, 6> meshes_{};
+  std::shared_ptr<const Skybox3D> room_;
+  std::vector<std::pair<IMaterial*, MeshHandle>> room_batches_;
 };
 
 }  // namespace p9
