@@ -818,6 +818,32 @@ def prop_torus_texture():
     return img
 
 
+# The 2D sky every map's worldspawn names ("skyname" "sky_day01_01", Hammer's default): six faces
+# skybox/sky_day01_01{rt,lf,bk,ft,up,dn} (docs/entities.md "Sky"). The side faces are a horizon
+# gradient with their compass letter (rt is +X, east; bk +Y, north), up a zenith blue, dn the
+# ground; each has the wall textures' arrows (image top and +u) so a turned face shows.
+SKY_FACES = (("rt", "E"), ("lf", "W"), ("bk", "N"), ("ft", "S"), ("up", None), ("dn", None))
+
+
+def sky_texture(suffix, label):
+    img = Image(128, 128, (0, 0, 0))
+    for y in range(128):
+        k = y / 127.0
+        if suffix == "up":
+            c = (70, 110, 190)
+        elif suffix == "dn":
+            c = (72, 64, 52)
+        else:  # zenith blue at the top to a pale horizon at the bottom
+            c = (int(round(70 + 120 * k)), int(round(110 + 100 * k)), int(round(190 + 40 * k)))
+        img.fill_rect(0, y, 128, y + 1, c)
+    light_ = (245, 245, 240)
+    arrow_up(img, 8, 10, 18, 26, light_)
+    arrow_right(img, 98, 14, 24, 17, light_)
+    if label is not None:
+        img.glyph(label, 64, 64, 10, light_, (20, 20, 20), border=3)
+    return img
+
+
 # --------------------------------------------------------------------------------------------
 # Materials (VMT)
 
@@ -858,6 +884,10 @@ def write_materials():
         write_text(os.path.join(mat, "parallax9", name + ".vmt"),
                    vmt("VertexLitGeneric", [("$basetexture", "parallax9/" + name), ("$envmap", "env_cubemap"),
                                             ("$envmaptint", tint), ("$surfaceprop", "metal")]))
+    for suffix, label in SKY_FACES:
+        name = "sky_day01_01" + suffix
+        sky_texture(suffix, label).png(os.path.join(mat, "skybox", name + ".png"))
+        write_text(os.path.join(mat, "skybox", name + ".vmt"), vmt("Sky", [("$basetexture", "skybox/" + name), ("$nofog", "1")]))
     for name, colour, keys in (("toolsnodraw", (220, 200, 40), [("%compilenodraw", "1")]),
                                ("toolsskip", (200, 60, 200), [("%compilenodraw", "1"), ("%compileskip", "1")]),
                                ("toolstrigger", (230, 130, 30), [("%compiletrigger", "1"), ("%compilenodraw", "1")])):
