@@ -183,10 +183,10 @@ std::unique_ptr<SkyBox> SkyBox::Load(const VmfMap& map, std::shared_ptr<const Sk
   std::unique_ptr<SkyBox> sky(new SkyBox(materials, api));
   sky->world_ = {map.world.classname, "", map.world.id};
   if (const std::string name(map.world.GetOr("skyname", "")); !name.empty()) {
+    // R_LoadNamedSkys loads skybox/<name><suffix> whatever the HDR mode: an HDR sky is the same
+    // materials' $hdrcompressedtexture / $hdrbasetexture, which the Sky shader picks.
     std::string missing;
-    if (FindFaces(name + "_hdr", materials, sky->faces_, missing)) {
-      sky->name_ = name + "_hdr";
-    } else if (FindFaces(name, materials, sky->faces_, missing)) {
+    if (FindFaces(name, materials, sky->faces_, missing)) {
       sky->name_ = name;
     } else {
       diagnostics.Warning({map.file, 0, 0}, "worldspawn \"skyname\" " + QuoteForMessage(name) + ": material " + QuoteForMessage(missing) +
@@ -250,7 +250,9 @@ void SkyBox::Draw(const MaterialViewState& view, const InstanceContext& instance
         for (int p = 0; p < passes; ++p) drawn->push_back({faces_[i]->GetName(), faces_[i]->GetShaderName(), world_});
     }
   }
-  if (room_) DrawRoom(view, instance, drawn);
+  // The analysis outputs (reflection, positions, normals) describe the world's own surfaces, not
+  // the room seen at another place and scale.
+  if (room_ && view.output_mode == 0) DrawRoom(view, instance, drawn);
 }
 
 void SkyBox::DrawRoom(const MaterialViewState& view, const InstanceContext& instance, std::vector<Drawn>* drawn) const {

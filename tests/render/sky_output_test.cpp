@@ -11,6 +11,7 @@
 #include "bspfile/bspfile.h"
 #include "engine/renderer.h"
 #include "engine/sky.h"
+#include "../materialsystem/vtf_writer.h"
 #include "render_fixture.h"
 #include "scratch_dir.h"
 
@@ -141,6 +142,32 @@ TEST_F(SkyTest, BuildcubemapsCapturesTheSky) {
     EXPECT_EQ(coloured, 3) << "cube face " << face;
     EXPECT_EQ(white, 1) << "cube face " << face;
   }
+}
+
+// sky_hdr_dx9's order: $hdrcompressedtexture (rgb * a * 8, read without sRGB decode) over
+// $hdrbasetexture over $basetexture. bk gets a compressed texel (255, 64, 0, 64): linear
+// (1 x 64/255 x 8, 64/255 x 64/255 x 8, 0) = (2.0078, 0.5039, 0); ft an $hdrbasetexture of sRGB
+// byte 128 grey (0.2159) over its yellow $basetexture.
+TEST_F(SkyTest, HdrTexturesInSkyHdrDx9sOrder) {
+  const auto materials = dir_ / "game" / "materials" / "skybox";
+  // VTFs (RGBA8888), whose bytes reach the device as written (an image file's alpha would be
+  // associated with its colour on load).
+  test::Bytes rgbs, grey;
+  for (int i = 0; i < 16; ++i) rgbs.U8(255), rgbs.U8(64), rgbs.U8(0), rgbs.U8(64), grey.U8(128), grey.U8(128), grey.U8(128), grey.U8(255);
+  test::SaveBytes((materials / "p9sky_rgbs.vtf").string(), test::WriteVtf({}, rgbs.data));
+  test::SaveBytes((materials / "p9sky_grey.vtf").string(), test::WriteVtf({}, grey.data));
+  WriteText(materials / "p9skybk.vmt", "\"Sky\"\n{\n\t\"$basetexture\" \"skybox/p9skybk\"\n\t\"$hdrbasetexture\" \"skybox/p9sky_grey\"\n"
+                                       "\t\"$hdrcompressedtexture\" \"skybox/p9sky_rgbs\"\n}\n");
+  WriteText(materials / "p9skyft.vmt", "\"Sky\"\n{\n\t\"$basetexture\" \"skybox/p9skyft\"\n\t\"$hdrbasetexture\" \"skybox/p9sky_grey\"\n}\n");
+  Diagnostics d;
+  auto renderer = Open(dir_, Vmf("\t\"skyname\" \"p9sky\"\n", BoxSolid(2, {-8, -8, -2000}, {8, 8, -1990}, "TOOLS/TOOLSNODRAW")), d);
+  ASSERT_NE(renderer, nullptr) << d.ToString();
+  const Image bk = renderer->Render(View(0, 90), std::nullopt, false).image;
+  EXPECT_NEAR(Pixel(bk, 40, 40)[0], 8.0 * 64 / 255, 0.01);
+  EXPECT_NEAR(Pixel(bk, 40, 40)[1], 8.0 * 64 / 255 * 64 / 255, 0.005);
+  EXPECT_NEAR(Pixel(bk, 40, 40)[2], 0.0, 0.001);
+  const Image ft = renderer->Render(View(0, -90), std::nullopt, false).image;
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(Pixel(ft, 40, 40)[c], 0.21586, 0.002) << c;
 }
 
 TEST_F(SkyTest, MissingFaceIsOneWarningAndNoSky) {

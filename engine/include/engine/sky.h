@@ -99,9 +99,10 @@ std::array<float, 16> SkyboxViewProjection(const std::array<float, 16>& rows, do
 class SkyBox {
  public:
   // The sky of worldspawn's "skyname" and the 3D skybox `room` (a BSP's, LoadSkybox3D; null for
-  // a VMF, whose sky_camera is then one warning: a VMF has no leaves or areas). This renderer is
-  // HDR, so the "<name>_hdr" faces are used when all six exist, else "<name>"'s. A missing face is
-  // one warning naming its material, and the 2D sky is not drawn (black, the view's clear colour).
+  // a VMF, whose sky_camera is then one warning: a VMF has no leaves or areas). The faces are
+  // skybox/<name><suffix> as R_LoadNamedSkys loads them (their HDR textures are the Sky shader's
+  // business). A missing face is one warning naming its material, and the 2D sky is not drawn
+  // (black, the view's clear colour; Source would try sky_urb01 instead).
   // nullptr when there is neither sky.
   [[nodiscard]] static std::unique_ptr<SkyBox> Load(const VmfMap& map, std::shared_ptr<const Skybox3D> room, IMaterialSystem& materials,
                                                     IShaderAPI& api, Diagnostics& diagnostics);
