@@ -235,7 +235,7 @@ bool Renderer::Impl::LoadBsp(const RenderSetup& setup, Diagnostics& diagnostics)
   if (setup.rebuild_cubemaps) options.rebuilt = setup.cache;
   auto source = LoadBspMapSource(*bsp, options, *materials, diagnostics);
   if (!source) return false;
-  source->skybox3d = LoadSkybox3D(*bsp, source->map, source->lightmap.has_value(), diagnostics);
+  source->sky = LoadSkySource(*bsp, source->map, source->lightmap.has_value(), diagnostics);
   scene = Scene::FromSource(std::move(*source), setup.games, *materials, *api, diagnostics);
   return scene != nullptr;
 }

@@ -458,7 +458,7 @@ std::unique_ptr<Scene> Scene::FromSource(MapSource source, const std::vector<std
   impl->BuildWorld(std::move(source.world), std::move(source.lightmap), diagnostics);
   impl->BuildProps(games, diagnostics);
   impl->UpdatePropInstances();
-  impl->sky = SkyBox::Load(impl->map, source.skybox3d, materials, api, diagnostics);
+  impl->sky = SkyBox::Load(impl->map, source.sky, materials, api, diagnostics);
   return std::unique_ptr<Scene>(new Scene(std::move(impl)));
 }
 

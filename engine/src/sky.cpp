@@ -1,9 +1,11 @@
 #include "engine/sky.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <map>
 #include <set>
+#include <string_view>
 
 #include <glm/geometric.hpp>
 
@@ -39,6 +41,13 @@ bool NearFar(const std::array<float, 16>& m, float& n, float& f) {
   const float a = glm::length(r2) / l3, c = m[11] - a * m[15];
   n = -c / a, f = a * n / (a - 1);
   return std::isfinite(f) && f > n && n > 0;
+}
+
+// tools/toolsskybox and tools/toolsskybox2d (vbsp gives them SURF_SKY / SURF_SKY2D), either slash.
+bool IsSkyMaterial(std::string_view material) {
+  std::string m(material);
+  for (char& c : m) c = c == '\\' ? '/' : static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return m == "tools/toolsskybox" || m == "tools/toolsskybox2d";
 }
 
 std::string Where(const SkyCamera& c) {
@@ -148,18 +157,42 @@ Skybox3D BuildSkybox3D(const SkyCamera& camera, const std::vector<BspDrawFace>& 
   return room;
 }
 
-std::shared_ptr<const Skybox3D> LoadSkybox3D(const BspMap& map, const VmfMap& entities, bool lit, Diagnostics& diagnostics) {
+bool BspHasSkyFaces(const BspFile& file) {
+  for (const BspFace& face : file.faces) {
+    if (face.texinfo < 0 || static_cast<std::size_t>(face.texinfo) >= file.texinfo.size()) continue;
+    const BspTexinfo& ti = file.texinfo[static_cast<std::size_t>(face.texinfo)];
+    if ((ti.flags & (kSurfSky | kSurfSky2D)) != 0) return true;
+    if (ti.texdata >= 0 && static_cast<std::size_t>(ti.texdata) < file.texdata.size() && IsSkyMaterial(file.texdata[static_cast<std::size_t>(ti.texdata)].material))
+      return true;
+  }
+  return false;
+}
+
+bool VmfHasSkyFaces(const VmfMap& map) {
+  auto has = [](const VmfEntity& e) {
+    for (const VmfSolid& solid : e.solids)
+      for (const VmfSide& side : solid.sides)
+        if (IsSkyMaterial(side.material)) return true;
+    return false;
+  };
+  return has(map.world) || std::any_of(map.entities.begin(), map.entities.end(), has);
+}
+
+std::shared_ptr<const SkySource> LoadSkySource(const BspMap& map, const VmfMap& entities, bool lit, Diagnostics& diagnostics) {
+  auto out = std::make_shared<SkySource>();
+  out->sky_faces = BspHasSkyFaces(map.file);
   const auto camera = FindSkyCamera(entities, diagnostics);
-  if (!camera) return nullptr;
+  if (!camera || !out->sky_faces) return out;
   std::string problem;
   const std::vector<int> area = SkyboxAreaFaces(map.file, glm::vec3(camera->origin), problem);
   if (!problem.empty()) {
     diagnostics.Warning({map.path.string(), 0, 0}, Where(*camera) + ": " + problem + "; no 3D skybox");
-    return nullptr;
+    return out;
   }
   std::optional<BspLightmapPage> page;
   if (lit) page = BuildBspLightmap(map.file, map.faces, problem);
-  return std::make_shared<const Skybox3D>(BuildSkybox3D(*camera, map.faces, area, page ? &*page : nullptr));
+  out->room = std::make_shared<const Skybox3D>(BuildSkybox3D(*camera, map.faces, area, page ? &*page : nullptr));
+  return out;
 }
 
 std::array<float, 12> SkyboxToWorld(const glm::dvec3& origin, double scale) {
@@ -178,8 +211,10 @@ std::array<float, 16> SkyboxViewProjection(const std::array<float, 16>& rows, do
   return out;
 }
 
-std::unique_ptr<SkyBox> SkyBox::Load(const VmfMap& map, std::shared_ptr<const Skybox3D> room, IMaterialSystem& materials, IShaderAPI& api,
+std::unique_ptr<SkyBox> SkyBox::Load(const VmfMap& map, std::shared_ptr<const SkySource> source, IMaterialSystem& materials, IShaderAPI& api,
                                      Diagnostics& diagnostics) {
+  if (!(source ? source->sky_faces : VmfHasSkyFaces(map))) return nullptr;  // the sky cannot show
+  std::shared_ptr<const Skybox3D> room = source ? source->room : nullptr;
   std::unique_ptr<SkyBox> sky(new SkyBox(materials, api));
   sky->world_ = {map.world.classname, "", map.world.id};
   if (const std::string name(map.world.GetOr("skyname", "")); !name.empty()) {
@@ -193,9 +228,9 @@ std::unique_ptr<SkyBox> SkyBox::Load(const VmfMap& map, std::shared_ptr<const Sk
                                                 " not found; the sky is not drawn");
     }
   }
-  if (!room) {
+  if (!source) {
     Diagnostics quiet;  // its key problems matter only where a 3D skybox can be drawn
-    if (const auto camera = FindSkyCamera(map, quiet); camera && !EqualsIgnoreCase(std::filesystem::path(map.file).extension().string(), ".bsp"))
+    if (const auto camera = FindSkyCamera(map, quiet))
       diagnostics.Warning({map.file, 0, 0}, Where(*camera) + ": the 3D skybox is drawn for compiled maps (.bsp) only (a VMF has no leaves or areas); "
                                                              "only the 2D sky is drawn");
   }

@@ -95,7 +95,7 @@ class SkyTest : public ::testing::Test {
 // yaw of 0).
 TEST_F(SkyTest, EachAxisShowsItsFaceUprightWithTheMarkTopLeft) {
   Diagnostics d;
-  auto renderer = Open(dir_, Vmf("\t\"skyname\" \"p9sky\"\n", BoxSolid(2, {-8, -8, -2000}, {8, 8, -1990}, "TOOLS/TOOLSNODRAW")), d);
+  auto renderer = Open(dir_, Vmf("\t\"skyname\" \"p9sky\"\n", BoxSolid(2, {-8, -8, -2000}, {8, 8, -1990}, "TOOLS/TOOLSSKYBOX")), d);
   ASSERT_NE(renderer, nullptr) << d.ToString();
   EXPECT_EQ(d.ToString().find("skybox"), std::string::npos) << d.ToString();
   const struct {
@@ -120,7 +120,7 @@ TEST_F(SkyTest, EachAxisShowsItsFaceUprightWithTheMarkTopLeft) {
 TEST_F(SkyTest, BuildcubemapsCapturesTheSky) {
   Diagnostics d;
   const std::string cubemap = "entity\n{\n\t\"id\" \"5\"\n\t\"classname\" \"env_cubemap\"\n\t\"origin\" \"0 0 0\"\n}\n";
-  auto renderer = Open(dir_, Vmf("\t\"skyname\" \"p9sky\"\n", BoxSolid(2, {-8, -8, -2000}, {8, 8, -1990}, "TOOLS/TOOLSNODRAW"), cubemap), d);
+  auto renderer = Open(dir_, Vmf("\t\"skyname\" \"p9sky\"\n", BoxSolid(2, {-8, -8, -2000}, {8, 8, -1990}, "TOOLS/TOOLSSKYBOX"), cubemap), d);
   ASSERT_NE(renderer, nullptr) << d.ToString();
   Image strip;
   ASSERT_EQ(ReadImageFile((dir_ / "cache" / "cubemaps" / "c0_0_0.exr").string(), strip), "");
@@ -160,7 +160,7 @@ TEST_F(SkyTest, HdrTexturesInSkyHdrDx9sOrder) {
                                        "\t\"$hdrcompressedtexture\" \"skybox/p9sky_rgbs\"\n}\n");
   WriteText(materials / "p9skyft.vmt", "\"Sky\"\n{\n\t\"$basetexture\" \"skybox/p9skyft\"\n\t\"$hdrbasetexture\" \"skybox/p9sky_grey\"\n}\n");
   Diagnostics d;
-  auto renderer = Open(dir_, Vmf("\t\"skyname\" \"p9sky\"\n", BoxSolid(2, {-8, -8, -2000}, {8, 8, -1990}, "TOOLS/TOOLSNODRAW")), d);
+  auto renderer = Open(dir_, Vmf("\t\"skyname\" \"p9sky\"\n", BoxSolid(2, {-8, -8, -2000}, {8, 8, -1990}, "TOOLS/TOOLSSKYBOX")), d);
   ASSERT_NE(renderer, nullptr) << d.ToString();
   const Image bk = renderer->Render(View(0, 90), std::nullopt, false).image;
   EXPECT_NEAR(Pixel(bk, 40, 40)[0], 8.0 * 64 / 255, 0.01);
@@ -170,10 +170,23 @@ TEST_F(SkyTest, HdrTexturesInSkyHdrDx9sOrder) {
   for (int c = 0; c < 3; ++c) EXPECT_NEAR(Pixel(ft, 40, 40)[c], 0.21586, 0.002) << c;
 }
 
-TEST_F(SkyTest, MissingFaceIsOneWarningAndNoSky) {
+// Source draws the sky only when a sky surface is in view: a map without any (a closed room of
+// ordinary walls) loads no sky material, warns of none, and draws nothing for it.
+TEST_F(SkyTest, AMapWithoutSkyFacesDrawsNoSky) {
   std::filesystem::remove(dir_ / "game" / "materials" / "skybox" / "p9skyup.vmt");
   Diagnostics d;
   auto renderer = Open(dir_, Vmf("\t\"skyname\" \"p9sky\"\n", BoxSolid(2, {-8, -8, -2000}, {8, 8, -1990}, "TOOLS/TOOLSNODRAW")), d);
+  ASSERT_NE(renderer, nullptr) << d.ToString();
+  EXPECT_EQ(d.ToString().find("skybox"), std::string::npos) << d.ToString();
+  const RenderedView view = renderer->Render(View(0, 0), std::nullopt, false);
+  EXPECT_TRUE(view.draws.empty()) << view.draws.size();
+  EXPECT_EQ(Pixel(view.image, 32, 32)[0], 0.0f);
+}
+
+TEST_F(SkyTest, MissingFaceIsOneWarningAndNoSky) {
+  std::filesystem::remove(dir_ / "game" / "materials" / "skybox" / "p9skyup.vmt");
+  Diagnostics d;
+  auto renderer = Open(dir_, Vmf("\t\"skyname\" \"p9sky\"\n", BoxSolid(2, {-8, -8, -2000}, {8, 8, -1990}, "TOOLS/TOOLSSKYBOX")), d);
   ASSERT_NE(renderer, nullptr) << d.ToString();
   const std::string text = d.ToString();
   EXPECT_NE(text.find("'skybox/p9skyup' not found; the sky is not drawn"), std::string::npos) << text;
@@ -237,7 +250,12 @@ std::filesystem::path WriteSkyRoomBsp(const std::filesystem::path& dir, const ch
   }
   BspFace face;
   face.planenum = 1, face.firstedge = 0, face.numedges = 4, face.texinfo = 0;
-  f.faces = {face};
+  BspFace sky = face;  // a SURF_SKY face (never drawn), so the sky shows
+  sky.texinfo = 1;
+  BspTexinfo sky_info = ti;
+  sky_info.flags = kSurfSky;
+  f.texinfo.push_back(sky_info);
+  f.faces = {face, sky};
   BspNode root;
   root.planenum = 0, root.children = {-3, -2};  // x >= 1000: leaf 2 (the room); else leaf 1
   f.nodes = {root};

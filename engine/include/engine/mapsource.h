@@ -19,7 +19,7 @@
 
 namespace p9 {
 
-struct Skybox3D;  // engine/sky.h
+struct SkySource;  // engine/sky.h
 
 // Who a draw belongs to, for the per-draw trace.
 struct DrawOwner {
@@ -45,8 +45,9 @@ struct MapSource {
   // How models are lit when the map says (a BSP's leaf ambient samples and world lights);
   // null: from the light entities, as a VMF.
   std::shared_ptr<const BspModelLighting> model_lighting;
-  // The 3D skybox room around the map's sky_camera (a BSP's, engine/sky.h LoadSkybox3D); null: none.
-  std::shared_ptr<const Skybox3D> skybox3d = nullptr;
+  // A compiled map's sky faces and 3D skybox room (engine/sky.h LoadSkySource); null for a VMF,
+  // whose sides say where its sky is.
+  std::shared_ptr<const SkySource> sky = nullptr;
 };
 
 // A VMF and its compile output: brushes rebuilt from the VMF (the compile output keeps no mesh),

@@ -85,10 +85,24 @@ struct Skybox3D {
 Skybox3D BuildSkybox3D(const SkyCamera& camera, const std::vector<BspDrawFace>& faces, const std::vector<int>& area_faces,
                        const BspLightmapPage* page);
 
-// A compiled map's 3D skybox (FindSkyCamera, SkyboxAreaFaces, BuildSkybox3D; the lightmap page is
-// rebuilt as LoadBspMapSource builds it when `lit`); null without a sky_camera. Problems are one
-// warning naming the map and the sky_camera, and give null.
-[[nodiscard]] std::shared_ptr<const Skybox3D> LoadSkybox3D(const BspMap& map, const VmfMap& entities, bool lit, Diagnostics& diagnostics);
+// Whether the sky can show anywhere: Source draws the sky only when a sky surface is in view
+// (R_DrawSkyBox runs for a view whose visible surfaces include one); parallax9 has no visibility,
+// so it draws the sky when the map has such a face at all. A BSP face whose texinfo has SURF_SKY
+// or SURF_SKY2D; a VMF side of tools/toolsskybox or tools/toolsskybox2d (what vbsp flags so).
+bool BspHasSkyFaces(const BspFile& file);
+bool VmfHasSkyFaces(const VmfMap& map);
+
+// What a compiled map says about its sky (a VMF's is read from its sides by SkyBox::Load).
+struct SkySource {
+  bool sky_faces = false;
+  std::shared_ptr<const Skybox3D> room;  // null: no 3D skybox
+};
+
+// A compiled map's sky: BspHasSkyFaces, and the 3D skybox (FindSkyCamera, SkyboxAreaFaces,
+// BuildSkybox3D; the lightmap page is rebuilt as LoadBspMapSource builds it when `lit`), null
+// without a sky_camera or without sky faces. Problems are one warning naming the map and the
+// sky_camera, and no room.
+[[nodiscard]] std::shared_ptr<const SkySource> LoadSkySource(const BspMap& map, const VmfMap& entities, bool lit, Diagnostics& diagnostics);
 
 // scale * (p - origin) as matrix3x4_t rows (InstanceContext::model_to_world).
 std::array<float, 12> SkyboxToWorld(const glm::dvec3& origin, double scale);
@@ -98,13 +112,15 @@ std::array<float, 16> SkyboxViewProjection(const std::array<float, 16>& rows, do
 
 class SkyBox {
  public:
-  // The sky of worldspawn's "skyname" and the 3D skybox `room` (a BSP's, LoadSkybox3D; null for
-  // a VMF, whose sky_camera is then one warning: a VMF has no leaves or areas). The faces are
+  // The sky of worldspawn's "skyname" and the 3D skybox room of `source` (a BSP's, LoadSkySource;
+  // null for a VMF, whose sky faces are read from its sides and whose sky_camera is one warning:
+  // a VMF has no leaves or areas). Nothing is loaded, and nullptr returned, when the map has no
+  // sky face (the sky cannot show). The faces are
   // skybox/<name><suffix> as R_LoadNamedSkys loads them (their HDR textures are the Sky shader's
   // business). A missing face is one warning naming its material, and the 2D sky is not drawn
   // (black, the view's clear colour; Source would try sky_urb01 instead).
   // nullptr when there is neither sky.
-  [[nodiscard]] static std::unique_ptr<SkyBox> Load(const VmfMap& map, std::shared_ptr<const Skybox3D> room, IMaterialSystem& materials,
+  [[nodiscard]] static std::unique_ptr<SkyBox> Load(const VmfMap& map, std::shared_ptr<const SkySource> source, IMaterialSystem& materials,
                                                     IShaderAPI& api, Diagnostics& diagnostics);
   ~SkyBox();
   SkyBox(const SkyBox&) = delete;
