@@ -45,6 +45,14 @@ p9_cli_test(NAME cli.render_bsp_trace
   FILES ${P9_BSP_OUT}/render/out.png
   FILE_MATCHES ${P9_BSP_OUT}/render/trace.json
     "\"material\": \"maps/p9_box/dev/p9_floor_0_0_64\".*\"name\": \"g_EnvmapOrigin\"")
+# Without --camera a BSP starts at a player spawn; the fixture has none, so at its first info_target.
+p9_cli_test(NAME cli.render_bsp_default_camera
+  CLEAN ${P9_BSP_OUT}/render_default
+  BEFORE ${P9_MAKE_BSP} ${P9_BSP_OUT}/render_default
+  COMMAND $<TARGET_FILE:parallax9> render ${P9_BSP_OUT}/render_default/p9_box.bsp --game ${P9_BSP_OUT}/render_default/game
+          --size 64x48 -o ${P9_BSP_OUT}/render_default/out.exr
+  OUTPUT "wrote .*out\\.exr \\(64x48, [0-9]+ draws, camera info_target 'view_main' id 3, linear\\)" NOT_OUTPUT "error"
+  FILES ${P9_BSP_OUT}/render_default/out.exr)
 p9_cli_test(NAME cli.render_bsp_placeholder_warns
   CLEAN ${P9_BSP_OUT}/render_placeholder
   BEFORE ${P9_MAKE_BSP} ${P9_BSP_OUT}/render_placeholder --placeholder

@@ -54,3 +54,10 @@ p9_cli_test(NAME cli.render_blend_out_of_range
   COMMAND $<TARGET_FILE:parallax9> render ${P9_TWO_ROOMS} --blend 5 -o ${P9_RENDER_OUT}/cli_blend/bad.png
   EXIT 2 OUTPUT "--blend '5': not in range 1 to 4"
   ABSENT ${P9_RENDER_OUT}/cli_blend/bad.png)
+# Without --camera: a VMF's point_camera, named on the output line with the PNG's transform.
+p9_cli_test(NAME cli.render_default_camera
+  CLEAN ${P9_RENDER_OUT}/cli_default/box.png
+  COMMAND $<TARGET_FILE:parallax9> render ${P9_BOX} --size 64x48 --cubemap-size 16 -o ${P9_RENDER_OUT}/cli_default/box.png
+  OUTPUT "wrote .*box\\.png \\(64x48, [0-9]+ draws, camera point_camera 'view_main' id 57, sRGB, tonemap scale 1 \\(default\\)\\)"
+  NOT_OUTPUT "error|warning"
+  FILES ${P9_RENDER_OUT}/cli_default/box.png)
