@@ -198,9 +198,13 @@ TEST_F(SkyTest, MissingFaceIsOneWarningAndNoSky) {
 // Byte 128 in an sRGB texture is linear ((128/255 + 0.055) / 1.055)^2.4 = 0.21586; unlit
 // (UnlitGeneric, $color 1) it reaches the linear buffer as that, the EXR keeps it, and the PNG
 // encodes it back to 128.
-TEST(OutputTransform, SrgbTextureUnlitWritesItsOwnByteToPngAndLinearToExr) {
-  const auto dir = test::ScratchDir("render_tests", "output_transform");
-  WriteText(dir / "game" / "materials" / "test" / "grey.vmt", "\"UnlitGeneric\"\n{\n\t\"$basetexture\" \"test/grey\"\n}\n");
+// The same through LightmappedGeneric in a map without light entities, which is fullbright (an
+// ambient cube of 1, no lights: lighting exactly 1; docs/stdshaders.md "Lighting").
+class OutputTransform : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(OutputTransform, SrgbTextureAtLightingOneWritesItsOwnByteToPngAndLinearToExr) {
+  const auto dir = test::ScratchDir("render_tests", std::string("output_transform_") + GetParam());
+  WriteText(dir / "game" / "materials" / "test" / "grey.vmt", "\"" + std::string(GetParam()) + "\"\n{\n\t\"$basetexture\" \"test/grey\"\n}\n");
   Image grey(4, 4);
   for (std::size_t i = 0; i < grey.pixels.size(); ++i) grey.pixels[i] = i % 4 == 3 ? 1.0f : 128.0f / 255.0f;
   ASSERT_EQ(WriteImageFile((dir / "game" / "materials" / "test" / "grey.png").string(), grey), "");
@@ -222,6 +226,8 @@ TEST(OutputTransform, SrgbTextureUnlitWritesItsOwnByteToPngAndLinearToExr) {
     EXPECT_NEAR(Pixel(exr, 32, 32)[c], linear, 1e-3) << "channel " << c;  // half float: 11 bits
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(Shaders, OutputTransform, ::testing::Values("UnlitGeneric", "LightmappedGeneric"));
 
 // A BSP of two areas split at x = 1000: the player's side (area 1, no faces: the view sees only
 // the sky) and the skybox room (area 2) holding one red quad facing down, x 2052..2062,
