@@ -2,6 +2,8 @@
 // file stays until Commit, nothing is left beside it), and errors that name the path.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include "bitmap/imageio.h"
@@ -81,6 +83,32 @@ TEST(ImageFiles, ErrorsNameThePath) {
   e = ReadImageFile((dir / "missing.png").string(), image);
   EXPECT_NE(e.find("missing.png"), std::string::npos) << e;
   EXPECT_EQ(FileCount(dir), 0u);
+}
+
+// The output transform against values worked out by hand from IEC 61966-2-1: 0.1 encodes to
+// 1.055 x 0.1^(1/2.4) - 0.055 = 0.349190, 0.002 (the linear segment) to 12.92 x 0.002 = 0.02584;
+// the scale applies before the clamp; alpha is clamped, not encoded; NaN and negatives are 0.
+TEST(DisplayEncode, ScalesClampsAndEncodesSrgb) {
+  Image linear(2, 2);
+  const float values[16] = {0.1f, 0.002f, 0.5f, 1.5f, 2.0f, -1.0f, std::nanf(""), 0.25f, 0.21586f, 1.0f, 0.0f, 1.0f, 0.0031308f, 0.04f, 0.9f, 0.5f};
+  std::copy(std::begin(values), std::end(values), linear.pixels.begin());
+  const Image e = DisplayEncode(linear);
+  EXPECT_NEAR(e.pixels[0], 0.349190f, 1e-5f);
+  EXPECT_NEAR(e.pixels[1], 0.02584f, 1e-6f);
+  EXPECT_NEAR(e.pixels[2], 0.735357f, 1e-5f);
+  EXPECT_EQ(e.pixels[3], 1.0f) << "alpha clamped";
+  EXPECT_FLOAT_EQ(e.pixels[4], 1.0f) << "over 1 clamps";
+  EXPECT_EQ(e.pixels[5], 0.0f);
+  EXPECT_EQ(e.pixels[6], 0.0f) << "NaN writes 0";
+  EXPECT_EQ(e.pixels[7], 0.25f) << "alpha not encoded";
+  EXPECT_NEAR(e.pixels[8] * 255.0f, 128.0f, 0.01f) << "the decode of byte 128 encodes back to it";
+  EXPECT_NEAR(e.pixels[12], 0.04045f, 1e-5f) << "the two segments meet";
+  const Image half = DisplayEncode(linear, 0.5f);
+  EXPECT_NEAR(half.pixels[4], 1.0f, 1e-6f) << "2.0 x 0.5";
+  EXPECT_NEAR(half.pixels[2], LinearToSrgb(0.25f), 1e-7f);
+  EXPECT_NEAR(half.pixels[3], 1.0f, 1e-7f) << "alpha is not scaled";
+  EXPECT_NEAR(SrgbToLinear(LinearToSrgb(0.3f)), 0.3f, 1e-6f);
+  EXPECT_NEAR(SrgbToLinear(128.0f / 255.0f), 0.2158605f, 1e-6f);
 }
 
 }  // namespace
