@@ -26,6 +26,17 @@ p9_cli_test(NAME cli.inspect_bsp_json
          "\"pakfile\": .[^{}]*materials/maps/p9_box/c0_0_64.hdr.vtf"
          "\"faces\": 6,[^}]*\"displacements\": 1"
   NOT_OUTPUT "error")
+p9_cli_test(NAME cli.inspect_bsp_lighting
+  CLEAN ${P9_BSP_OUT}/lighting
+  BEFORE ${P9_MAKE_BSP} ${P9_BSP_OUT}/lighting --lit
+  COMMAND $<TARGET_FILE:parallax9> inspect ${P9_BSP_OUT}/lighting/p9_box.bsp --json
+  OUTPUT "\"lighting\": {[^}]*\"source\": \"hdr\",[^}]*\"faces_lit\": 5,[^}]*\"styles\": .[^0-9]*0,[^0-9]*5[^0-9]*."
+  NOT_OUTPUT "error")
+p9_cli_test(NAME cli.inspect_bsp_lighting_text
+  CLEAN ${P9_BSP_OUT}/lighting_text
+  BEFORE ${P9_MAKE_BSP} ${P9_BSP_OUT}/lighting_text --lit --version 19
+  COMMAND $<TARGET_FILE:parallax9> inspect ${P9_BSP_OUT}/lighting_text/p9_box.bsp
+  OUTPUT "lighting: hdr, 5 faces lit, light styles 0 5 \\(only style 0 is drawn\\)")
 p9_cli_test(NAME cli.inspect_bsp_placeholder
   CLEAN ${P9_BSP_OUT}/placeholder
   BEFORE ${P9_MAKE_BSP} ${P9_BSP_OUT}/placeholder --placeholder --l4d2 --version 21

@@ -1,5 +1,5 @@
 // Writes bsp_fixture.h's map for the command-line tests: make_bsp_fixture DIR [--placeholder]
-// [--version N] [--l4d2] [--lzma]. DIR gets p9_box.bsp and game/ (gameinfo.txt + base_dir.vpk).
+// [--version N] [--l4d2] [--lzma] [--lit]. DIR gets p9_box.bsp and game/ (gameinfo.txt + base_dir.vpk).
 #include <cstdio>
 #include <string>
 
@@ -7,7 +7,7 @@
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: make_bsp_fixture DIR [--placeholder] [--version N] [--l4d2] [--lzma]\n");
+    std::fprintf(stderr, "usage: make_bsp_fixture DIR [--placeholder] [--version N] [--l4d2] [--lzma] [--lit]\n");
     return 2;
   }
   p9::test::BspFixtureOptions options;
@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
     if (arg == "--placeholder") options.placeholder = true;
     else if (arg == "--l4d2") options.l4d2_header = true;
     else if (arg == "--lzma") options.lzma = true;
+    else if (arg == "--lit") options.lighting = p9::test::FixtureLighting::kBoth, options.tree = true, options.brush_entity = true, options.prop = true;
     else if (arg == "--version" && i + 1 < argc) options.version = std::stoi(argv[++i]);
     else {
       std::fprintf(stderr, "make_bsp_fixture: unknown argument '%s'\n", arg.c_str());

@@ -5,11 +5,19 @@
 
 #include <nlohmann/json.hpp>
 
+#include "engine/bsplighting.h"
 #include "engine/bspmap.h"
 #include "inspect_bsp.h"
 
 namespace p9::tools {
 namespace {
+
+// Which lumps light the world (HDR first, as the renderer reads them), how many faces have
+// style-0 luxels there, and every light style the faces use (only style 0 is drawn).
+nlohmann::ordered_json LightingJson(const BspMap& map) {
+  const BspLightingSummary s = SummarizeBspLighting(map.file);
+  return {{"source", BspLightingSourceName(s.source)}, {"faces_lit", s.faces_lit}, {"styles", s.styles}};
+}
 
 nlohmann::ordered_json BspJson(const BspMap& map) {
   nlohmann::ordered_json cubemaps = nlohmann::ordered_json::array();
@@ -31,7 +39,8 @@ nlohmann::ordered_json BspJson(const BspMap& map) {
           {"materials", materials},
           {"pakfile", pakfile},
           {"faces", map.file.faces.size()},
-          {"displacements", map.file.dispinfo.size()}};
+          {"displacements", map.file.dispinfo.size()},
+          {"lighting", LightingJson(map)}};
 }
 
 void PrintSummary(const BspMap& map) {
@@ -43,6 +52,11 @@ void PrintSummary(const BspMap& map) {
     std::printf("  cubemap %s at (%d %d %d), %d px: %s%s%s\n", c.texture.c_str(), c.origin.x, c.origin.y, c.origin.z, c.size,
                 !c.has_ldr && !c.has_hdr ? "not in the pakfile" : c.built ? "built" : "placeholder (black: buildcubemaps never ran)",
                 c.has_ldr ? ", LDR" : "", c.has_hdr ? ", HDR" : "");
+  const BspLightingSummary lighting = SummarizeBspLighting(map.file);
+  std::string styles;
+  for (int style : lighting.styles) styles += (styles.empty() ? "" : " ") + std::to_string(style);
+  std::printf("  lighting: %s, %d faces lit%s%s%s\n", std::string(BspLightingSourceName(lighting.source)).c_str(), lighting.faces_lit,
+              styles.empty() ? "" : ", light styles ", styles.c_str(), lighting.styles.size() > 1 ? " (only style 0 is drawn)" : "");
   for (const BspPatchedMaterial& m : map.materials)
     std::printf("  material %s (patches %s): $envmap %s%s\n", m.name.c_str(), m.include.c_str(), m.Param("$envmap").c_str(),
                 m.Param("$envmapparallax").empty() ? "" : ", Mapbase parallax keys");
