@@ -43,13 +43,13 @@ TEST(TreeErrors, TheBuilderMapIsClean) {
 TEST(TreeErrors, NodePlaneChildrenAndFaces) {
   const Result r = ParseLit([](BspFile& f) {
     f.nodes[1].planenum = 99;
-    f.nodes[0].children[1] = 7;
-    f.nodes[1].children[0] = -10;
+    f.nodes[0].children[1] = 2;    // one past the last node
+    f.nodes[1].children[0] = -5;   // leaf 4, one past the last leaf
     f.nodes[0].numfaces = 20;
   });
   EXPECT_MESSAGE(r, "bad\\.bsp: error: lump 5 \\(nodes\\): node 1: planenum 99 is out of range \\(11 planes\\); plane 0 is used");
-  EXPECT_MESSAGE(r, "lump 5 \\(nodes\\): node 0: children\\[1\\] 7 is out of range \\(2 nodes\\); leaf 0 is used");
-  EXPECT_MESSAGE(r, "lump 5 \\(nodes\\): node 1: children\\[0\\] -10 \\(leaf 9\\) is out of range \\(4 leafs\\)");
+  EXPECT_MESSAGE(r, "lump 5 \\(nodes\\): node 0: children\\[1\\] 2 is out of range \\(2 nodes\\); leaf 0 is used");
+  EXPECT_MESSAGE(r, "lump 5 \\(nodes\\): node 1: children\\[0\\] -5 \\(leaf 4\\) is out of range \\(4 leafs\\)");
   EXPECT_MESSAGE(r, "lump 5 \\(nodes\\): node 0: faces 0\\+20 are out of range \\(9 faces\\); the node lists no faces");
   EXPECT_EQ(r.file->nodes[1].planenum, 0);
   EXPECT_EQ(r.file->nodes[0].children[1], -1);
@@ -119,6 +119,7 @@ TEST(LightingErrors, StylesEndAtTheFirst255) {
 
 TEST(LightingErrors, HdrFacesAgainstTheHdrLumpAndSharedFaces) {
   Result r = ParseLit([](BspFile& f) { f.hdr.faces[0].lightofs = 200; });
+  ASSERT_EQ(r.file->hdr.faces.size(), 9u);
   EXPECT_MESSAGE(r, "lump 58 \\(faces_hdr\\): face 0: lightofs 200: samples 50\\+4 \\(2 x 2 luxels x 1 styles x 1\\) are out of range "
                     "\\(26 samples in lump 53 \\(lighting_hdr\\)\\)");
   EXPECT_EQ(r.file->hdr.faces[0].lightofs, -1);
