@@ -1,6 +1,7 @@
 // Writes the BSP seeds of the fuzz corpus with bspfile's own writer, from the test maps in
 // tests/bspfile/bsp_builders.h: every version and header order, LZMA lumps, a displacement,
-// static props. Usage: p9_fuzz_make_bsp_seeds CORPUS_DIR (writes bsp/).
+// static props, the tree and lighting lumps in each of their layouts.
+// Usage: p9_fuzz_make_bsp_seeds CORPUS_DIR (writes bsp/).
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -35,6 +36,19 @@ int main(int argc, char** argv) {
   ok &= Save(dir / "room_v20_lzma.bsp", p9::WriteBsp(room, {.version = 20, .l4d2_header = false, .compress = lzma}));
   ok &= Save(dir / "room_v21_l4d2.bsp", p9::WriteBsp(room, {.version = 21, .l4d2_header = true, .compress = {}}));
   ok &= Save(dir / "disp_v21.bsp", p9::WriteBsp(disp, {.version = 21, .l4d2_header = false, .compress = {}}));
+  // The tree and lighting lumps: LitBoxRoom as Source 2013 writes it (LZMA on some), and the other
+  // layouts: version-0 leaves with inline cubes, CS:GO's 100-byte world lights, per-leaf cubes.
+  const p9::BspFile lit = p9::test::LitBoxRoom();
+  ok &= Save(dir / "lit_v20_lzma.bsp", p9::WriteBsp(lit, {.version = 20, .l4d2_header = false,
+                                                          .compress = {p9::kLumpLeafs, p9::kLumpLighting, p9::kLumpLeafAmbientLighting}}));
+  p9::BspFile old_layouts = lit;
+  old_layouts.leaf_version = 0;
+  for (p9::BspLeaf& leaf : old_layouts.leafs) leaf.ambient = lit.ldr.leaf_ambient_lighting[1].cube;
+  old_layouts.ldr.leaf_ambient_index.clear(), old_layouts.ldr.leaf_ambient_lighting.clear();
+  old_layouts.hdr.leaf_ambient_index.clear();
+  old_layouts.hdr.leaf_ambient_lighting.resize(old_layouts.leafs.size());  // one cube per leaf
+  old_layouts.lumps[p9::kLumpWorldlights].version = 1;
+  ok &= Save(dir / "lit_v19_old_layouts.bsp", p9::WriteBsp(old_layouts, {.version = 19, .l4d2_header = false, .compress = {}}));
   ok &= Save(dir / "disp_v20_lzma.bsp", p9::WriteBsp(disp, {.version = 20, .l4d2_header = false, .compress = {p9::kLumpDispVerts, p9::kLumpGameLump}}));
   if (!ok) std::fprintf(stderr, "make_bsp_seeds: cannot write into %s\n", dir.string().c_str());
   return ok ? 0 : 1;

@@ -3,6 +3,7 @@
 // one-cube-per-leaf layout), TexLightToLinear and the leaf ambient look-ups.
 #include <cmath>
 
+#include <glm/ext/vector_double3.hpp>
 #include <glm/geometric.hpp>
 
 #include "context.h"
@@ -199,15 +200,18 @@ std::optional<std::array<glm::vec3, 6>> LeafAmbientBlend(const BspFile& file, co
     return out;
   }
   const LeafSamples found = SamplesOf(file, lighting, leaf);
-  if (found.samples.empty()) return std::nullopt;
-  float total = 0.0f;
+  if (found.samples.empty() || !std::isfinite(point.x) || !std::isfinite(point.y) || !std::isfinite(point.z)) return std::nullopt;
+  // In double: a far point's weights stay above zero and 65535 samples of 2^127 do not overflow,
+  // so the result, a weighted mean of the samples, is finite.
+  double total = 0.0;
+  std::array<glm::dvec3, 6> sum{};
   for (const BspLeafAmbientLighting& s : found.samples) {
-    const glm::vec3 d = SamplePosition(*found.bounds, s) - point;
-    const float factor = 1.0f / (glm::dot(d, d) + 1.0f);
+    const glm::dvec3 d = glm::dvec3(SamplePosition(*found.bounds, s)) - glm::dvec3(point);
+    const double factor = 1.0 / (glm::dot(d, d) + 1.0);
     total += factor;
-    for (std::size_t side = 0; side < 6; ++side) out[side] += s.cube.color[side].Linear() * factor;
+    for (std::size_t side = 0; side < 6; ++side) sum[side] += glm::dvec3(s.cube.color[side].Linear()) * factor;
   }
-  for (glm::vec3& side : out) side /= total;
+  for (std::size_t side = 0; side < 6; ++side) out[side] = glm::vec3(sum[side] / total);
   return out;
 }
 

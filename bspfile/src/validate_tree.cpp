@@ -166,6 +166,7 @@ void CheckLeafAmbient(const ParseContext& c, const BspFile& f, BspLighting& ligh
     c.Error(index_lump, std::to_string(index.size()) + " entries for " + std::to_string(f.leafs.size()) +
                             " leafs (one per leaf); cut or padded with entries without samples");
     index.resize(f.leafs.size());
+    if (index.empty()) samples.clear();  // no leaves: nothing can use them (and no index would mean per-leaf cubes)
   }
   for (std::size_t i = 0; i < index.size(); ++i) {
     BspLeafAmbientIndex& e = index[i];

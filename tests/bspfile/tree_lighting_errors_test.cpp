@@ -144,6 +144,16 @@ TEST(LightingErrors, LeafAmbientIndexCountRangesAndBorrowedLeaf) {
   EXPECT_MESSAGE(r, "lump 51 \\(leaf_ambient_index_hdr\\): entry 3: samples 0\\+5 are out of range \\(4 samples in lump 55");
 }
 
+// Found by fuzz_bsp: with no leaves the index is cut to nothing, and its samples go with it
+// (an empty index with samples would read as the per-leaf layout).
+TEST(LightingErrors, AnIndexWithoutLeavesTakesItsSamplesWithIt) {
+  const Result r = ParseLit([](BspFile& f) { f.leafs.clear(), f.nodes.clear(), f.models.clear(); });
+  EXPECT_MESSAGE(r, "lump 52 \\(leaf_ambient_index\\): 4 entries for 0 leafs \\(one per leaf\\)");
+  EXPECT_TRUE(r.file->ldr.leaf_ambient_index.empty());
+  EXPECT_TRUE(r.file->ldr.leaf_ambient_lighting.empty());
+  EXPECT_TRUE(r.file->hdr.leaf_ambient_lighting.empty());
+}
+
 TEST(LightingErrors, PerLeafCubesMustMatchTheLeafCount) {
   const Result r = ParseLit([](BspFile& f) { f.ldr.leaf_ambient_index.clear(), f.ldr.leaf_ambient_lighting.resize(3); });
   EXPECT_MESSAGE(r, "lump 56 \\(leaf_ambient_lighting\\): 3 CompressedLightCube records for 4 leafs \\(lump 52 \\(leaf_ambient_index\\) is absent: one per leaf\\)");

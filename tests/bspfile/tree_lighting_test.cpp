@@ -254,6 +254,16 @@ TEST(LeafAmbient, BlendWeightsEverySampleByInverseSquaredDistancePlusOne) {
   EXPECT_FALSE(LeafAmbientBlend(f, f.ldr, 1, {0, 0, 0}));
 }
 
+// Found by fuzz_bsp: the brightest samples far from the point stay finite; a NaN point has no blend.
+TEST(LeafAmbient, BlendStaysFiniteForExtremeSamplesAndPoints) {
+  BspFile f = TwoSampleLeaf();
+  for (BspLeafAmbientLighting& s : f.ldr.leaf_ambient_lighting) s.cube.color[0] = {255, 255, 255, 127};
+  const std::optional<std::array<glm::vec3, 6>> far = LeafAmbientBlend(f, f.ldr, 0, {3e38f, -3e38f, 3e38f});
+  ASSERT_TRUE(far);
+  EXPECT_EQ((*far)[0].r, std::ldexp(1.0f, 127));  // the mean of two samples of 2^127
+  EXPECT_FALSE(LeafAmbientBlend(f, f.ldr, 0, {std::nanf(""), 0, 0}));
+}
+
 TEST(ColorRGBExp32, LinearIsByteTimesTwoToTheExponentOver255) {
   const glm::vec3 v = BspColorRGBExp32{128, 64, 32, -1}.Linear();
   EXPECT_FLOAT_EQ(v.r, 64.0f / 255.0f);

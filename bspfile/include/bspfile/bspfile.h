@@ -374,7 +374,8 @@ std::optional<BspCompressedLightCube> LeafAmbientCube(const BspFile& file, const
 // What Source reconstructs from the same samples (vrad's Mod_LeafAmbientColorAtPos, which the
 // engine shares): every sample of the leaf weighted by 1 / (squared distance + 1), per side
 // (+X -X +Y -Y +Z -Z), in Linear() units. VRAD drops the samples this blend predicts, so the
-// nearest sample alone can be far off. nullopt where LeafAmbientCube is.
+// nearest sample alone can be far off. nullopt where LeafAmbientCube is, and for a point that is
+// not finite.
 std::optional<std::array<glm::vec3, 6>> LeafAmbientBlend(const BspFile& file, const BspLighting& lighting, int leaf, const glm::vec3& point);
 
 // Rebuilds texdata_string_data and texdata_string_table from each texdata's `material` (one
