@@ -1,7 +1,6 @@
 // LoadBspMapSource: a compiled BSP becomes the same MapSource parallax9's own compile does.
 #include <algorithm>
 #include <map>
-#include <sstream>
 
 #include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
@@ -11,22 +10,6 @@
 
 namespace p9 {
 namespace {
-
-// "[a b c d]" (or "a b c d") -> `count` finite numbers, as Mapbase's VMT vectors are written.
-std::optional<std::vector<double>> ParseVector(std::string_view text, std::size_t count) {
-  std::string s(text);
-  std::replace(s.begin(), s.end(), '[', ' ');
-  std::replace(s.begin(), s.end(), ']', ' ');
-  std::istringstream in(s);
-  std::vector<double> out;
-  for (std::string token; in >> token;) {
-    const auto v = ParseFiniteNumber(token);
-    if (!v) return std::nullopt;
-    out.push_back(*v);
-  }
-  if (out.size() != count) return std::nullopt;
-  return out;
-}
 
 // The world box the unit-box rows map onto [0,1]^3, for modes forced from an OBB (sphere, aabb).
 bool BoundsOfRows(const std::array<glm::dvec4, 3>& rows, glm::dvec3& lo, glm::dvec3& hi) {
@@ -45,37 +28,20 @@ bool BoundsOfRows(const std::array<glm::dvec4, 3>& rows, glm::dvec3& lo, glm::dv
   return true;
 }
 
-// Mapbase's keys on the first patched material that binds the sample: "$envmapparallax" 1,
-// "$envmapparallaxobb1..3" rows and "$envmaporigin". Malformed values are warnings naming the
-// material and the key; the sample is then uncorrected.
+// The sample's material's parallax keys (ReadEnvmapParallaxKeys: the VDC or Mapbase convention),
+// each problem a warning naming the pakfile entry. Not corrected: the sample keeps mode none.
 void ParallaxFromPatches(const BspMap& map, const BspCubemapSample& sample, VpdData& vpd, Diagnostics& diagnostics) {
-  for (const BspPatchedMaterial& m : map.materials) {
-    if (NormalizeFileKey(m.Param("$envmap")) != NormalizeFileKey(sample.texture)) continue;
-    const auto on = ParseFiniteNumber(m.Param("$envmapparallax"));
-    if (!on || *on == 0) return;
-    const SourceLocation where{map.path.string() + " pakfile materials/" + m.name + ".vmt", 0, 0};
-    for (int i = 0; i < 3; ++i) {
-      const std::string key = "$envmapparallaxobb" + std::to_string(i + 1);
-      const auto row = ParseVector(m.Param(key), 4);
-      if (!row) {
-        diagnostics.Warning(where, "\"" + key + "\" " + QuoteForMessage(m.Param(key)) + " is not four numbers; " + vpd.name + " is not corrected");
-        return;
-      }
-      vpd.obb_rows[static_cast<std::size_t>(i)] = {(*row)[0], (*row)[1], (*row)[2], (*row)[3]};
-    }
-    if (const std::string origin = m.Param("$envmaporigin"); !origin.empty()) {
-      const auto o = ParseVector(origin, 3);
-      if (!o) {
-        diagnostics.Warning(where, "\"$envmaporigin\" " + QuoteForMessage(origin) + " is not three numbers; the sample origin is used");
-      } else {
-        vpd.origin = {(*o)[0], (*o)[1], (*o)[2]};
-      }
-    }
-    vpd.mode = ParallaxMode::kObb;
-    vpd.volume_name = m.name;
-    if (!BoundsOfRows(vpd.obb_rows, vpd.aabb_min, vpd.aabb_max)) vpd.volume_name.clear();  // singular rows: no box to force modes from
-    return;
-  }
+  const BspPatchedMaterial* m = SampleMaterial(map, sample);
+  if (m == nullptr) return;
+  const EnvmapParallaxKeys keys = m->Parallax();
+  const SourceLocation where{map.path.string() + " pakfile materials/" + m->name + ".vmt", 0, 0};
+  for (const std::string& problem : keys.problems) diagnostics.Warning(where, problem + " (" + vpd.name + ")");
+  if (!keys.Corrected()) return;
+  vpd.obb_rows = keys.rows;
+  vpd.origin = keys.origin;
+  vpd.mode = ParallaxMode::kObb;
+  vpd.volume_name = m->name;
+  if (!BoundsOfRows(vpd.obb_rows, vpd.aabb_min, vpd.aabb_max)) vpd.volume_name.clear();  // singular rows: no box to force modes from
 }
 
 VmfMap EntitiesAsVmf(const BspMap& map) {
@@ -142,6 +108,7 @@ std::optional<MapSource> LoadBspMapSource(BspMap& map, const BspLoadOptions& opt
       diagnostics.Error({options.rebuilt.string(), 0, 0}, e);
       return std::nullopt;
     }
+  ResolvePatchedMaterials(map, files, diagnostics);  // bases only the game holds, now it is mounted
   MapSource source;
   source.map = EntitiesAsVmf(map);
   source.compiled.name = map.name;

@@ -1,7 +1,9 @@
 #include "engine/bspmap.h"
 
+#include <utility>
+
+#include "materialsystem/vmt.h"
 #include "materialsystem/vtf.h"
-#include "tier1/keyvalues.h"
 #include "vbsp/vpd.h"
 
 namespace p9 {
@@ -40,37 +42,55 @@ void CheckBaked(const BspMap& map, BspCubemapSample& sample, Diagnostics& diagno
   }
 }
 
-std::optional<BspPatchedMaterial> ParsePatch(const std::string& name, const FileData& data, Diagnostics& diagnostics) {
-  KeyValues root;
-  if (!data.Ok()) {
-    diagnostics.Error({data.origin, 0, 0}, data.error);
-    return std::nullopt;
-  }
-  if (!root.LoadFromBuffer(data.origin, data.Text(), &diagnostics) || root.GetFirstSubKey() == nullptr) return std::nullopt;
-  const KeyValues* body = root.GetFirstSubKey();
-  BspPatchedMaterial material{name, {}, {}};
-  auto values = [&](const KeyValues* block) {
-    for (const KeyValues* v = block != nullptr ? block->GetFirstValue() : nullptr; v != nullptr; v = v->GetNextValue())
-      material.params.emplace_back(v->GetName(), v->GetValue());
+// A patch read by the material system's own reader (includes, insert, replace). A file a patch
+// includes that no search path holds is read as an empty material, so the patch's own insert keys
+// still count (inspect without --game); `base_missing` names it.
+std::optional<BspPatchedMaterial> ReadPatch(const std::string& name, const FileSystem& files, Diagnostics& diagnostics) {
+  const VmtFileReader read_file = FileSystemVmtReader(files);
+  std::string missing;
+  bool first = true;
+  const VmtFileReader read = [&](std::string_view material) {
+    FileData data = read_file(material);
+    if (std::exchange(first, false) || data.status != ReadStatus::kNotFound) return data;
+    if (missing.empty()) missing = "materials/" + std::string(material) + ".vmt";
+    static constexpr std::string_view kEmpty = "\"missing\" { }";
+    data.status = ReadStatus::kOk;
+    data.origin = missing + " (not found)";
+    for (const char c : kEmpty) data.bytes.push_back(static_cast<std::byte>(c));
+    return data;
   };
-  if (EqualsIgnoreCase(body->GetName(), "patch")) {
-    material.include = body->GetString("include");
-    values(body->FindKey("insert"));
-    values(body->FindKey("replace"));
-  } else {
-    values(body);  // a full material VBSP did not patch
-  }
+  const std::optional<VmtMaterial> vmt = LoadVmt(name, read, diagnostics);
+  if (!vmt) return std::nullopt;
+  BspPatchedMaterial material;
+  material.name = name;
+  material.include = vmt->includes.empty() ? "" : vmt->includes.front();
+  for (const VmtParam& p : vmt->params) material.params.emplace_back(p.key, p.value);
+  material.base_missing = missing;
   return material;
 }
 
-void ReadPatchedMaterials(BspMap& map, Diagnostics& diagnostics) {
+// Pakfile materials/maps/<map>/*.vmt, as material names, in pakfile order.
+std::vector<std::string> PatchedMaterialNames(const BspMap& map) {
+  std::vector<std::string> out;
   const std::string prefix = NormalizeFileKey("materials/maps/" + map.name + "/");
   for (const std::string& entry : map.pakfile->Names()) {
     const std::string key = NormalizeFileKey(entry);
     if (key.rfind(prefix, 0) != 0 || key.size() < 4 || key.substr(key.size() - 4) != ".vmt") continue;
-    const std::string name = entry.substr(std::string("materials/").size(), entry.size() - std::string("materials/").size() - 4);
-    if (auto material = ParsePatch(name, map.pakfile->Read(entry), diagnostics)) map.materials.push_back(std::move(*material));
+    out.push_back(entry.substr(std::string("materials/").size(), entry.size() - std::string("materials/").size() - 4));
   }
+  return out;
+}
+
+std::string PakfileName(const BspMap& map) { return map.path.string() + " pakfile"; }
+
+void ReadPatchedMaterials(BspMap& map, Diagnostics& diagnostics) {
+  FileSystem files;
+  if (const std::string e = files.AddPakfile(map.file.pakfile, PakfileName(map)); !e.empty()) {
+    diagnostics.Error({map.path.string(), 0, 0}, e);
+    return;
+  }
+  for (const std::string& name : PatchedMaterialNames(map))
+    if (auto material = ReadPatch(name, files, diagnostics)) map.materials.push_back(std::move(*material));
 }
 
 }  // namespace
@@ -79,6 +99,46 @@ std::string BspPatchedMaterial::Param(std::string_view key) const {
   for (const auto& [k, v] : params)
     if (EqualsIgnoreCase(k, key)) return v;
   return {};
+}
+
+void ResolvePatchedMaterials(BspMap& map, const FileSystem& files, Diagnostics& diagnostics) {
+  for (BspPatchedMaterial& m : map.materials) {
+    if (m.base_missing.empty()) continue;  // every file it reads was in the pakfile, at the head of `files` too
+    std::optional<BspPatchedMaterial> again = ReadPatch(m.name, files, diagnostics);
+    if (!again) continue;
+    m = std::move(*again);
+    if (!m.base_missing.empty())
+      diagnostics.Warning({PakfileName(map) + " materials/" + m.name + ".vmt", 0, 0},
+                          "includes " + QuoteForMessage(m.base_missing) + ", which neither the pakfile nor the game holds: the keys it sets are not seen");
+  }
+}
+
+bool ResolvePatchedMaterials(BspMap& map, const std::vector<std::filesystem::path>& games, Diagnostics& diagnostics) {
+  if (games.empty()) return true;  // the pakfile alone: ReadBspMap's reading
+  FileSystem files;
+  if (map.pakfile)
+    if (const std::string e = files.AddPakfile(map.file.pakfile, PakfileName(map)); !e.empty()) {
+      diagnostics.Error({map.path.string(), 0, 0}, e);
+      return false;
+    }
+  for (const std::filesystem::path& game : games)
+    if (!files.AddGame(game, diagnostics)) return false;
+  ResolvePatchedMaterials(map, files, diagnostics);
+  return true;
+}
+
+const BspPatchedMaterial* SampleMaterial(const BspMap& map, const BspCubemapSample& sample) {
+  for (const BspPatchedMaterial& m : map.materials)
+    if (NormalizeFileKey(m.Param("$envmap")) == NormalizeFileKey(sample.texture)) return &m;
+  return nullptr;
+}
+
+EnvmapParallaxKeys BspPatchedMaterial::Parallax() const {
+  return ReadEnvmapParallaxKeys([this](std::string_view key) -> std::optional<std::string> {
+    for (const auto& [k, v] : params)
+      if (EqualsIgnoreCase(k, key)) return v;
+    return std::nullopt;
+  });
 }
 
 std::optional<BspMap> ReadBspMap(const std::filesystem::path& path, Diagnostics& diagnostics) {

@@ -10,7 +10,6 @@
 #include <glm/mat3x3.hpp>
 #include <glm/matrix.hpp>
 
-#include "vmf/vmf.h"  // ParseFiniteNumber
 
 namespace p9 {
 namespace {
@@ -83,29 +82,6 @@ CompareSide OurSide(const CompiledMap& map, int index) {
   return side;
 }
 
-// The rows of one VBSP material: nullopt without them, `problem` set when they are malformed.
-std::optional<ObbRows> MaterialRows(const BspPatchedMaterial& m, std::string& problem) {
-  ObbRows rows{};
-  bool any = false;
-  for (int i = 0; i < 3; ++i) {
-    const std::string key = "$envmapparallaxobb" + std::to_string(i + 1);
-    const std::string value = m.Param(key);
-    if (value.empty()) continue;
-    any = true;
-    const auto row = ParseObbRow(value);
-    if (!row) {
-      problem = m.name + " " + key + " '" + value + "' is not [a b c d]";
-      return std::nullopt;
-    }
-    rows[static_cast<std::size_t>(i)] = *row;
-  }
-  if (any && (m.Param("$envmapparallaxobb1").empty() || m.Param("$envmapparallaxobb2").empty() || m.Param("$envmapparallaxobb3").empty())) {
-    problem = m.name + " has only some of $envmapparallaxobb1..3";
-    return std::nullopt;
-  }
-  return any ? std::optional<ObbRows>(rows) : std::nullopt;
-}
-
 CompareSide TheirSide(const BspMap& map, int index) {
   const BspCubemapSample& sample = map.cubemaps[static_cast<std::size_t>(index)];
   CompareSide side;
@@ -116,16 +92,16 @@ CompareSide TheirSide(const BspMap& map, int index) {
   for (const BspPatchedMaterial& m : map.materials) {
     if (Lower(m.Param("$envmap")) != texture) continue;
     side.materials.push_back(m.name);
-    std::string problem;
-    const auto rows = MaterialRows(m, problem);
-    if (!problem.empty() && side.rows_problem.empty()) side.rows_problem = problem;
-    if (!rows) continue;
-    if (!side.obb_rows) side.obb_rows = rows;
-    else if (RowDifference(*side.obb_rows, *rows) > kObbRowTolerance && side.rows_problem.empty())
+    // ReadEnvmapParallaxKeys decides, as load and the shaders do; its problems keep the first.
+    const EnvmapParallaxKeys keys = m.Parallax();
+    if (!keys.problems.empty() && side.rows_problem.empty()) side.rows_problem = m.name + " " + keys.problems.front();
+    if (!keys.Corrected()) continue;
+    if (!side.obb_rows) side.obb_rows = keys.rows;
+    else if (RowDifference(*side.obb_rows, keys.rows) > kObbRowTolerance && side.rows_problem.empty())
       side.rows_problem = m.name + "'s rows differ from the sample's other materials'";
   }
   std::sort(side.materials.begin(), side.materials.end());
-  side.mode = side.obb_rows ? "obb" : "none";  // Mapbase's VBSP writes box rows or nothing
+  side.mode = side.obb_rows ? "obb" : "none";  // the VDC's and Mapbase's VBSP write box rows or nothing
   return side;
 }
 
@@ -180,26 +156,6 @@ SampleComparison CompareMatched(CompareSide ours, CompareSide theirs, const glm:
 }
 
 }  // namespace
-
-std::optional<glm::dvec4> ParseObbRow(std::string_view text) {
-  const auto first = text.find_first_not_of(" \t");
-  const auto last = text.find_last_not_of(" \t");
-  if (first == std::string_view::npos || text[first] != '[' || text[last] != ']') return std::nullopt;
-  std::string_view inner = text.substr(first + 1, last - first - 1);
-  glm::dvec4 row(0.0);
-  int n = 0;
-  while (true) {
-    const auto start = inner.find_first_not_of(" \t");
-    if (start == std::string_view::npos) break;
-    inner.remove_prefix(start);
-    const auto end = std::min(inner.find_first_of(" \t"), inner.size());
-    const auto value = ParseFiniteNumber(inner.substr(0, end));
-    if (!value || n == 4) return std::nullopt;
-    row[n++] = *value;
-    inner.remove_prefix(end);
-  }
-  return n == 4 ? std::optional<glm::dvec4>(row) : std::nullopt;
-}
 
 std::optional<double> ObbBoxDistance(const ObbRows& a, const ObbRows& b) {
   // unit = M p + t, so p = M^-1 (unit - t) for the eight corners of [0,1]^3.

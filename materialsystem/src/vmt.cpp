@@ -205,6 +205,7 @@ std::unique_ptr<KeyValues> Reader::LoadTree(std::string_view name, const std::st
                                         QuoteForMessage(include));
     return nullptr;
   }
+  out.includes.emplace_back(include);
   chain.push_back(key);
   std::unique_ptr<KeyValues> base = LoadTree(include, file, depth + 1);
   chain.pop_back();

@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <array>
+#include <optional>
+#include <string>
 
+#include "materialsystem/envmapparallaxkeys.h"
 #include "materialsystem/itexture.h"
 #include "shaderapi/commandbuffer.h"
 #include "stdshaders.h"
@@ -15,11 +18,13 @@ const ShaderParamInfo kParams[kEnvmapParamCount] = {
     {"$basetexture", "base texture", SHADER_PARAM_TYPE_TEXTURE, ""},
     {"$envmap", "cubemap (env_cubemap: the engine's per-object cubemap)", SHADER_PARAM_TYPE_ENVMAP, ""},
     {"$envmaptint", "reflection colour", SHADER_PARAM_TYPE_COLOR, "[1 1 1]"},
-    {"$envmapparallax", "Mapbase: parallax-correct the cubemap", SHADER_PARAM_TYPE_BOOL, "0"},
-    {"$envmapparallaxobb1", "Mapbase: world -> unit box row 1", SHADER_PARAM_TYPE_VEC4, "[1 0 0 0]"},
-    {"$envmapparallaxobb2", "Mapbase: world -> unit box row 2", SHADER_PARAM_TYPE_VEC4, "[0 1 0 0]"},
-    {"$envmapparallaxobb3", "Mapbase: world -> unit box row 3", SHADER_PARAM_TYPE_VEC4, "[0 0 1 0]"},
-    {"$envmaporigin", "Mapbase: the cubemap's sample origin", SHADER_PARAM_TYPE_VEC3, "[0 0 0]"},
+    // No defaults: correction depends on which keys the VMT defines (ReadEnvmapParallaxKeys), as
+    // the VDC shader's IsDefined() tests do; Source never fills a var from its SHADER_PARAM default.
+    {"$envmapparallax", "Mapbase: 0 turns parallax correction off (VBSP writes 1)", SHADER_PARAM_TYPE_BOOL, ""},
+    {"$envmapparallaxobb1", "VDC and Mapbase: world -> unit box row 1", SHADER_PARAM_TYPE_VEC4, ""},
+    {"$envmapparallaxobb2", "VDC and Mapbase: world -> unit box row 2", SHADER_PARAM_TYPE_VEC4, ""},
+    {"$envmapparallaxobb3", "VDC and Mapbase: world -> unit box row 3", SHADER_PARAM_TYPE_VEC4, ""},
+    {"$envmaporigin", "VDC and Mapbase: the cubemap's sample origin", SHADER_PARAM_TYPE_VEC3, ""},
     {"$p9_geometrywidth", "parallax9: geometry texture width for model loop bounds", SHADER_PARAM_TYPE_INTEGER, "0"},
     {"$p9_blend", "parallax9: cubemap samples blended per pixel (set by the engine's --blend)", SHADER_PARAM_TYPE_INTEGER, "0"},
     {"$p9_blendps30", "parallax9: a blended draw of this material needs ps_3_0", SHADER_PARAM_TYPE_INTEGER, "0"},
@@ -27,10 +32,11 @@ const ShaderParamInfo kParams[kEnvmapParamCount] = {
     {"$p9_blendtriangles", "parallax9: blended concave loop bound", SHADER_PARAM_TYPE_INTEGER, "0"},
 };
 
-glm::vec4 Vec4(IMaterialVar* var) {
-  float v[4] = {0, 0, 0, 0};
-  var->GetVecValue(v, std::min(var->GetVecSize(), 4));
-  return {v[0], v[1], v[2], v[3]};
+// A var's VMT text when the material defines it (the shader's view of ReadEnvmapParallaxKeys' keys).
+std::optional<std::string> DefinedText(IMaterialVar** params, std::string_view key) {
+  for (int i : {kEnvmapParallax, kEnvmapParallaxObb1, kEnvmapParallaxObb2, kEnvmapParallaxObb3, kEnvmapOrigin})
+    if (key == kParams[i].name) return params[i]->IsDefined() ? std::optional<std::string>(params[i]->GetStringValue()) : std::nullopt;
+  return std::nullopt;
 }
 
 }  // namespace
@@ -41,14 +47,15 @@ EnvmapParallaxData BrushEnvmapParallax(IMaterialVar** params) {
   ITexture* envmap = params[kEnvmap]->IsTexture() ? params[kEnvmap]->GetTextureValue() : nullptr;
   if (const ICubemapTexture* cubemap = GetCubemapInterface(envmap))
     return MakeEnvmapParallaxData(cubemap->GetParallaxParams(), cubemap->GetGeometryTexture());
-  CubemapParallaxParams mapbase;
-  if (params[kEnvmapParallax]->GetIntValue() != 0) {
-    mapbase.mode = ParallaxMode::kObb;
-    mapbase.obb = {Vec4(params[kEnvmapParallaxObb1]), Vec4(params[kEnvmapParallaxObb2]), Vec4(params[kEnvmapParallaxObb3])};
-    const glm::vec4 origin = Vec4(params[kEnvmapOrigin]);
-    mapbase.origin = {origin.x, origin.y, origin.z};
+  // Problems are not reported here: map load and inspect, which read the same keys, name them.
+  const EnvmapParallaxKeys keys = ReadEnvmapParallaxKeys([params](std::string_view key) { return DefinedText(params, key); });
+  CubemapParallaxParams obb;
+  if (keys.Corrected()) {
+    obb.mode = ParallaxMode::kObb;
+    for (std::size_t i = 0; i < 3; ++i) obb.obb[i] = glm::vec4(keys.rows[i]);
+    obb.origin = glm::vec3(keys.origin);
   }
-  return MakeEnvmapParallaxData(mapbase, nullptr);
+  return MakeEnvmapParallaxData(obb, nullptr);
 }
 
 std::vector<SpecConstant> LoopBoundConstants(int geometry_width, int mode, int count, int hull_count) {

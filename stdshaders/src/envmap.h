@@ -32,8 +32,9 @@ inline constexpr Sampler_t kEnvmapSampler = SHADER_SAMPLER2;
 inline constexpr Sampler_t kGeometrySampler = SHADER_SAMPLER5;
 
 // A brush material's cubemap data: from the cubemap texture's ICubemapTexture when it has one
-// (the compile step's VPD), else Mapbase's VMT keys ($envmapparallax, $envmapparallaxobb1..3,
-// $envmaporigin: the OBB mode), else none.
+// (the compile step's VPD), else the material's VDC or Mapbase keys as ReadEnvmapParallaxKeys
+// reads them ($envmapparallaxobb1..3 and $envmaporigin defined and valid, $envmapparallax not 0:
+// the OBB mode), else none.
 EnvmapParallaxData BrushEnvmapParallax(IMaterialVar** params);
 
 // Loop bounds (SPIR-V constant ids 1 and 2) for a geometry texture `width` texels wide.

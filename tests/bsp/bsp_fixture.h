@@ -1,7 +1,8 @@
 // A compiled map made in the test, as VBSP and buildcubemaps would leave it: a 512 x 512 x 256 box
 // room (six inward faces, the ceiling a power-2 displacement), one cubemap sample, a pakfile with
 // the sample's baked cubemaps (LDR: VTF 7.2 BGR888 with the pre-7.5 sphere-map face; HDR: VTF
-// 7.5 RGBA16161616F) and the floor's patched VMT with Mapbase's parallax keys, a static prop, and
+// 7.5 RGBA16161616F) and the floor's patched VMT with Mapbase's parallax keys (or the VDC's, in the
+// base VMT, in a replace block, sheared: BspFixtureOptions), a static prop, and
 // a game folder whose gameinfo.txt mounts a VPK holding the base materials.
 #pragma once
 
@@ -27,6 +28,11 @@ struct BspFixtureOptions {
   bool placeholder = false;   // black cubemaps: buildcubemaps never ran
   bool hdr = true;            // the pakfile has the .hdr.vtf
   std::string name = "p9_box";
+  // The floor's parallax keys (FixtureFloorPatch / FixtureFloorBase):
+  std::string parallax_switch = "1";  // "$envmapparallax"'s value (Mapbase); "" writes none (the VDC convention)
+  bool replace = false;               // stock VBSP's "replace" block; the base VMT then sets every key replaced
+  bool keys_in_base = false;          // the parallax keys in the included base VMT; the patch inserts $envmap only
+  bool sheared_rows = false;          // row 1 leans towards row 2 (kFixtureShearedRow1)
 };
 
 inline constexpr int kFixtureCubemapPixels = 16;  // dcubemapsample_t size 5
@@ -34,6 +40,8 @@ inline constexpr int kFixtureCubemapPixels = 16;  // dcubemapsample_t size 5
 // The floor's OBB rows: the room's world box onto [0,1]^3, as Mapbase's VBSP writes them.
 inline constexpr const char* kFixtureObbRows[3] = {"[0.001953125 0 0 0.5]", "[0 0.001953125 0 0.5]", "[0 0 0.00390625 0]"};
 inline constexpr const char* kFixtureEnvmapOrigin = "[0 0 64]";
+// Row 1 with half of row 2's direction added: 26.6 degrees off square with row 2 (cosine 0.447).
+inline constexpr const char* kFixtureShearedRow1 = "[0.001953125 0.0009765625 0 0.5]";
 // LDR and HDR cubemaps get different colours, so a render shows which one it sampled.
 inline constexpr float kFixtureLdrColour[3] = {0.25f, 0.5f, 0.75f};
 inline constexpr float kFixtureHdrColour[3] = {2.0f, 1.0f, 0.5f};
@@ -82,13 +90,38 @@ struct BspFixture {
   std::string cubemap;         // "maps/<name>/c0_0_64"
 };
 
-inline std::string FixtureFloorPatch(const BspFixtureOptions& o) {
-  std::string t = "\"patch\"\r\n{\r\n\t\"include\"\t\t\"materials/dev/p9_floor.vmt\"\r\n\t\"insert\"\r\n\t{\r\n";
-  t += "\t\t\"$envmap\"\t\t\"maps/" + o.name + "/c0_0_64\"\r\n";
-  t += "\t\t\"$envmapparallax\"\t\t\"1\"\r\n";
-  for (int i = 0; i < 3; ++i) t += "\t\t\"$envmapparallaxobb" + std::to_string(i + 1) + "\"\t\t\"" + kFixtureObbRows[i] + "\"\r\n";
-  t += "\t\t\"$envmaporigin\"\t\t\"" + std::string(kFixtureEnvmapOrigin) + "\"\r\n\t}\r\n}\r\n";
+// The parallax keys as the options write them: the VDC's VBSP spells them "$envMapParallaxOBB1"
+// and writes no "$envMapParallax"; Mapbase's adds "$envMapParallax" "1" (utils/vbsp/cubemap.cpp).
+inline std::string FixtureParallaxKeys(const BspFixtureOptions& o, const std::string& indent) {
+  std::string t;
+  if (!o.parallax_switch.empty()) t += indent + "\"$envmapparallax\"\t\t\"" + o.parallax_switch + "\"\r\n";
+  const std::string spelling = o.parallax_switch.empty() ? "$envMapParallaxOBB" : "$envmapparallaxobb";
+  for (int i = 0; i < 3; ++i)
+    t += indent + "\"" + spelling + std::to_string(i + 1) + "\"\t\t\"" + (i == 0 && o.sheared_rows ? kFixtureShearedRow1 : kFixtureObbRows[i]) + "\"\r\n";
+  t += indent + "\"" + (o.parallax_switch.empty() ? "$envMapOrigin" : "$envmaporigin") + "\"\t\t\"" + kFixtureEnvmapOrigin + "\"\r\n";
   return t;
+}
+
+inline std::string FixtureFloorPatch(const BspFixtureOptions& o) {
+  std::string t = "\"patch\"\r\n{\r\n\t\"include\"\t\t\"materials/dev/p9_floor.vmt\"\r\n\t\"" + std::string(o.replace ? "replace" : "insert") +
+                  "\"\r\n\t{\r\n";
+  t += "\t\t\"$envmap\"\t\t\"maps/" + o.name + "/c0_0_64\"\r\n";
+  if (!o.keys_in_base) t += FixtureParallaxKeys(o, "\t\t");
+  return t + "\t}\r\n}\r\n";
+}
+
+// The base material the patch includes (in the game's VPK): a replace patch changes only keys it
+// sets, so it then sets them all (placeholder values VBSP replaces); keys_in_base gives it the real ones.
+inline std::string FixtureFloorBase(const BspFixtureOptions& o) {
+  std::string t = "\"LightmappedGeneric\"\n{\n\t\"$basetexture\" \"dev/p9_grey\"\n\t\"$envmaptint\" \"[1 1 1]\"\n";
+  if (o.replace) {
+    t += "\t\"$envmap\" \"env_cubemap\"\n";
+    if (!o.parallax_switch.empty()) t += "\t\"$envmapparallax\" \"0\"\n";
+    for (int i = 0; i < 3; ++i) t += "\t\"$envmapparallaxobb" + std::to_string(i + 1) + "\" \"[0 0 0 0]\"\n";
+    t += "\t\"$envmaporigin\" \"[0 0 0]\"\n";
+  }
+  if (o.keys_in_base) t += FixtureParallaxKeys(o, "\t");
+  return t + "}\n";
 }
 
 // The room's faces, planes, edges and texinfo; the ceiling is a displacement bulging 16 units down.
@@ -192,7 +225,7 @@ inline BspFixture WriteBspFixture(const std::filesystem::path& dir, const BspFix
   for (int i = 0; i < 16; ++i) texels.U8(128), texels.U8(128), texels.U8(128), texels.U8(255);
   const std::vector<std::byte> grey_vtf = WriteVtf(grey, texels.data);
   WriteVpk(out.game / "base_dir.vpk", 2,
-           {{"materials/dev/p9_floor.vmt", "\"LightmappedGeneric\"\n{\n\t\"$basetexture\" \"dev/p9_grey\"\n\t\"$envmaptint\" \"[1 1 1]\"\n}\n"},
+           {{"materials/dev/p9_floor.vmt", FixtureFloorBase(o)},
             {"materials/dev/p9_wall.vmt", "\"LightmappedGeneric\"\n{\n\t\"$basetexture\" \"dev/p9_grey\"\n}\n"},
             {"materials/dev/p9_grey.vtf", std::string(reinterpret_cast<const char*>(grey_vtf.data()), grey_vtf.size())}});
   return out;

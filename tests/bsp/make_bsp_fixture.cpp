@@ -1,5 +1,6 @@
 // Writes bsp_fixture.h's map for the command-line tests: make_bsp_fixture DIR [--placeholder]
-// [--version N] [--l4d2] [--lzma]. DIR gets p9_box.bsp and game/ (gameinfo.txt + base_dir.vpk).
+// [--version N] [--l4d2] [--lzma] [--vdc] [--keys-in-base] [--replace] [--sheared] (the floor's
+// parallax keys: BspFixtureOptions). DIR gets p9_box.bsp and game/ (gameinfo.txt + base_dir.vpk).
 #include <cstdio>
 #include <string>
 
@@ -7,7 +8,7 @@
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: make_bsp_fixture DIR [--placeholder] [--version N] [--l4d2] [--lzma]\n");
+    std::fprintf(stderr, "usage: make_bsp_fixture DIR [--placeholder] [--version N] [--l4d2] [--lzma] [--vdc] [--keys-in-base] [--replace] [--sheared]\n");
     return 2;
   }
   p9::test::BspFixtureOptions options;
@@ -16,6 +17,10 @@ int main(int argc, char** argv) {
     if (arg == "--placeholder") options.placeholder = true;
     else if (arg == "--l4d2") options.l4d2_header = true;
     else if (arg == "--lzma") options.lzma = true;
+    else if (arg == "--vdc") options.parallax_switch.clear();
+    else if (arg == "--keys-in-base") options.keys_in_base = true;
+    else if (arg == "--replace") options.replace = true;
+    else if (arg == "--sheared") options.sheared_rows = true;
     else if (arg == "--version" && i + 1 < argc) options.version = std::stoi(argv[++i]);
     else {
       std::fprintf(stderr, "make_bsp_fixture: unknown argument '%s'\n", arg.c_str());

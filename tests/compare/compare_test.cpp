@@ -8,6 +8,7 @@
 #include "../bsp/bsp_fixture.h"
 #include "compare_fixture.h"
 #include "scratch_dir.h"
+#include "materialsystem/envmapparallaxkeys.h"
 #include "vmf/vmf.h"
 
 namespace p9 {
@@ -149,7 +150,7 @@ TEST(CompareCompiles, RowsInAnotherOrderAreTheSameBoxAndWrongRowsAreNot) {
   set("$envmapparallaxobb3", "[0 0 zero 0]");
   c = CompareCompiles(s.ours, s.theirs);
   EXPECT_FALSE(c.samples[0].theirs->obb_rows);
-  EXPECT_NE(c.samples[0].differences[0].find("'[0 0 zero 0]' is not [a b c d]"), std::string::npos) << c.samples[0].differences[0];
+  EXPECT_NE(c.samples[0].differences[0].find("'[0 0 zero 0]' is not four numbers [a b c d]"), std::string::npos) << c.samples[0].differences[0];
 }
 
 TEST(CompareCompiles, ASampleWithoutAVolumeHasRowsOnlyOnVbspsSide) {
@@ -162,13 +163,16 @@ TEST(CompareCompiles, ASampleWithoutAVolumeHasRowsOnlyOnVbspsSide) {
   EXPECT_EQ(c.samples[0].differences[0], "OBB rows only in VBSP's materials (parallax9 mode none)");
 }
 
-TEST(ParseObbRow, FourNumbersInBrackets) {
-  EXPECT_EQ(ParseObbRow("[0.001953 0.000000 0.000000 0.500000]"), glm::dvec4(0.001953, 0, 0, 0.5));
-  EXPECT_EQ(ParseObbRow(" [1 2 3 4] "), glm::dvec4(1, 2, 3, 4));
-  EXPECT_FALSE(ParseObbRow("[1 2 3]"));
-  EXPECT_FALSE(ParseObbRow("[1 2 3 4 5]"));
-  EXPECT_FALSE(ParseObbRow("1 2 3 4"));
-  EXPECT_FALSE(ParseObbRow("[1 2 nan 4]"));
+TEST(ParseVmtVector, RowsAreFourNumbersInBrackets) {
+  EXPECT_EQ(ParseVmtVector("[0.001953 0.000000 0.000000 0.500000]", 4), glm::dvec4(0.001953, 0, 0, 0.5));
+  EXPECT_EQ(ParseVmtVector(" [1 2 3 4] ", 4), glm::dvec4(1, 2, 3, 4));
+  EXPECT_EQ(ParseVmtVector("[\t0  64 -8 ]", 3), glm::dvec4(0, 64, -8, 0));
+  EXPECT_FALSE(ParseVmtVector("[1 2 3]", 4));
+  EXPECT_FALSE(ParseVmtVector("[1 2 3 4 5]", 4));
+  EXPECT_FALSE(ParseVmtVector("1 2 3 4", 4)) << "without brackets Source's material var is not a vector";
+  EXPECT_FALSE(ParseVmtVector("{1 2 3 4}", 4)) << "a 0-255 colour, not a row";
+  EXPECT_FALSE(ParseVmtVector("[1 2 nan 4]", 4));
+  EXPECT_FALSE(ParseVmtVector("[1 2 3 4]]", 4));
 }
 
 }  // namespace

@@ -111,6 +111,9 @@ int RunCompare(const std::string& vmf_path, const std::string& bsp_path, const s
   const auto vmf = LoadVmf(vmf_path, diagnostics);
   const std::size_t vmf_errors = diagnostics.ErrorCount();
   auto bsp = vmf ? ReadBspMap(bsp_path, diagnostics) : std::nullopt;
+  // VBSP's patches resolved with the game's base VMTs, as load resolves them.
+  // A game that cannot be mounted is an error already reported; the patches keep the pakfile's reading.
+  if (bsp) static_cast<void>(ResolvePatchedMaterials(*bsp, std::vector<std::filesystem::path>(games.begin(), games.end()), diagnostics));
   const std::size_t bsp_errors = diagnostics.ErrorCount() - vmf_errors;
   CompileOptions options;
   options.games.assign(games.begin(), games.end());

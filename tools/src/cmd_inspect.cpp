@@ -60,13 +60,17 @@ Summary Summarise(const VmfMap& map, const std::vector<CompiledBrush>& brushes) 
   return s;
 }
 
-int RunInspect(const std::string& path, bool windings, bool json) {
+int RunInspect(const std::string& path, bool windings, bool json, const std::vector<std::string>& games) {
   if (IsBspPath(path)) {
     if (windings) {
       std::fprintf(stderr, "parallax9 inspect: error: --windings lists a VMF's brushes; '%s' is a compiled map (its faces are counted without it)\n", path.c_str());
       return kExitUsage;
     }
-    return RunInspectBsp(path, json);
+    return RunInspectBsp(path, json, games);
+  }
+  if (!games.empty()) {
+    std::fprintf(stderr, "parallax9 inspect: error: --game resolves a compiled map's patched materials; '%s' is a VMF\n", path.c_str());
+    return kExitUsage;
   }
   Diagnostics diagnostics;
   const auto map = LoadVmf(path, diagnostics);
@@ -111,7 +115,9 @@ const bool registered = RegisterCommand({[](CLI::App& app) {
   sub->add_option("map", *path, "Hammer map (.vmf) or compiled map (.bsp)")->required();
   sub->add_flag("--windings", *windings, "List every compiled solid with its sides' planes and winding vertices");
   sub->add_flag("--json", *json, "Machine-readable output");
-  return std::function<int()>([=] { return RunInspect(*path, *windings, *json); });
+  auto games = std::make_shared<std::vector<std::string>>();
+  sub->add_option("--game", *games, "Game folder(s) holding the base VMTs a BSP's patched materials include");
+  return std::function<int()>([=] { return RunInspect(*path, *windings, *json, *games); });
 }});
 
 }  // namespace

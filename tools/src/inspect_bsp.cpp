@@ -1,7 +1,11 @@
-// `parallax9 inspect MAP.bsp [--json]`: what VBSP and buildcubemaps left in a compiled map — the
-// cubemap samples and whether each was built, the patched materials with their keys as written,
+// `parallax9 inspect MAP.bsp [--game DIR]... [--json]`: what VBSP and buildcubemaps left in a compiled
+// map — the cubemap samples, whether each was built and its parallax-key convention, the patched
+// materials as resolved (with the game's base VMTs when --game is given),
 // the pakfile's entries, and the face and displacement counts (docs/bsp.md, "inspect").
 #include <cstdio>
+#include <filesystem>
+#include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -11,16 +15,23 @@
 namespace p9::tools {
 namespace {
 
+// The convention the sample's parallax keys follow (SampleMaterial's, as load reads them).
+std::string SampleConvention(const BspMap& map, const BspCubemapSample& sample) {
+  const BspPatchedMaterial* m = SampleMaterial(map, sample);
+  return std::string(EnvmapParallaxConventionName(m != nullptr ? m->Parallax().convention : EnvmapParallaxConvention::kNone));
+}
+
 nlohmann::ordered_json BspJson(const BspMap& map) {
   nlohmann::ordered_json cubemaps = nlohmann::ordered_json::array();
   for (const BspCubemapSample& c : map.cubemaps)
     cubemaps.push_back({{"origin", {c.origin.x, c.origin.y, c.origin.z}}, {"size", c.size}, {"built", c.built},
-                        {"texture", c.texture}, {"ldr", c.has_ldr}, {"hdr", c.has_hdr}});
+                        {"texture", c.texture}, {"ldr", c.has_ldr}, {"hdr", c.has_hdr}, {"convention", SampleConvention(map, c)}});
   nlohmann::ordered_json materials = nlohmann::ordered_json::array();
   for (const BspPatchedMaterial& m : map.materials) {
     nlohmann::ordered_json params = nlohmann::ordered_json::object();
     for (const auto& [key, value] : m.params) params[key] = value;
-    materials.push_back({{"name", m.name}, {"include", m.include}, {"params", params}});
+    materials.push_back({{"name", m.name}, {"include", m.include}, {"include_found", m.base_missing.empty()},
+                         {"convention", EnvmapParallaxConventionName(m.Parallax().convention)}, {"params", params}});
   }
   nlohmann::ordered_json pakfile = nlohmann::ordered_json::array();
   if (map.pakfile)
@@ -40,19 +51,31 @@ void PrintSummary(const BspMap& map) {
               map.faces.size(), map.file.dispinfo.size(), map.cubemaps.size(), map.materials.size(),
               map.pakfile ? map.pakfile->Names().size() : std::size_t{0});
   for (const BspCubemapSample& c : map.cubemaps)
-    std::printf("  cubemap %s at (%d %d %d), %d px: %s%s%s\n", c.texture.c_str(), c.origin.x, c.origin.y, c.origin.z, c.size,
-                !c.has_ldr && !c.has_hdr ? "not in the pakfile" : c.built ? "built" : "placeholder (black: buildcubemaps never ran)",
-                c.has_ldr ? ", LDR" : "", c.has_hdr ? ", HDR" : "");
+    std::printf("  cubemap %s at (%d %d %d), %d px: %s%s%s, parallax keys: %s\n", c.texture.c_str(), c.origin.x, c.origin.y, c.origin.z,
+                c.size, !c.has_ldr && !c.has_hdr ? "not in the pakfile" : c.built ? "built" : "placeholder (black: buildcubemaps never ran)",
+                c.has_ldr ? ", LDR" : "", c.has_hdr ? ", HDR" : "", SampleConvention(map, c).c_str());
   for (const BspPatchedMaterial& m : map.materials)
-    std::printf("  material %s (patches %s): $envmap %s%s\n", m.name.c_str(), m.include.c_str(), m.Param("$envmap").c_str(),
-                m.Param("$envmapparallax").empty() ? "" : ", Mapbase parallax keys");
+    std::printf("  material %s (patches %s%s): $envmap %s, parallax keys: %s\n", m.name.c_str(), m.include.c_str(),
+                m.base_missing.empty() ? "" : ", not found: its keys are not seen (--game)", m.Param("$envmap").c_str(),
+                std::string(EnvmapParallaxConventionName(m.Parallax().convention)).c_str());
+}
+
+// Each material's parallax-key problems, located as load reports them.
+void ReportParallaxProblems(const BspMap& map, Diagnostics& diagnostics) {
+  for (const BspPatchedMaterial& m : map.materials)
+    for (const std::string& problem : m.Parallax().problems)
+      diagnostics.Warning({map.path.string() + " pakfile materials/" + m.name + ".vmt", 0, 0}, problem);
 }
 
 }  // namespace
 
-int RunInspectBsp(const std::string& path, bool json) {
+int RunInspectBsp(const std::string& path, bool json, const std::vector<std::string>& games) {
   Diagnostics diagnostics;
-  const auto map = ReadBspMap(path, diagnostics);
+  auto map = ReadBspMap(path, diagnostics);
+  // The game's base VMTs, as render mounts them, so inspect and load resolve the same keys.
+  // A game that cannot be mounted is an error already reported (exit 1); the rest is still listed.
+  if (map) static_cast<void>(ResolvePatchedMaterials(*map, std::vector<std::filesystem::path>(games.begin(), games.end()), diagnostics));
+  if (map) ReportParallaxProblems(*map, diagnostics);
   for (const Diagnostic& d : diagnostics.All()) std::fprintf(stderr, "%s\n", d.ToString().c_str());
   if (!map) return kExitFailed;
   if (json)

@@ -2,11 +2,13 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "command.h"
 
 namespace p9::tools {
 
-[[nodiscard]] int RunInspectBsp(const std::string& path, bool json);
+// `games`: --game folders whose base VMTs the patches include (none: the pakfile alone).
+[[nodiscard]] int RunInspectBsp(const std::string& path, bool json, const std::vector<std::string>& games);
 
 }  // namespace p9::tools

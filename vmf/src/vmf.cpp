@@ -253,14 +253,6 @@ VmfEntity ParseEntity(const KeyValues& block, Context& context) {
 
 }  // namespace
 
-std::optional<double> ParseFiniteNumber(std::string_view text) {
-  const std::string s(text);
-  char* end = nullptr;
-  const double value = std::strtod(s.c_str(), &end);
-  if (end == s.c_str() || *end != '\0' || !std::isfinite(value)) return std::nullopt;
-  return value;
-}
-
 bool EqualsIgnoreCase(std::string_view a, std::string_view b) {
   if (a.size() != b.size()) return false;
   for (std::size_t i = 0; i < a.size(); ++i)

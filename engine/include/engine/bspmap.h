@@ -1,6 +1,6 @@
 // A compiled Source map as VBSP and buildcubemaps left it (docs/bsp.md): the BSP's lumps, its
 // pakfile (a zip searched before the game's files, as Source mounts it), the patched materials
-// VBSP wrote there for faces that reflect an env_cubemap (Mapbase's parallax keys included), and
+// VBSP wrote there for faces that reflect an env_cubemap (the VDC or Mapbase parallax keys included), and
 // each cubemap sample's baked VTFs, LDR and HDR. `inspect MAP.bsp`, `render`, `tradeoff` and
 // `compare` start here; LoadBspMapSource turns it into the MapSource a Scene draws.
 #pragma once
@@ -17,16 +17,24 @@
 #include "bspfile/bspfaces.h"
 #include "bspfile/bspfile.h"
 #include "engine/mapsource.h"
+#include "filesystem/filesystem.h"
+#include "materialsystem/envmapparallaxkeys.h"
 #include "filesystem/zip.h"
 
 namespace p9 {
 
-// A patched VMT in the pakfile (VBSP's "patch" { "include" ... "insert"/"replace" { ... } }).
+// A patched VMT in the pakfile (VBSP's "patch" { "include" ... "insert"/"replace" { ... } }), read
+// with the material system's LoadVmt, so the included base's keys count and "replace" (stock
+// VBSP) changes only keys the base sets, as in Source.
 struct BspPatchedMaterial {
   std::string name;     // "maps/<map>/<material>_<x>_<y>_<z>" (no "materials/", no ".vmt")
-  std::string include;  // as written ("materials/brick/brickwall001.vmt")
-  std::vector<std::pair<std::string, std::string>> params;  // the insert and replace keys, as written
-  std::string Param(std::string_view key) const;             // case-insensitive; "" when absent
+  std::string include;  // the patch's "include" as written ("materials/brick/brickwall001.vmt"); "" for a full material
+  std::vector<std::pair<std::string, std::string>> params;  // the resolved material's keys (lowercase), values as written
+  // The include (or one it includes) no search path held: the patch was read over an empty base,
+  // so its insert keys count and its replace keys and the base's do not. "" when every file was found.
+  std::string base_missing;
+  std::string Param(std::string_view key) const;  // case-insensitive; "" when absent
+  EnvmapParallaxKeys Parallax() const;            // ReadEnvmapParallaxKeys of `params`: the one decision
 };
 
 // One dcubemapsample_t with what the pakfile holds for it.
@@ -50,11 +58,26 @@ struct BspMap {
   std::vector<BspDrawFace> faces;  // the drawn faces (BuildBspFaces), built once for inspect and load
 };
 
-// Reads the BSP, opens its pakfile, parses the patched VMTs and checks each baked cubemap (a
+// Reads the BSP, opens its pakfile, resolves the patched VMTs over the pakfile alone (a base VMT
+// from the game is resolved later: ResolvePatchedMaterials) and checks each baked cubemap (a
 // cubemap whose every texel is black is VBSP's placeholder: buildcubemaps never ran). Problems are
 // diagnostics naming the file, the lump or pakfile entry and the value; nullopt only when the BSP
 // itself is unusable.
 [[nodiscard]] std::optional<BspMap> ReadBspMap(const std::filesystem::path& path, Diagnostics& diagnostics);
+
+// Reads again, over `files` (the pakfile mounted at its head, then the game: LoadBspMapSource
+// passes the material system's FileSystem), every patched material whose base ReadBspMap did not
+// find; a base still missing is a warning naming the material and the include. Load, `inspect
+// --game` and `compare --game` all resolve this way, so they see the same keys.
+void ResolvePatchedMaterials(BspMap& map, const FileSystem& files, Diagnostics& diagnostics);
+// The same over the pakfile and `games` (`--game DIR`, gameinfo.txt's search paths; none: nothing
+// to add to ReadBspMap's reading); false when a game cannot be mounted (reported).
+[[nodiscard]] bool ResolvePatchedMaterials(BspMap& map, const std::vector<std::filesystem::path>& games, Diagnostics& diagnostics);
+
+// The patched material whose parallax keys a sample takes: the first (pakfile order) whose $envmap
+// names the sample's texture (VBSP writes the same keys into every material of one sample);
+// nullptr when none binds it.
+const BspPatchedMaterial* SampleMaterial(const BspMap& map, const BspCubemapSample& sample);
 
 struct BspLoadOptions {
   // A folder searched before the pakfile (parallax9's own buildcubemaps output, for
@@ -64,8 +87,9 @@ struct BspLoadOptions {
 
 // Mounts the pakfile at the head of `materials`' search paths, gives every sample its texture
 // (TEXTUREFLAGS_PARALLAX_CUBEMAP; HDR where the pakfile has it, as the HDR renderer reads it)
-// with the parallax data of the patched VMTs that bind it (Mapbase's $envmapparallaxobb1..3 and
-// $envmaporigin: the OBB mode; none otherwise), and builds the world from the drawn faces.
+// with the parallax data of its SampleMaterial (ReadEnvmapParallaxKeys: the VDC or Mapbase keys give
+// the OBB mode; none otherwise; each problem a warning naming the material), and builds the world
+// from the drawn faces. Patched materials whose base only the game holds are resolved first.
 // Static props are reported once per model (MDL models are not drawn).
 [[nodiscard]] std::optional<MapSource> LoadBspMapSource(BspMap& map, const BspLoadOptions& options, IMaterialSystem& materials,
                                                         Diagnostics& diagnostics);

@@ -31,7 +31,7 @@ struct CompareSide {
   int size = 0;                           // face pixels
   std::string mode;                       // parallax9: its mode; VBSP: "obb" with rows, else "none"
   std::vector<std::string> materials;     // patched materials that bind the sample, sorted
-  std::optional<ObbRows> obb_rows;        // parallax9: aabb/obb modes; VBSP: $envmapparallaxobb1..3
+  std::optional<ObbRows> obb_rows;        // parallax9: aabb/obb modes; VBSP: the rows when ReadEnvmapParallaxKeys corrects
   std::string rows_problem;               // VBSP rows that could not be read (the value quoted)
 };
 
@@ -60,9 +60,6 @@ struct CompileComparison {
 // Matches samples by origin truncated towards zero (VBSP's (int) cast, CubemapName), one to one
 // in each side's order, and compares them.
 CompileComparison CompareCompiles(const CompiledMap& ours, const BspMap& theirs);
-
-// "[a b c d]" as Mapbase writes a row; nullopt when it is not four finite numbers in brackets.
-[[nodiscard]] std::optional<glm::dvec4> ParseObbRow(std::string_view text);
 
 // The largest distance from a corner of one rows' unit box (mapped back to world space) to the
 // nearest corner of the other's: 0 for the same box whatever order or direction the rows take.

@@ -49,6 +49,7 @@ struct VmtMaterial {
   std::vector<VmtParam> params;         // in first-definition order, one per key
   std::vector<std::string> proxies;     // proxy names, in order (not run)
   std::vector<std::filesystem::path> files;  // every VMT read: the material, then patch includes
+  std::vector<std::string> includes;         // each patch's "include" as written, outermost first
   std::vector<std::string> notes;       // things parsed and ignored (proxies, unknown blocks)
 
   // The parameter's value, or nullopt (key matched case-insensitively).

@@ -17,6 +17,7 @@
 #include <glm/vec3.hpp>
 
 #include "tier1/diagnostic.h"
+#include "tier1/strtools.h"  // ParseFiniteNumber, which the map readers share
 
 namespace p9 {
 
@@ -87,10 +88,6 @@ struct VmfMap {
 };
 
 bool EqualsIgnoreCase(std::string_view a, std::string_view b);
-
-// A whole token as a finite number (strtod syntax), or nullopt: map values such as "1e999",
-// "nan" or "12abc" are refused.
-[[nodiscard]] std::optional<double> ParseFiniteNumber(std::string_view text);
 
 // Reads a VMF. Syntax errors (from tier1's KeyValues) and bad values (a "plane" that is not three
 // points, non-numeric ids, a dispinfo power other than 2-4 or a row with the wrong number of
