@@ -88,7 +88,8 @@ class CCubemapTexture final : public CTexture, public ICubemapTexture {
  public:
   using CTexture::CTexture;
   const CubemapParallaxParams& GetParallaxParams() const override { return params_; }
-  void SetParallaxParams(const CubemapParallaxParams& params) override { params_ = params; }
+  void SetParallaxParams(const CubemapParallaxParams& params) override { params_ = params, has_params_ = true; }
+  bool HasParallaxParams() const override { return has_params_; }
   glm::vec3 GetSampleOrigin() const override { return params_.origin; }
   ParallaxMode GetParallaxMode() const override { return params_.mode; }
   bool AppliesTo(std::uint32_t geometry) const override { return (params_.apply_to & geometry) != 0; }
@@ -100,6 +101,7 @@ class CCubemapTexture final : public CTexture, public ICubemapTexture {
 
  private:
   CubemapParallaxParams params_;
+  bool has_params_ = false;
   ITexture* geometry_ = nullptr;  // owned by the material system
 };
 

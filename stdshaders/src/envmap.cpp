@@ -45,7 +45,7 @@ const ShaderParamInfo& EnvmapParamInfo(int index) { return kParams[index]; }
 
 EnvmapParallaxData BrushEnvmapParallax(IMaterialVar** params) {
   ITexture* envmap = params[kEnvmap]->IsTexture() ? params[kEnvmap]->GetTextureValue() : nullptr;
-  if (const ICubemapTexture* cubemap = GetCubemapInterface(envmap))
+  if (const ICubemapTexture* cubemap = GetCubemapInterface(envmap); cubemap != nullptr && cubemap->HasParallaxParams())
     return MakeEnvmapParallaxData(cubemap->GetParallaxParams(), cubemap->GetGeometryTexture());
   // Problems are not reported here: map load and inspect, which read the same keys, name them.
   const EnvmapParallaxKeys keys = ReadEnvmapParallaxKeys([params](std::string_view key) { return DefinedText(params, key); });

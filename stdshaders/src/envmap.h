@@ -31,8 +31,8 @@ inline constexpr VertexFormat_t kStdVertexFormat = VERTEX_POSITION | VERTEX_NORM
 inline constexpr Sampler_t kEnvmapSampler = SHADER_SAMPLER2;
 inline constexpr Sampler_t kGeometrySampler = SHADER_SAMPLER5;
 
-// A brush material's cubemap data: from the cubemap texture's ICubemapTexture when it has one
-// (the compile step's VPD), else the material's VDC or Mapbase keys as ReadEnvmapParallaxKeys
+// A brush material's cubemap data: from the cubemap texture's ICubemapTexture when map load gave
+// it data (the compile step's VPD, a BSP's patched keys), else the material's VDC or Mapbase keys as ReadEnvmapParallaxKeys
 // reads them ($envmapparallaxobb1..3 and $envmaporigin defined and valid, $envmapparallax not 0:
 // the OBB mode), else none.
 EnvmapParallaxData BrushEnvmapParallax(IMaterialVar** params);

@@ -2,7 +2,7 @@
 # and patched materials, inspected and compared from the command line. The maps are written by the
 # tests (bsp_fixture.h), with bspfile's writer, libzip and the VTF and VPK test writers.
 p9_test(bsp_tests
-  SOURCES bsp_map_test.cpp bsp_tradeoff_test.cpp
+  SOURCES bsp_map_test.cpp bsp_tradeoff_test.cpp bsp_parallax_keys_test.cpp
   LIBS p9::engine p9::bspfile p9::filesystem p9::tradeoff
   COST 20)
 add_dependencies(bsp_tests stdshaders)
@@ -25,7 +25,34 @@ p9_cli_test(NAME cli.inspect_bsp_json
          "\"\\$envmapparallaxobb1\": \"\\[0.001953125 0 0 0.5\\]\""
          "\"pakfile\": .[^{}]*materials/maps/p9_box/c0_0_64.hdr.vtf"
          "\"faces\": 6,[^}]*\"displacements\": 1"
+         "\"hdr\": true,[^}]*\"convention\": \"mapbase\""
   NOT_OUTPUT "error")
+# The parallax-key convention per sample (ReadEnvmapParallaxKeys): the VDC's keys without
+# $envMapParallax; keys in the base VMT count only when --game mounts it, as render does.
+p9_cli_test(NAME cli.inspect_bsp_convention_vdc
+  CLEAN ${P9_BSP_OUT}/vdc
+  BEFORE ${P9_MAKE_BSP} ${P9_BSP_OUT}/vdc --vdc
+  COMMAND $<TARGET_FILE:parallax9> inspect ${P9_BSP_OUT}/vdc/p9_box.bsp --json
+  OUTPUT "\"hdr\": true,[^}]*\"convention\": \"vdc\"" "\"include_found\": false,[^}]*\"convention\": \"vdc\""
+  NOT_OUTPUT "error" "warning")
+p9_cli_test(NAME cli.inspect_bsp_convention_base_needs_game
+  CLEAN ${P9_BSP_OUT}/base
+  BEFORE ${P9_MAKE_BSP} ${P9_BSP_OUT}/base --keys-in-base
+  COMMAND $<TARGET_FILE:parallax9> inspect ${P9_BSP_OUT}/base/p9_box.bsp
+  OUTPUT "c0_0_64 at \\(0 0 64\\), 16 px: built, LDR, HDR, parallax keys: none"
+         "patches materials/dev/p9_floor.vmt, not found: its keys are not seen")
+p9_cli_test(NAME cli.inspect_bsp_convention_base_with_game
+  CLEAN ${P9_BSP_OUT}/base_game
+  BEFORE ${P9_MAKE_BSP} ${P9_BSP_OUT}/base_game --keys-in-base
+  COMMAND $<TARGET_FILE:parallax9> inspect ${P9_BSP_OUT}/base_game/p9_box.bsp --game ${P9_BSP_OUT}/base_game/game --json
+  OUTPUT "\"hdr\": true,[^}]*\"convention\": \"mapbase\"" "\"include_found\": true,[^}]*\"convention\": \"mapbase\""
+  NOT_OUTPUT "error" "warning")
+p9_cli_test(NAME cli.inspect_bsp_sheared_warns
+  CLEAN ${P9_BSP_OUT}/sheared
+  BEFORE ${P9_MAKE_BSP} ${P9_BSP_OUT}/sheared --sheared
+  COMMAND $<TARGET_FILE:parallax9> inspect ${P9_BSP_OUT}/sheared/p9_box.bsp --game ${P9_BSP_OUT}/sheared/game
+  OUTPUT "pakfile materials/maps/p9_box/dev/p9_floor_0_0_64.vmt: warning: .envmapparallaxobb1 and .envmapparallaxobb2 are not orthogonal"
+         "parallax keys: mapbase")
 p9_cli_test(NAME cli.inspect_bsp_placeholder
   CLEAN ${P9_BSP_OUT}/placeholder
   BEFORE ${P9_MAKE_BSP} ${P9_BSP_OUT}/placeholder --placeholder --l4d2 --version 21

@@ -76,6 +76,10 @@ class ICubemapTexture {
  public:
   virtual const CubemapParallaxParams& GetParallaxParams() const = 0;
   virtual void SetParallaxParams(const CubemapParallaxParams& params) = 0;
+  // False until SetParallaxParams: a cubemap no map sample owns (a material's own "$envmap"
+  // texture) carries nothing, and the shader then reads the material's parallax keys, as Source's
+  // VDC and Mapbase shaders do. Implementations that always carry data keep this default.
+  virtual bool HasParallaxParams() const { return true; }
   virtual glm::vec3 GetSampleOrigin() const = 0;
   virtual ParallaxMode GetParallaxMode() const = 0;
   virtual bool AppliesTo(std::uint32_t geometry) const = 0;
