@@ -10,7 +10,8 @@
 //
 // Two conventions write the keys into VBSP's patched VMTs:
 //   * the Valve Developer Community's "Parallax Corrected Cubemaps" (shipped by Momentum Mod):
-//     $envMapParallaxOBB1..3 and $envMapOrigin only; its shader corrects when all four are defined;
+//     $envMapParallaxOBB1..3 and $envMapOrigin only; its shader corrects when all four are defined
+//     (Momentum's lightmappedgeneric_dx9_helper.cpp, IsDefined() on each);
 //   * Mapbase: the same four and "$envMapParallax" "1"; its shader corrects when
 //     $envmapparallax's integer value is above 0.
 // The rule: correction is on when the four keys are defined and valid, unless $envmapparallax is
@@ -39,7 +40,7 @@ std::string_view EnvmapParallaxConventionName(EnvmapParallaxConvention conventio
 // kObbRowCosineTolerance (0.06 degrees from square; the shader's clamp of a point outside the box
 // is then off by at most 0.1% of its distance from the box) plus what rounding every value to
 // kObbRowRounding (Mapbase's VBSP prints rows with "%f": 6 decimals) can add: sqrt(3) *
-// kObbRowRounding * (1 / |row_i| + 1 / |row_j|) (0.03 for a 16384-unit box, 3e-6 for a 1-unit one).
+// kObbRowRounding * (1 / |row_i| + 1 / |row_j|) (0.028 for a 16384-unit cube, 2e-6 for a 1-unit one).
 inline constexpr double kObbRowCosineTolerance = 1e-3;
 inline constexpr double kObbRowRounding = 5e-7;
 
