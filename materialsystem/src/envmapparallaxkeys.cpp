@@ -2,6 +2,7 @@
 #include "materialsystem/envmapparallaxkeys.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 
@@ -59,6 +60,28 @@ void CheckOrthogonal(const EnvmapParallaxKeys& keys, std::vector<std::string>& p
     }
 }
 
+// The three rows and the origin (all present) into `keys`; false after a problem for each bad one.
+bool ReadVectors(const std::array<std::optional<std::string>, 4>& text, EnvmapParallaxKeys& keys) {
+  bool valid = true;
+  for (std::size_t i = 0; i < 4; ++i) {
+    const bool row = i < 3;
+    const std::string_view key = row ? kRowKeys[i] : kOriginKey;
+    const std::optional<glm::dvec4> v = ParseVmtVector(*text[i], row ? 4 : 3);
+    if (!v) {
+      keys.problems.push_back(Quoted(key, *text[i]) + (row ? " is not four numbers [a b c d]" : " is not three numbers [x y z]") +
+                              ": not corrected");
+    } else if (row && glm::dvec3(*v) == glm::dvec3(0.0)) {
+      keys.problems.push_back(Quoted(key, *text[i]) + " has no direction (a box of no size): not corrected");
+    } else {
+      if (row) keys.rows[i] = *v;
+      else keys.origin = glm::dvec3(*v);
+      continue;
+    }
+    valid = false;
+  }
+  return valid;
+}
+
 }  // namespace
 
 std::string_view EnvmapParallaxConventionName(EnvmapParallaxConvention convention) {
@@ -89,40 +112,23 @@ std::optional<glm::dvec4> ParseVmtVector(std::string_view text, int count) {
 EnvmapParallaxKeys ReadEnvmapParallaxKeys(const MaterialKeyText& key_text) {
   EnvmapParallaxKeys keys;
   const std::optional<std::string> on = key_text(kSwitchKey);
-  std::optional<std::string> text[4];
+  std::array<std::optional<std::string>, 4> text;  // the three rows, then the origin
   bool any = false;
-  for (int i = 0; i < 4; ++i) any = (text[i] = key_text(i < 3 ? kRowKeys[i] : kOriginKey)).has_value() || any;
+  for (std::size_t i = 0; i < 4; ++i) any = (text[i] = key_text(i < 3 ? kRowKeys[i] : kOriginKey)).has_value() || any;
   if (on ? !SwitchOn(*on, keys.problems) : !any) return keys;
-  const bool mapbase = on.has_value();
   std::string missing;
-  bool valid = true;
-  for (int i = 0; i < 4; ++i) {
-    const char* key = i < 3 ? kRowKeys[i] : kOriginKey;
-    if (!text[i]) {
-      missing += std::string(missing.empty() ? "" : ", ") + "\"" + key + "\"";
-      continue;
-    }
-    const std::optional<glm::dvec4> v = ParseVmtVector(*text[i], i < 3 ? 4 : 3);
-    if (!v)
-      keys.problems.push_back(Quoted(key, *text[i]) + (i < 3 ? " is not four numbers [a b c d]" : " is not three numbers [x y z]") +
-                              ": not corrected");
-    else if (i < 3 && glm::dvec3(*v) == glm::dvec3(0.0))
-      keys.problems.push_back(Quoted(key, *text[i]) + " has no direction (a box of no size): not corrected");
-    else if (i < 3)
-      keys.rows[static_cast<std::size_t>(i)] = *v;
-    else
-      keys.origin = glm::dvec3(*v);
-    valid = valid && v && (i == 3 || glm::dvec3(*v) != glm::dvec3(0.0));
-  }
+  for (std::size_t i = 0; i < 4; ++i)
+    if (!text[i]) missing += std::string(missing.empty() ? "" : ", ") + "\"" + (i < 3 ? kRowKeys[i] : kOriginKey) + "\"";
   if (!missing.empty())
-    keys.problems.push_back((mapbase ? Quoted(kSwitchKey, *on) + " is set" : std::string("VDC-style keys are set")) + " but " + missing +
+    keys.problems.push_back((on ? Quoted(kSwitchKey, *on) + " is set" : std::string("VDC-style keys are set")) + " but " + missing +
                             (missing.find(',') == std::string::npos ? " is" : " are") + " missing: not corrected");
-  if (!valid || !missing.empty()) {
-    EnvmapParallaxKeys none;
+  else if (ReadVectors(text, keys))
+    keys.convention = on ? EnvmapParallaxConvention::kMapbase : EnvmapParallaxConvention::kVdc;
+  if (!keys.Corrected()) {
+    EnvmapParallaxKeys none;  // identity rows and origin 0, with the problems
     none.problems = std::move(keys.problems);
     return none;
   }
-  keys.convention = mapbase ? EnvmapParallaxConvention::kMapbase : EnvmapParallaxConvention::kVdc;
   CheckOrthogonal(keys, keys.problems);
   return keys;
 }
