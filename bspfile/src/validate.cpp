@@ -2,7 +2,8 @@
 // index without checks. A bad index is an error naming the lump, the element and the value;
 // the element is neutralised rather than removed, so the indices of the others stay valid:
 // a face that cannot be built gets numedges 0 (not drawn), a bad texinfo/texdata/string
-// reference becomes -1, a bad dispinfo takes its face out of the world.
+// reference becomes -1, a bad dispinfo takes its face out of the world. The tree and lighting
+// lumps follow in validate_tree.cpp.
 #include <climits>
 
 #include "context.h"
