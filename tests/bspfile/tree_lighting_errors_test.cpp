@@ -91,6 +91,12 @@ TEST(TreeErrors, ModelFacesAndHeadnode) {
   EXPECT_EQ(r.messages, "");
 }
 
+TEST(TreeErrors, CountsOverSourceLimits) {
+  const Result r = ParseLit([](BspFile& f) { f.models.resize(1025, f.models[0]); });
+  EXPECT_MESSAGE(r, "lump 14 \\(models\\): 1025 dmodel_t records are over Source's limit of 1024 \\(MAX_MAP_MODELS\\); the rest are dropped");
+  EXPECT_EQ(r.file->models.size(), 1024u);
+}
+
 TEST(LightingErrors, LightofsNotAMultipleOfFourAndLuxelSize) {
   Result r = ParseLit([](BspFile& f) { f.faces[0].lightofs = 6; });
   EXPECT_MESSAGE(r, "lump 7 \\(faces\\): face 0: lightofs 6 is not a non-negative multiple of 4 \\(4-byte ColorRGBExp32\\); the face has no lightmap \\(lightofs -1\\)");
