@@ -183,8 +183,12 @@ int BspModelLighting::Leaf(const glm::dvec3& origin) const { return FindLeaf(tre
 
 void BspModelLighting::Light(const glm::dvec3& origin, const std::array<std::array<float, 3>, 6>& fallback, InstanceContext& instance) const {
   const int leaf = Leaf(origin);
-  const std::optional<BspCompressedLightCube> cube = leaf >= 0 ? LeafAmbientCube(tree_, lighting_, leaf, glm::vec3(origin)) : std::nullopt;
-  instance.ambient_cube = cube ? AmbientCubeFromBsp(*cube) : fallback;
+  // The engine blends the leaf's samples (Mod_LeafAmbientColorAtPos) rather than taking the nearest:
+  // VRAD drops the samples that blend predicts, so the nearest alone can be far off.
+  const auto blend = leaf >= 0 ? LeafAmbientBlend(tree_, lighting_, leaf, glm::vec3(origin)) : std::nullopt;
+  instance.ambient_cube = fallback;
+  if (blend)
+    for (std::size_t i = 0; i < 6; ++i) instance.ambient_cube[i] = {(*blend)[i].x, (*blend)[i].y, (*blend)[i].z};
   instance.lights = StrongestLights(lights_, origin, static_cast<std::size_t>(kMaxInstanceLights));
 }
 

@@ -1,7 +1,7 @@
 // A compiled map drawn with its own light: VRAD's luxels in the linear output pixel for pixel
 // (white walls, so a wall pixel is its lightmap), HDR chosen over LDR, the bumped face's flat
 // lightmap, displacements through their own lightmap coordinates, unlit faces fullbright, models
-// lit by their leaf's nearest ambient sample, and brush entities drawn at their origin and
+// lit by their leaf's ambient samples blended as the engine blends them, and brush entities drawn at their origin and
 // angles. The expected values come from the fixture's literals (bsp_lighting_fixture.h) and the
 // test's own ray casting through each pixel, not from the renderer.
 #include <gtest/gtest.h>
@@ -184,8 +184,33 @@ TEST(BspLighting, SummaryNamesTheLumpsTheFacesAndTheStyles) {
   }
 }
 
+// The fixture's samples of `leaf` blended at `p` as the engine does (Mod_LeafAmbientColorAtPos):
+// each weighted by 1 / (squared distance + 1), its position mins + (maxs - mins) * byte / 255.
+std::array<glm::dvec3, 6> BlendedCube(int leaf, const glm::dvec3& p) {
+  struct Sample {
+    int index;
+    glm::dvec3 bytes;
+  };
+  const glm::dvec3 lo = leaf == 1 ? glm::dvec3(0, -256, 0) : glm::dvec3(-256, -256, 0), hi = leaf == 1 ? glm::dvec3(256, 256, 256) : glm::dvec3(0, 256, 256);
+  const std::vector<Sample> samples = leaf == 1 ? std::vector<Sample>{{0, {100, 128, 32}}, {1, {255, 0, 255}}} : std::vector<Sample>{{0, {128, 128, 128}}};
+  std::array<glm::dvec3, 6> sum{};
+  double total = 0;
+  for (const Sample& s : samples) {
+    const glm::dvec3 at = lo + (hi - lo) * (s.bytes / 255.0);
+    const double w = 1.0 / (glm::dot(p - at, p - at) + 1.0);
+    const BspCompressedLightCube cube = test::FixtureCube(leaf, s.index, true);
+    for (std::size_t k = 0; k < 6; ++k) {
+      const BspColorRGBExp32& e = cube.color[k];
+      sum[k] += w * glm::dvec3(test::FixtureLuxelLinear(e.r, e.exponent), test::FixtureLuxelLinear(e.g, e.exponent), test::FixtureLuxelLinear(e.b, e.exponent));
+    }
+    total += w;
+  }
+  for (glm::dvec3& v : sum) v /= total;
+  return sum;
+}
+
 // c5..c10: the ambient cube (SETPIXELSHADERAMBIENTLIGHTCUBE), +X -X +Y -Y +Z -Z.
-void ExpectAmbientCube(const RenderedView& view, const std::string& material, const BspCompressedLightCube& want, const std::string& what) {
+void ExpectAmbientCube(const RenderedView& view, const std::string& material, const std::array<glm::dvec3, 6>& want, const std::string& what) {
   int draws = 0;
   for (std::size_t i = 0; i < view.trace.size(); ++i) {
     if (view.draws[i].material != material) continue;
@@ -193,16 +218,13 @@ void ExpectAmbientCube(const RenderedView& view, const std::string& material, co
     for (int k = 0; k < 6; ++k) {
       const TracedConstant* c = test::PixelConstant(view.trace[i], 5 + k);
       ASSERT_NE(c, nullptr) << what << " c" << 5 + k;
-      const BspColorRGBExp32& e = want.color[static_cast<std::size_t>(k)];
-      EXPECT_NEAR(c->value[0], test::FixtureLuxelLinear(e.r, e.exponent), 1e-5) << what << " face " << k;
-      EXPECT_NEAR(c->value[1], test::FixtureLuxelLinear(e.g, e.exponent), 1e-5) << what << " face " << k;
-      EXPECT_NEAR(c->value[2], test::FixtureLuxelLinear(e.b, e.exponent), 1e-5) << what << " face " << k;
+      for (int ch = 0; ch < 3; ++ch) EXPECT_NEAR(c->value[static_cast<std::size_t>(ch)], want[static_cast<std::size_t>(k)][ch], 1e-5) << what << " face " << k;
     }
   }
   EXPECT_GT(draws, 0) << what;
 }
 
-TEST(BspLighting, APropTakesTheNearestAmbientSampleOfItsLeaf) {
+TEST(BspLighting, APropTakesItsLeafsAmbientSamplesBlended) {
   const auto dir = test::ScratchDir("bsp_tests", "leaf_ambient");
   test::BspFixtureOptions o;
   o.lighting = test::FixtureLighting::kBoth;
@@ -212,13 +234,13 @@ TEST(BspLighting, APropTakesTheNearestAmbientSampleOfItsLeaf) {
   auto renderer = Renderer::Open(SetupOf(fx, dir / "cache"), d);
   ASSERT_NE(renderer, nullptr) << d.ToString();
   const Camera camera = CameraOf(*renderer, "view_main", 32, 24);
-  // The cube's lighting origin (its bounds' centre, (100, 100, 32)) is in leaf 1 (x >= 0), nearest
-  // its first sample (~(100, 100, 32)), not its second (the far corner): HDR, as the map has both.
-  ExpectAmbientCube(renderer->Render(camera, std::nullopt, true), "p9/cube", test::FixtureCube(1, 0, true), "leaf 1");
+  // The cube's lighting origin is its bounds' centre, 8 units above its origin. At (100, 100, 32) it
+  // is in leaf 1 (x >= 0), whose two samples blend; the HDR lumps, as the map has both.
+  ExpectAmbientCube(renderer->Render(camera, std::nullopt, true), "p9/cube", BlendedCube(1, {100, 100, 32}), "leaf 1");
   ASSERT_TRUE(renderer->GetScene().MoveProp("p9_cube", glm::vec3(-100, 100, 24)));
-  ExpectAmbientCube(renderer->Render(camera, std::nullopt, true), "p9/cube", test::FixtureCube(2, 0, true), "leaf 2");
+  ExpectAmbientCube(renderer->Render(camera, std::nullopt, true), "p9/cube", BlendedCube(2, {-100, 100, 32}), "leaf 2 (one sample)");
   ASSERT_TRUE(renderer->GetScene().MoveProp("p9_cube", glm::vec3(240, -240, 230)));
-  ExpectAmbientCube(renderer->Render(camera, std::nullopt, true), "p9/cube", test::FixtureCube(1, 1, true), "leaf 1, far corner");
+  ExpectAmbientCube(renderer->Render(camera, std::nullopt, true), "p9/cube", BlendedCube(1, {240, -240, 238}), "leaf 1, far corner");
 }
 
 TEST(BspLighting, ABrushEntityIsDrawnAtItsOriginAndAngles) {

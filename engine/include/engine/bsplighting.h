@@ -51,7 +51,8 @@ struct BspLightmapPage {
 std::array<std::array<float, 3>, 6> AmbientCubeFromBsp(const BspCompressedLightCube& cube);
 
 // How a model is lit in a compiled map (Source's light cache for a static or dynamic prop): the
-// ambient cube of the leaf its lighting origin is in (the leaf's nearest ambient sample) and the
+// ambient cube of the leaf its lighting origin is in (the leaf's samples blended by
+// 1 / (squared distance + 1), as the engine's Mod_LeafAmbientColorAtPos) and the
 // kMaxInstanceLights world lights strongest there (LUMP_WORLDLIGHTS(_HDR)). Keeps its own copy of
 // the tree and the lighting lumps, so it outlives the BspMap.
 class BspModelLighting {
