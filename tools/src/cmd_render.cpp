@@ -1,6 +1,6 @@
 // `parallax9 render MAP.vmf|MAP.bsp|OUTDIR [--game DIR]... [--camera X,Y,Z --angles P,Y,R | --camera-entity
 // NAME] [--fov DEG] [--size WxH] [--mode auto|none|sphere|aabb|obb|convex|concave] [--cubemap-size N]
-// [--blend K] [--queued] [--rebuild-cubemaps] -o OUT.png|OUT.exr [--trace TRACE.json]`: one view of a map,
+// [--blend K] [--queued] [--rebuild-cubemaps] -o OUT.png|OUT.exr [--trace TRACE.json]`: one view of a map (PNG sRGB-encoded, EXR linear: docs/output.md),
 // compiling it and building its cubemaps into a cache first when they are stale; a BSP is drawn as
 // VBSP compiled it, with its pakfile's cubemaps and patched materials.
 #include <cctype>
@@ -151,7 +151,7 @@ const bool registered = RegisterCommand({[](CLI::App& app) {
   sub->add_option("input", a->input, "Hammer map (.vmf), compiled map (.bsp) or a `parallax9 compile` output folder")->required();
   sub->add_option("--game", a->games, "Game directory: its gameinfo.txt SearchPaths (loose folders and VPKs), else the folder itself (repeatable)")
       ->check(CLI::ExistingDirectory);
-  auto* camera = sub->add_option("--camera", a->camera, "Camera position X,Y,Z (Source units, Z up)");
+  auto* camera = sub->add_option("--camera", a->camera, "Camera position X,Y,Z (Source units, Z up); without it or --camera-entity, a BSP starts at its player spawn, a VMF at its point_camera (docs/entities.md)");
   sub->add_option("--angles", a->angles, "Camera angles P,Y,R in degrees (positive pitch looks down)")->needs(camera)->capture_default_str();
   sub->add_option("--camera-entity", a->camera_entity, "Use the point_camera/info_player_start/info_observer_point/info_target with this targetname")
       ->excludes(camera);
@@ -166,7 +166,7 @@ const bool registered = RegisterCommand({[](CLI::App& app) {
   sub->add_option("--cache", a->cache, "Where a VMF is compiled and its cubemaps built (default: next to -o, .p9cache/<map>)");
   sub->add_flag("--queued", a->queued, "Draw through the queued shader API (a render thread)");
   sub->add_flag("--rebuild-cubemaps", a->rebuild_cubemaps, "MAP.bsp: build the cubemaps with parallax9's buildcubemaps instead of the baked ones");
-  sub->add_option("-o,--out", a->out, "Image to write (.png 8-bit or .exr half float)")->required();
+  sub->add_option("-o,--out", a->out, "Image to write: .png as Source's LDR output shows it (tonemap scale, clamp, sRGB), .exr the linear half-float buffer (docs/output.md)")->required();
   sub->add_option("--trace", a->trace, "Write the per-draw trace (JSON) here");
   return std::function<int()>([a] { return RunRender(*a); });
 }});
