@@ -234,36 +234,42 @@ std::unique_ptr<SkyBox> SkyBox::Load(const VmfMap& map, std::shared_ptr<const Sk
       diagnostics.Warning({map.file, 0, 0}, Where(*camera) + ": the 3D skybox is drawn for compiled maps (.bsp) only (a VMF has no leaves or areas); "
                                                              "only the 2D sky is drawn");
   }
-  if (!sky->name_.empty())
-    for (std::size_t i = 0; i < 6; ++i) {
-      sky->faces_[i]->IncrementReferenceCount();
-      MeshDesc desc;
-      desc.format = kSkyFormat;
-      const glm::vec3 n = -kSkyFaces[i].normal;  // facing the eye
-      for (const SkyVertex& v : SkyFaceQuad(static_cast<int>(i)))
-        desc.vertices.insert(desc.vertices.end(), {v.position.x, v.position.y, v.position.z, n.x, n.y, n.z, v.uv.x, v.uv.y});
-      desc.indices = {0, 1, 2, 0, 2, 3};
-      sky->meshes_[i] = api.CreateMesh(desc);
-    }
-  if (room && !room->mesh.batches.empty()) {
-    const WorldMesh& mesh = room->mesh;
-    for (const MeshBatch& batch : mesh.batches) {
-      MeshDesc desc;
-      desc.format = kRoomFormat;
-      for (std::uint32_t i = batch.first_index; i < batch.first_index + batch.index_count; ++i) {
-        const WorldVertex& v = mesh.vertices[mesh.indices[i]];
-        const glm::vec2 lm = room->lightmap_uvs.empty() ? glm::vec2(0.0f) : room->lightmap_uvs[i / 3][i % 3];
-        desc.vertices.insert(desc.vertices.end(), {v.position.x, v.position.y, v.position.z, v.normal.x, v.normal.y, v.normal.z, v.uv.x, v.uv.y, lm.x, lm.y});
-        desc.indices.push_back(i - batch.first_index);
-      }
-      IMaterial* material = materials.FindMaterial(batch.material, TEXTURE_GROUP_WORLD);
-      material->IncrementReferenceCount();
-      sky->room_batches_.emplace_back(material, api.CreateMesh(desc));
-    }
-    sky->room_ = std::move(room);
-  }
+  if (!sky->name_.empty()) sky->UploadFaces();
+  if (room && !room->mesh.batches.empty()) sky->UploadRoom(std::move(room));
   if (sky->name_.empty() && !sky->room_) return nullptr;
   return sky;
+}
+
+void SkyBox::UploadFaces() {
+  for (std::size_t i = 0; i < 6; ++i) {
+    faces_[i]->IncrementReferenceCount();
+    MeshDesc desc;
+    desc.format = kSkyFormat;
+    const glm::vec3 n = -kSkyFaces[i].normal;  // facing the eye
+    for (const SkyVertex& v : SkyFaceQuad(static_cast<int>(i)))
+      desc.vertices.insert(desc.vertices.end(), {v.position.x, v.position.y, v.position.z, n.x, n.y, n.z, v.uv.x, v.uv.y});
+    desc.indices = {0, 1, 2, 0, 2, 3};
+    meshes_[i] = api_.CreateMesh(desc);
+  }
+}
+
+// One mesh per material batch in the world's vertex layout (position, normal, uv, lightmap uv).
+void SkyBox::UploadRoom(std::shared_ptr<const Skybox3D> room) {
+  const WorldMesh& mesh = room->mesh;
+  for (const MeshBatch& batch : mesh.batches) {
+    MeshDesc desc;
+    desc.format = kRoomFormat;
+    for (std::uint32_t i = batch.first_index; i < batch.first_index + batch.index_count; ++i) {
+      const WorldVertex& v = mesh.vertices[mesh.indices[i]];
+      const glm::vec2 lm = room->lightmap_uvs.empty() ? glm::vec2(0.0f) : room->lightmap_uvs[i / 3][i % 3];
+      desc.vertices.insert(desc.vertices.end(), {v.position.x, v.position.y, v.position.z, v.normal.x, v.normal.y, v.normal.z, v.uv.x, v.uv.y, lm.x, lm.y});
+      desc.indices.push_back(i - batch.first_index);
+    }
+    IMaterial* material = materials_.FindMaterial(batch.material, TEXTURE_GROUP_WORLD);
+    material->IncrementReferenceCount();
+    room_batches_.emplace_back(material, api_.CreateMesh(desc));
+  }
+  room_ = std::move(room);
 }
 
 SkyBox::~SkyBox() {

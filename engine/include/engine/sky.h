@@ -140,6 +140,8 @@ class SkyBox {
 
  private:
   SkyBox(IMaterialSystem& materials, IShaderAPI& api) : materials_(materials), api_(api) {}
+  void UploadFaces();
+  void UploadRoom(std::shared_ptr<const Skybox3D> room);
   void DrawRoom(const MaterialViewState& view, const InstanceContext& instance, std::vector<Drawn>* drawn) const;
   IMaterialSystem& materials_;
   IShaderAPI& api_;
