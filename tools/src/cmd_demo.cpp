@@ -118,7 +118,7 @@ int RunDemo(const DemoArgs& a) {
     for (const std::string& m : not_applicable) list += (list.empty() ? "" : ", ") + m;
     key.lines.push_back("Not shown: " + list + " (not applicable to " + stem + ").");
   }
-  key.lines.push_back("Linear colour, clamped to 0..1.");
+  key.lines.push_back("Colour as Source's LDR output: clamped to 0..1, sRGB-encoded.");
   const std::string sheet = (out_dir / (stem + "_modes.png")).string();
   const ContactSheet drawn = RenderContactSheet(layout);
   if (!drawn.error.empty()) {
