@@ -1,6 +1,7 @@
 // LoadBspMapSource: a compiled BSP becomes the same MapSource parallax9's own compile does.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 
 #include <glm/mat3x3.hpp>
@@ -9,6 +10,7 @@
 #include "engine/bspmap.h"
 #include "engine/bsplighting.h"
 #include "engine/camera.h"
+#include "entitykeys.h"
 #include "vbsp/vpd.h"
 
 namespace p9 {
@@ -47,7 +49,9 @@ void ParallaxFromPatches(const BspMap& map, const BspCubemapSample& sample, VpdD
   if (!BoundsOfRows(vpd.obb_rows, vpd.aabb_min, vpd.aabb_max)) vpd.volume_name.clear();  // singular rows: no box to force modes from
 }
 
-VmfMap EntitiesAsVmf(const BspMap& map) {
+}  // namespace
+
+VmfMap BspEntitiesAsVmf(const BspMap& map) {
   VmfMap out;
   out.file = map.path.string();
   for (std::size_t i = 0; i < map.file.entities.size(); ++i) {
@@ -55,7 +59,8 @@ VmfMap EntitiesAsVmf(const BspMap& map) {
     VmfEntity v;
     v.classname = std::string(e.Get("classname"));
     const auto id = ParseFiniteNumber(e.Get("hammerid"));
-    v.id = id ? static_cast<int>(*id) : static_cast<int>(i);
+    const bool in_range = id && *id == std::floor(*id) && *id >= std::numeric_limits<int>::min() && *id <= std::numeric_limits<int>::max();
+    v.id = in_range ? static_cast<int>(*id) : static_cast<int>(i);  // a cast of 1e10 would be undefined
     for (const auto& [key, value] : e.keys) v.keys.push_back({key, value});
     if (EqualsIgnoreCase(v.classname, "worldspawn"))
       out.world = std::move(v);
@@ -64,6 +69,8 @@ VmfMap EntitiesAsVmf(const BspMap& map) {
   }
   return out;
 }
+
+namespace {
 
 // Which entity draws each drawn face: model 0's faces are the world's (VBSP has merged
 // func_detail into it), model N's the entity whose "model" is "*N" (Source: a brush entity's
@@ -105,20 +112,9 @@ struct Placement {
 
 Placement PlacementOf(const VmfEntity& e) {
   Placement p;
-  auto vector = [&](std::string_view key) -> std::optional<glm::dvec3> {
-    std::istringstream in{std::string(e.GetOr(key, ""))};
-    glm::dvec3 v(0.0);
-    for (int i = 0; i < 3; ++i) {
-      std::string token;
-      const auto n = (in >> token) ? ParseFiniteNumber(token) : std::nullopt;
-      if (!n) return std::nullopt;
-      v[i] = *n;
-    }
-    return v;
-  };
   if (EqualsIgnoreCase(e.classname, "worldspawn")) return p;
-  p.origin = vector("origin").value_or(glm::dvec3(0.0));
-  p.rotation = AngleMatrix(vector("angles").value_or(glm::dvec3(0.0)));
+  p.origin = detail::ParseTripleKey(e.GetOr("origin", "")).value_or(glm::dvec3(0.0));
+  p.rotation = AngleMatrix(detail::ParseTripleKey(e.GetOr("angles", "")).value_or(glm::dvec3(0.0)));
   return p;
 }
 
@@ -196,7 +192,7 @@ std::optional<MapSource> LoadBspMapSource(BspMap& map, const BspLoadOptions& opt
     }
   ResolvePatchedMaterials(map, files, diagnostics);  // bases only the game holds, now it is mounted
   MapSource source;
-  source.map = EntitiesAsVmf(map);
+  source.map = BspEntitiesAsVmf(map);
   source.compiled.name = map.name;
   for (const BspCubemapSample& sample : map.cubemaps) {
     VpdData vpd;

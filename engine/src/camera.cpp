@@ -159,7 +159,7 @@ std::optional<DefaultCamera> DefaultCameraOf(const VmfMap& map, bool spawn_first
       if (EqualsIgnoreCase(e.classname, cls)) {
         auto camera = CameraOf(map, e, diagnostics);
         if (!camera) return std::nullopt;
-        return DefaultCamera{*camera, Describe(e)};
+        return DefaultCamera{*camera, Describe(e), e.classname, detail::ParseTripleKey(e.GetOr("origin", "")).value_or(camera->origin)};
       }
   diagnostics.Error({map.file, 0, 0}, "no camera: give --camera X,Y,Z or --camera-entity NAME (" + AvailableCameras(map) + ")");
   return std::nullopt;

@@ -33,6 +33,21 @@ p9_cli_test(NAME cli.inspect_bsp_lighting
   COMMAND $<TARGET_FILE:parallax9> inspect ${P9_BSP_OUT}/lighting/p9_box.bsp --json
   OUTPUT "\"lighting\": {[^}]*\"source\": \"hdr\",[^}]*\"faces_lit\": 5,[^}]*\"styles\": .[^0-9]*0,[^0-9]*5[^0-9]*."
   NOT_OUTPUT "error")
+# The sky's faces are counted where render finds them (the pakfile, then --game), and the default
+# view is the spawn point (at its origin; the camera sits 64 units above it).
+p9_cli_test(NAME cli.inspect_bsp_sky_and_spawn
+  CLEAN ${P9_BSP_OUT}/sky
+  BEFORE ${P9_MAKE_BSP} ${P9_BSP_OUT}/sky --lit
+  COMMAND $<TARGET_FILE:parallax9> inspect ${P9_BSP_OUT}/sky/p9_box.bsp --game ${P9_BSP_OUT}/sky/game --json
+  OUTPUT "\"sky\": {[^}]*\"name\": \"sky_day01_01\",[^}]*\"faces_found\": 5,[^}]*\"sky_camera\": true"
+         "\"spawn\": {[^}]*\"classname\": \"info_player_start\",[^}]*\"origin\": .[^0-9-]*0.0,[^0-9-]*-100.0,[^0-9-]*0.0[^0-9-]*.,[^}]*\"angles\": .[^0-9-]*0.0,[^0-9-]*90.0,"
+  NOT_OUTPUT "error")
+p9_cli_test(NAME cli.inspect_bsp_sky_without_game
+  CLEAN ${P9_BSP_OUT}/sky_nogame
+  BEFORE ${P9_MAKE_BSP} ${P9_BSP_OUT}/sky_nogame --lit
+  COMMAND $<TARGET_FILE:parallax9> inspect ${P9_BSP_OUT}/sky_nogame/p9_box.bsp
+  OUTPUT "sky: sky_day01_01, 0 of 6 faces found, no sky faces \\(never drawn\\), 3D skybox \\(sky_camera\\)"
+         "default view: info_player_start .no targetname. id 42 at \\(0 -100 0\\), angles \\(0 90 0\\)")
 p9_cli_test(NAME cli.inspect_bsp_lighting_text
   CLEAN ${P9_BSP_OUT}/lighting_text
   BEFORE ${P9_MAKE_BSP} ${P9_BSP_OUT}/lighting_text --lit --version 19

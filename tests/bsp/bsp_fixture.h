@@ -35,6 +35,7 @@ struct BspFixtureOptions {
   bool tree = false;          // nodes, leaves and (with lighting) their ambient samples
   bool brush_entity = false;  // a func_brush drawing model 1
   bool prop = false;          // a prop_dynamic with an OBJ cube at (100, 100, 32)
+  bool spawn = false;         // an info_player_start, a sky_camera, and five of the game's six sky_day01_01 faces
   // The floor's parallax keys (FixtureFloorPatch / FixtureFloorBase):
   std::string parallax_switch = "1";  // "$envmapparallax"'s value (Mapbase); "" writes none (the VDC convention)
   bool replace = false;               // stock VBSP's "replace" block; the base VMT then sets every key replaced
@@ -213,6 +214,10 @@ inline BspFixture WriteBspFixture(const std::filesystem::path& dir, const BspFix
   if (o.prop)
     f.entities.push_back({{{"classname", "prop_dynamic"}, {"model", "models/p9/cube.obj"}, {"targetname", "p9_cube"}, {"origin", "100 100 24"},
                            {"hammerid", "41"}}});
+  if (o.spawn) {
+    f.entities.push_back({{{"classname", "info_player_start"}, {"origin", "0 -100 0"}, {"angles", "0 90 0"}, {"hammerid", "42"}}});
+    f.entities.push_back({{{"classname", "sky_camera"}, {"origin", "0 0 200"}, {"scale", "16"}, {"hammerid", "43"}}});
+  }
   f.entities.push_back({{{"classname", "info_target"}, {"targetname", "view_bumped"}, {"origin", "200 0 128"}, {"angles", "0 180 0"}, {"hammerid", "4"}}});
   f.entities.push_back({{{"classname", "info_target"}, {"targetname", "view_up"}, {"origin", "0 0 64"}, {"angles", "-89 0 0"}, {"hammerid", "5"}}});
   BuildTexdataStrings(f);
@@ -257,6 +262,13 @@ inline BspFixture WriteBspFixture(const std::filesystem::path& dir, const BspFix
             {"materials/dev/p9_grey.vtf", std::string(reinterpret_cast<const char*>(grey_vtf.data()), grey_vtf.size())},
             {"materials/dev/p9_white.vtf", std::string(reinterpret_cast<const char*>(white_vtf.data()), white_vtf.size())},
             {"materials/p9/cube.vmt", "\"VertexLitGeneric\"\n{\n\t\"$basetexture\" \"dev/p9_white\"\n}\n"}});
+  // Five of the six sky faces (all but "dn"), loose, so a count shows.
+  if (o.spawn)
+    for (const char* suffix : {"rt", "lf", "bk", "ft", "up"}) {
+      std::filesystem::create_directories(out.game / "materials" / "skybox");
+      std::ofstream(out.game / "materials" / "skybox" / (std::string("sky_day01_01") + suffix + ".vmt"))
+          << "\"Sky\"\n{\n\t\"$basetexture\" \"dev/p9_white\"\n}\n";
+    }
   // OBJ models are found as loose files under the game folders (engine/props.h).
   std::filesystem::create_directories(out.game / "models" / "p9");
   std::ofstream(out.game / "models" / "p9" / "cube.obj") << kFixtureCubeObj;

@@ -1,6 +1,7 @@
 // Writes bsp_fixture.h's map for the command-line tests: make_bsp_fixture DIR [--placeholder]
 // [--version N] [--l4d2] [--lzma] [--vdc] [--keys-in-base] [--replace] [--sheared] (the floor's
-// parallax keys: BspFixtureOptions) [--lit] (VRAD's lumps, the tree, a brush entity and a prop).
+// parallax keys: BspFixtureOptions) [--lit] (VRAD's lumps, the tree, a brush entity, a prop, a spawn point, a
+// sky_camera and five of the six sky faces).
 // DIR gets p9_box.bsp and game/ (gameinfo.txt + base_dir.vpk).
 #include <cstdio>
 #include <string>
@@ -18,7 +19,7 @@ int main(int argc, char** argv) {
     if (arg == "--placeholder") options.placeholder = true;
     else if (arg == "--l4d2") options.l4d2_header = true;
     else if (arg == "--lzma") options.lzma = true;
-    else if (arg == "--lit") options.lighting = p9::test::FixtureLighting::kBoth, options.tree = true, options.brush_entity = true, options.prop = true;
+    else if (arg == "--lit") options.lighting = p9::test::FixtureLighting::kBoth, options.tree = true, options.brush_entity = true, options.prop = true, options.spawn = true;
     else if (arg == "--vdc") options.parallax_switch.clear();
     else if (arg == "--keys-in-base") options.keys_in_base = true;
     else if (arg == "--replace") options.replace = true;

@@ -4,6 +4,7 @@
 // the pakfile's entries, and the face and displacement counts (docs/bsp.md, "inspect").
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,9 @@
 
 #include "engine/bsplighting.h"
 #include "engine/bspmap.h"
+#include "engine/camera.h"
+#include "engine/sky.h"
+#include "filesystem/filesystem.h"
 #include "inspect_bsp.h"
 
 namespace p9::tools {
@@ -29,7 +33,42 @@ std::string SampleConvention(const BspMap& map, const BspCubemapSample& sample) 
   return std::string(EnvmapParallaxConventionName(m != nullptr ? m->Parallax().convention : EnvmapParallaxConvention::kNone));
 }
 
-nlohmann::ordered_json BspJson(const BspMap& map) {
+// What a player would see of the map: its sky (worldspawn's skyname, how many of the six
+// skybox/<name><suffix> materials the pakfile and the game hold, a 3D skybox) and where the
+// default view starts (engine/camera.h's DefaultCameraOf, spawn points first).
+struct MapView {
+  std::string sky;
+  int sky_faces_found = 0;
+  bool sky_surfaces = false;  // faces flagged SURF_SKY / SURF_SKY2D: the sky can show
+  bool sky_camera = false;
+  std::optional<DefaultCamera> spawn;
+};
+
+MapView ViewOf(const BspMap& map, const FileSystem& files) {
+  MapView v;
+  const VmfMap entities = BspEntitiesAsVmf(map);
+  v.sky = std::string(entities.world.GetOr("skyname", ""));
+  if (!v.sky.empty())
+    for (const SkyFace& face : kSkyFaces) v.sky_faces_found += files.Exists("materials/skybox/" + v.sky + std::string(face.suffix) + ".vmt") ? 1 : 0;
+  v.sky_surfaces = BspHasSkyFaces(map.file);
+  for (const VmfEntity& e : entities.entities) v.sky_camera = v.sky_camera || EqualsIgnoreCase(e.classname, "sky_camera");
+  Diagnostics quiet;  // a map without any camera entity has no default view: "spawn" is null
+  v.spawn = DefaultCameraOf(entities, true, quiet);
+  return v;
+}
+
+nlohmann::ordered_json ViewJson(const MapView& v) {
+  nlohmann::ordered_json sky = {{"name", v.sky}, {"faces_found", v.sky_faces_found}, {"sky_surfaces", v.sky_surfaces}, {"sky_camera", v.sky_camera}};
+  nlohmann::ordered_json spawn = nullptr;
+  if (v.spawn) {
+    const glm::dvec3& o = v.spawn->entity_origin;
+    const glm::dvec3& a = v.spawn->camera.angles;
+    spawn = {{"classname", v.spawn->classname}, {"origin", {o.x, o.y, o.z}}, {"angles", {a.x, a.y, a.z}}};
+  }
+  return {{"sky", sky}, {"spawn", spawn}};
+}
+
+nlohmann::ordered_json BspJson(const BspMap& map, const MapView& view) {
   nlohmann::ordered_json cubemaps = nlohmann::ordered_json::array();
   for (const BspCubemapSample& c : map.cubemaps)
     cubemaps.push_back({{"origin", {c.origin.x, c.origin.y, c.origin.z}}, {"size", c.size}, {"built", c.built},
@@ -51,10 +90,12 @@ nlohmann::ordered_json BspJson(const BspMap& map) {
           {"pakfile", pakfile},
           {"faces", map.file.faces.size()},
           {"displacements", map.file.dispinfo.size()},
-          {"lighting", LightingJson(map)}};
+          {"lighting", LightingJson(map)},
+          {"sky", ViewJson(view)["sky"]},
+          {"spawn", ViewJson(view)["spawn"]}};
 }
 
-void PrintSummary(const BspMap& map) {
+void PrintSummary(const BspMap& map, const MapView& view) {
   std::printf("%s: BSP version %d%s, %zu faces (%zu drawn), %zu displacements, %zu cubemap samples, %zu patched materials, %zu pakfile entries\n",
               map.path.string().c_str(), map.file.version, map.file.l4d2_header ? " (Left 4 Dead 2 header)" : "", map.file.faces.size(),
               map.faces.size(), map.file.dispinfo.size(), map.cubemaps.size(), map.materials.size(),
@@ -68,6 +109,17 @@ void PrintSummary(const BspMap& map) {
   for (int style : lighting.styles) styles += (styles.empty() ? "" : " ") + std::to_string(style);
   std::printf("  lighting: %s, %d faces lit%s%s%s\n", std::string(BspLightingSourceName(lighting.source)).c_str(), lighting.faces_lit,
               styles.empty() ? "" : ", light styles ", styles.c_str(), lighting.styles.size() > 1 ? " (only style 0 is drawn)" : "");
+  if (view.sky.empty())
+    std::printf("  sky: none (worldspawn names no skyname)\n");
+  else
+    std::printf("  sky: %s, %d of 6 faces found%s%s\n", view.sky.c_str(), view.sky_faces_found, view.sky_surfaces ? "" : ", no sky faces (never drawn)",
+                view.sky_camera ? ", 3D skybox (sky_camera)" : "");
+  if (view.spawn)
+    std::printf("  default view: %s at (%g %g %g), angles (%g %g %g)\n", view.spawn->entity.c_str(), view.spawn->entity_origin.x,
+                view.spawn->entity_origin.y, view.spawn->entity_origin.z, view.spawn->camera.angles.x, view.spawn->camera.angles.y,
+                view.spawn->camera.angles.z);
+  else
+    std::printf("  default view: none (no spawn point or camera entity)\n");
   for (const BspPatchedMaterial& m : map.materials)
     std::printf("  material %s (patches %s%s): $envmap %s, parallax keys: %s\n", m.name.c_str(), m.include.c_str(),
                 m.base_missing.empty() ? "" : ", not found: its keys are not seen (--game)", m.Param("$envmap").c_str(),
@@ -86,16 +138,22 @@ void ReportParallaxProblems(const BspMap& map, Diagnostics& diagnostics) {
 int RunInspectBsp(const std::string& path, bool json, const std::vector<std::string>& games) {
   Diagnostics diagnostics;
   auto map = ReadBspMap(path, diagnostics);
-  // The game's base VMTs, as render mounts them, so inspect and load resolve the same keys.
-  // A game that cannot be mounted is an error already reported (exit 1); the rest is still listed.
-  if (map) static_cast<void>(ResolvePatchedMaterials(*map, std::vector<std::filesystem::path>(games.begin(), games.end()), diagnostics));
+  // The pakfile and the game's files, as render mounts them, so inspect and load resolve the same
+  // base VMTs and sky materials. A game that cannot be mounted is an error already reported
+  // (exit 1); the rest is still listed.
+  FileSystem files;
+  if (map && map->pakfile)
+    if (const std::string e = files.AddPakfile(map->file.pakfile, path + " pakfile"); !e.empty()) diagnostics.Error({path, 0, 0}, e);
+  for (const std::string& game : games) static_cast<void>(files.AddGame(game, diagnostics));  // reported by AddGame
+  if (map && !games.empty()) ResolvePatchedMaterials(*map, files, diagnostics);  // without a game: the pakfile alone, as ReadBspMap read it
   if (map) ReportParallaxProblems(*map, diagnostics);
   for (const Diagnostic& d : diagnostics.All()) std::fprintf(stderr, "%s\n", d.ToString().c_str());
   if (!map) return kExitFailed;
+  const MapView view = ViewOf(*map, files);
   if (json)
-    std::printf("%s\n", BspJson(*map).dump(2).c_str());
+    std::printf("%s\n", BspJson(*map, view).dump(2).c_str());
   else
-    PrintSummary(*map);
+    PrintSummary(*map, view);
   return diagnostics.HasErrors() ? kExitFailed : kExitOk;
 }
 

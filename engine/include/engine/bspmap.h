@@ -94,6 +94,10 @@ struct BspLoadOptions {
 [[nodiscard]] std::optional<MapSource> LoadBspMapSource(BspMap& map, const BspLoadOptions& options, IMaterialSystem& materials,
                                                         Diagnostics& diagnostics);
 
+// The entity lump as the VMF-shaped entities a MapSource carries (worldspawn apart, hammerid as
+// the id where it is a number in int's range, else the entity's index).
+VmfMap BspEntitiesAsVmf(const BspMap& map);
+
 // The samples whose baked cubemaps are VBSP's black placeholders, by texture name.
 std::vector<std::string> PlaceholderCubemaps(const BspMap& map);
 

@@ -79,6 +79,8 @@ inline constexpr std::array<std::string_view, 5> kSpawnClassnames = {"info_playe
 struct DefaultCamera {
   Camera camera;
   std::string entity;  // e.g. "info_player_start (no targetname) id 12"
+  std::string classname;
+  glm::dvec3 entity_origin{0.0};  // the entity's "origin" (the camera sits at the eye above a spawn)
 };
 
 // The default view of `map` (docs/entities.md, "Default view"): a compiled map (`spawn_first`) starts
