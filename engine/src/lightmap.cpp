@@ -1,9 +1,14 @@
 #include "engine/lightmap.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <numeric>
+#include <thread>
+
+#include <embree3/rtcore.h>
 
 #include <glm/geometric.hpp>
 
@@ -115,22 +120,6 @@ std::vector<Chart> MakeCharts(const std::vector<LightmapTriangle>& triangles, do
   return charts;
 }
 
-// Shelves, tallest charts first, in a page `width` luxels wide; returns the height used.
-int Pack(std::vector<Chart>& charts, int width) {
-  std::vector<std::size_t> order(charts.size());
-  std::iota(order.begin(), order.end(), std::size_t{0});
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return charts[a].height > charts[b].height; });
-  int x = 0, y = 0, shelf = 0;
-  for (std::size_t i : order) {
-    Chart& c = charts[i];
-    if (x + c.width > width) x = 0, y += shelf, shelf = 0;
-    c.x = x, c.y = y;
-    x += c.width;
-    shelf = std::max(shelf, c.height);
-  }
-  return y + shelf;
-}
-
 // The position and normal the rasterizer interpolates at chart point (s, t) luxels, extrapolated
 // linearly outside the triangle as the chart's margin needs.
 std::pair<glm::dvec3, glm::dvec3> ChartPoint(const Chart& c, const LightmapTriangle& t, double s, double tt, double luxel) {
@@ -150,6 +139,28 @@ std::pair<glm::dvec3, glm::dvec3> ChartPoint(const Chart& c, const LightmapTrian
 
 }  // namespace
 
+glm::dvec3 LightContribution(const InstanceLight& l, const glm::dvec3& position, const glm::dvec3& n) {
+  const glm::dvec3 colour(l.color[0], l.color[1], l.color[2]), axis(l.direction[0], l.direction[1], l.direction[2]);
+  if (l.kind == LightKind::kDirectional) return colour * std::max(-glm::dot(n, axis), 0.0);
+  const glm::dvec3 to = glm::dvec3(l.position[0], l.position[1], l.position[2]) - position;
+  const double length = glm::length(to);
+  const glm::dvec3 dir = to / std::max(length, 1.0e-4);
+  const double lambert = std::max(glm::dot(n, dir), 0.0);
+  const double d = std::max(length, 1.0);  // VRAD: dist = max(dist, 1)
+  double falloff = 1.0 / (l.attenuation[0] + d * (l.attenuation[1] + d * l.attenuation[2]));
+  if (l.kind == LightKind::kSpot) {
+    const double a = -glm::dot(dir, axis);  // the cosine to the spot's axis
+    if (!(a > l.outer_cos)) return glm::dvec3(0.0);
+    falloff *= a;  // VRAD multiplies a spot's falloff by it
+    if (a <= l.inner_cos) {  // the fringe between the cones
+      double t = std::clamp((a - l.outer_cos) / (double{l.inner_cos} - l.outer_cos), 0.0, 1.0);
+      if (l.exponent != 0.0f && l.exponent != 1.0f) t = std::pow(t, double{l.exponent});
+      falloff *= t;
+    }
+  }
+  return colour * (lambert * falloff);
+}
+
 glm::dvec3 DiffuseLighting(const InstanceContext& lighting, const glm::dvec3& position, const glm::dvec3& n) {
   // The ambient cube: each axis' face by the sign of the normal, weighted by its square.
   const auto& cube = lighting.ambient_cube;
@@ -159,60 +170,244 @@ glm::dvec3 DiffuseLighting(const InstanceContext& lighting, const glm::dvec3& po
   };
   glm::dvec3 light = n.x * n.x * face(0) + n.y * n.y * face(1) + n.z * n.z * face(2);
   const std::size_t count = std::min(lighting.lights.size(), static_cast<std::size_t>(kMaxInstanceLights));
-  for (std::size_t i = 0; i < count; ++i) {
-    const InstanceLight& l = lighting.lights[i];
-    const glm::dvec3 to = glm::dvec3(l.position[0], l.position[1], l.position[2]) - position;
-    const double d = glm::length(to);
-    const double falloff = l.range > 0 ? std::clamp(1.0 - d / l.range, 0.0, 1.0) : 1.0;
-    const double lambert = std::max(glm::dot(n, to / std::max(d, 1.0e-4)), 0.0);
-    light += glm::dvec3(l.color[0], l.color[1], l.color[2]) * (lambert * falloff * falloff);
+  for (std::size_t i = 0; i < count; ++i) light += LightContribution(lighting.lights[i], position, n);
+  return light;
+}
+
+PackedCharts PackCharts(const std::vector<ChartSize>& charts, int max_dimension) {
+  PackedCharts out;
+  double total = 0;
+  int widest = 1;
+  for (const ChartSize& c : charts) {
+    total += static_cast<double>(c.width) * c.height;
+    widest = std::max({widest, c.width, c.height});
+  }
+  out.width = 1;
+  while (out.width < std::sqrt(total)) out.width *= 2;
+  out.width = std::clamp(out.width, widest, std::max(max_dimension, widest));
+  // Shelves, tallest charts first.
+  std::vector<std::size_t> order(charts.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return charts[a].height > charts[b].height; });
+  out.corner.resize(charts.size());
+  int x = 0, y = 0, shelf = 0;
+  for (std::size_t i : order) {
+    if (x + charts[i].width > out.width) x = 0, y += shelf, shelf = 0;
+    out.corner[i] = {x, y};
+    x += charts[i].width;
+    shelf = std::max(shelf, charts[i].height);
+  }
+  out.height = std::max(y + shelf, 1);
+  out.fits = widest <= max_dimension && out.height <= max_dimension;
+  return out;
+}
+
+namespace {
+
+// The world's triangles in Embree, for occlusion only (both sides block).
+class Occluders {
+ public:
+  explicit Occluders(const std::vector<LightmapTriangle>& triangles) {
+    device_ = rtcNewDevice(nullptr);
+    if (device_ == nullptr) return;
+    scene_ = rtcNewScene(device_);
+    RTCGeometry geometry = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
+    auto* vertices = static_cast<float*>(
+        rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), 3 * triangles.size()));
+    auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), triangles.size()));
+    for (std::size_t k = 0; k < triangles.size(); ++k)
+      for (std::size_t v = 0; v < 3; ++v) {
+        for (int c = 0; c < 3; ++c) vertices[9 * k + 3 * v + static_cast<std::size_t>(c)] = triangles[k].position[v][c];
+        indices[3 * k + v] = static_cast<unsigned>(3 * k + v);
+      }
+    rtcCommitGeometry(geometry);
+    rtcAttachGeometry(scene_, geometry);
+    rtcReleaseGeometry(geometry);
+    rtcCommitScene(scene_);
+  }
+  ~Occluders() {
+    if (scene_ != nullptr) rtcReleaseScene(scene_);
+    if (device_ != nullptr) rtcReleaseDevice(device_);
+  }
+  Occluders(const Occluders&) = delete;
+  Occluders& operator=(const Occluders&) = delete;
+  bool Ready() const { return scene_ != nullptr; }
+
+  // Whether anything lies on the segment from `origin` along unit `dir` up to `distance`.
+  bool Blocked(const glm::dvec3& origin, const glm::dvec3& dir, double distance) const {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    RTCRay ray{};
+    ray.org_x = static_cast<float>(origin.x), ray.org_y = static_cast<float>(origin.y), ray.org_z = static_cast<float>(origin.z);
+    ray.dir_x = static_cast<float>(dir.x), ray.dir_y = static_cast<float>(dir.y), ray.dir_z = static_cast<float>(dir.z);
+    ray.tnear = 0.0f;
+    ray.tfar = static_cast<float>(distance);
+    ray.mask = 0xFFFFFFFFu;
+    rtcOccluded1(scene_, &context, &ray);
+    return ray.tfar < 0.0f;  // Embree sets tfar to -inf on a hit
+  }
+
+ private:
+  RTCDevice device_ = nullptr;
+  RTCScene scene_ = nullptr;
+};
+
+// The closest point of triangle abc to p (Ericson, Real-Time Collision Detection, 5.1.5).
+glm::dvec3 ClosestOnTriangle(const glm::dvec3& p, const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
+  const glm::dvec3 ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = glm::dot(ab, ap), d2 = glm::dot(ac, ap);
+  if (d1 <= 0 && d2 <= 0) return a;
+  const glm::dvec3 bp = p - b;
+  const double d3 = glm::dot(ab, bp), d4 = glm::dot(ac, bp);
+  if (d3 >= 0 && d4 <= d3) return b;
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + ab * (d1 / (d1 - d3));
+  const glm::dvec3 cp = p - c;
+  const double d5 = glm::dot(ab, cp), d6 = glm::dot(ac, cp);
+  if (d6 >= 0 && d5 <= d6) return c;
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + ac * (d2 / (d2 - d6));
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0) return b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6)));
+  const double denom = 1.0 / (va + vb + vc);
+  return a + ab * (vb * denom) + ac * (vc * denom);
+}
+
+// Where a luxel's shadow rays start: its point moved onto the chart's own triangles (a margin
+// luxel lies past the face's edge, often inside the neighbouring brush), a little in from the
+// edge towards that triangle's centroid, then kShadowBias off the surface along the normal.
+glm::dvec3 ShadowOrigin(const Chart& c, const std::vector<LightmapTriangle>& triangles, const glm::dvec3& p, const glm::dvec3& n) {
+  constexpr double kInset = 0.125;
+  double best = std::numeric_limits<double>::infinity();
+  glm::dvec3 on = p;
+  for (std::size_t k : c.triangles) {
+    const LightmapTriangle& t = triangles[k];
+    const glm::dvec3 a(t.position[0]), b(t.position[1]), cc(t.position[2]);
+    glm::dvec3 q = ClosestOnTriangle(p, a, b, cc);
+    const double distance = glm::length(q - p);
+    if (distance > 1e-9) {
+      const glm::dvec3 inward = (a + b + cc) / 3.0 - q;
+      const double room = glm::length(inward);
+      if (room > 0) q += inward * (std::min(kInset, room) / room);
+    }
+    if (distance < best) best = distance, on = q;
+  }
+  return on + n * kShadowBias;
+}
+
+// kSkyAmbientRays directions spread evenly over the sphere (a Fibonacci spiral).
+std::vector<glm::dvec3> SkyDirections() {
+  std::vector<glm::dvec3> out;
+  const double golden = M_PI * (3.0 - std::sqrt(5.0));
+  for (int i = 0; i < kSkyAmbientRays; ++i) {
+    const double z = 1.0 - (2.0 * i + 1.0) / kSkyAmbientRays, r = std::sqrt(1.0 - z * z), phi = golden * i;
+    out.emplace_back(r * std::cos(phi), r * std::sin(phi), z);
+  }
+  return out;
+}
+
+struct BakeContext {
+  const std::vector<LightmapTriangle>& triangles;
+  const BakeLighting& lighting;
+  const Occluders& occluders;
+  std::vector<glm::dvec3> sky;
+};
+
+// VRAD's sky ambient weight: the share of the cosine-weighted hemisphere over n from which a ray
+// reaches the sky (GatherSampleAmbientSkySSE: the visible directions' dots over all their dots).
+double SkyVisibility(const BakeContext& b, const glm::dvec3& origin, const glm::dvec3& n) {
+  double all = 0, seen = 0;
+  for (const glm::dvec3& d : b.sky) {
+    const double dot = glm::dot(n, d);
+    if (!(dot > 1e-3)) continue;
+    all += dot;
+    if (!b.occluders.Blocked(origin, d, kSkyDistance)) seen += dot;
+  }
+  return all > 0 ? seen / all : 0.0;
+}
+
+// One luxel: every light that reaches it unblocked, plus the ambient.
+glm::dvec3 BakeLuxel(const BakeContext& b, const Chart& c, const glm::dvec3& p, const glm::dvec3& n) {
+  const std::array<float, 3>& a = b.lighting.ambient;
+  glm::dvec3 light(a[0], a[1], a[2]);
+  const bool any_light = !b.lighting.lights.empty() || b.lighting.sky_ambient;
+  if (!any_light) return light;
+  const glm::dvec3 origin = ShadowOrigin(c, b.triangles, p, n);
+  if (b.lighting.sky_ambient) light *= (a[0] > 0 || a[1] > 0 || a[2] > 0) ? SkyVisibility(b, origin, n) : 0.0;
+  for (const InstanceLight& l : b.lighting.lights) {
+    const glm::dvec3 add = LightContribution(l, p, n);
+    if (!(add.x > 0 || add.y > 0 || add.z > 0)) continue;  // no light here: no ray
+    glm::dvec3 dir;
+    double distance = kSkyDistance;
+    if (l.kind == LightKind::kDirectional) {
+      dir = -glm::dvec3(l.direction[0], l.direction[1], l.direction[2]);
+    } else {
+      const glm::dvec3 to = glm::dvec3(l.position[0], l.position[1], l.position[2]) - origin;
+      distance = glm::length(to);
+      if (!(distance > 0)) continue;
+      dir = to / distance;
+    }
+    if (!b.occluders.Blocked(origin, dir, distance)) light += add;
   }
   return light;
 }
 
-LightmapResult BakeLightmap(const std::vector<LightmapTriangle>& triangles, const InstanceContext& lighting, const LightmapOptions& options) {
+}  // namespace
+
+LightmapResult BakeLightmap(const std::vector<LightmapTriangle>& triangles, const BakeLighting& lighting, const LightmapOptions& options) {
   double luxel = options.luxel_size;
   std::vector<Chart> charts;
-  int width = 0, height = 0;
+  PackedCharts packed;
   for (int attempt = 0;; ++attempt) {
     charts = MakeCharts(triangles, luxel);
+    std::vector<ChartSize> sizes;
     double total = 0;
-    int widest = 1;
     for (const Chart& c : charts) {
+      sizes.push_back({c.width, c.height});
       total += static_cast<double>(c.width) * c.height;
-      widest = std::max({widest, c.width, c.height});
     }
-    if (total <= static_cast<double>(options.max_luxels) && widest <= options.max_dimension) {
-      width = 1;
-      while (width < std::sqrt(total)) width *= 2;
-      width = std::clamp(width, widest, options.max_dimension);
-      height = Pack(charts, width);
-      if (height <= options.max_dimension) break;
+    if (total <= static_cast<double>(options.max_luxels)) {
+      packed = PackCharts(sizes, options.max_dimension);
+      if (packed.fits) break;
     }
     if (attempt == 64)
       return {std::nullopt, std::to_string(triangles.size()) + " triangles do not fit a " + std::to_string(options.max_dimension) + "² lightmap page even at " +
                                 std::to_string(luxel) + " units per luxel"};
     luxel *= std::max(1.25, std::sqrt(total / static_cast<double>(options.max_luxels)) * 1.02);
   }
+  const Occluders occluders(triangles);
+  if (!occluders.Ready()) return {std::nullopt, "embree: rtcNewDevice failed"};
+  const BakeContext context{triangles, lighting, occluders, SkyDirections()};
   Lightmap out;
-  out.width = width, out.height = std::max(height, 1), out.luxel_size = static_cast<float>(luxel);
+  out.width = packed.width, out.height = packed.height, out.luxel_size = static_cast<float>(luxel);
   out.texels.assign(static_cast<std::size_t>(out.width) * static_cast<std::size_t>(out.height) * 4, 0.0f);
   out.uvs.resize(triangles.size());
-  for (const Chart& c : charts) {
-    for (int j = 0; j < c.height; ++j)
-      for (int i = 0; i < c.width; ++i) {
-        const auto [p, n] = ChartPoint(c, triangles[c.triangles.front()], c.s0 + i, c.t0 + j, luxel);
-        const glm::dvec3 light = DiffuseLighting(lighting, p, n);
-        float* texel = &out.texels[(static_cast<std::size_t>(c.y + j) * static_cast<std::size_t>(out.width) + static_cast<std::size_t>(c.x + i)) * 4];
-        texel[0] = static_cast<float>(light.x), texel[1] = static_cast<float>(light.y), texel[2] = static_cast<float>(light.z), texel[3] = 1.0f;
-      }
+  for (std::size_t k = 0; k < charts.size(); ++k) charts[k].x = packed.corner[k][0], charts[k].y = packed.corner[k][1];
+  // Charts are independent: the threads take them in turn.
+  std::atomic<std::size_t> next{0};
+  auto work = [&] {
+    for (std::size_t k; (k = next.fetch_add(1)) < charts.size();) {
+      const Chart& c = charts[k];
+      for (int j = 0; j < c.height; ++j)
+        for (int i = 0; i < c.width; ++i) {
+          const auto [p, n] = ChartPoint(c, triangles[c.triangles.front()], c.s0 + i, c.t0 + j, luxel);
+          const glm::dvec3 light = BakeLuxel(context, c, p, n);
+          float* texel = &out.texels[(static_cast<std::size_t>(c.y + j) * static_cast<std::size_t>(out.width) + static_cast<std::size_t>(c.x + i)) * 4];
+          texel[0] = static_cast<float>(light.x), texel[1] = static_cast<float>(light.y), texel[2] = static_cast<float>(light.z), texel[3] = 1.0f;
+        }
+    }
+  };
+  std::vector<std::thread> threads;
+  for (unsigned t = 1; t < std::max(1u, std::thread::hardware_concurrency()); ++t) threads.emplace_back(work);
+  work();
+  for (std::thread& t : threads) t.join();
+  for (const Chart& c : charts)
     // A vertex at chart point q lands q - (s0, t0) luxels into the chart; texel centres are at +0.5.
     for (std::size_t k : c.triangles)
       for (std::size_t v = 0; v < 3; ++v) {
         const glm::dvec2 q = c.degenerate ? glm::dvec2(0.0) : InPlane(c, triangles[k].position[v], luxel);
         out.uvs[k][v] = glm::vec2(static_cast<float>((c.x + q.x - c.s0 + 0.5) / out.width), static_cast<float>((c.y + q.y - c.t0 + 0.5) / out.height));
       }
-  }
   return {std::move(out), ""};
 }
 

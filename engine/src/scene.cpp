@@ -194,7 +194,7 @@ struct Scene::Impl {
 void Scene::Impl::BuildWorld(std::vector<WorldPart> parts, Diagnostics& diagnostics) {
   world_instance.lights = StrongestLights(lights.lights, glm::dvec3(0.0), static_cast<std::size_t>(kMaxInstanceLights));
   world_instance.ambient_cube = lights.ambient;
-  // The world's lighting, baked with exactly the lights its draws would get (engine/lightmap.h).
+  // The world's lighting, baked into a page (engine/lightmap.h).
   std::vector<LightmapTriangle> lit;
   int next_face = 0;
   for (const WorldPart& part : parts)
@@ -208,7 +208,10 @@ void Scene::Impl::BuildWorld(std::vector<WorldPart> parts, Diagnostics& diagnost
                        faces[t]});
       }
     }
-  LightmapResult baked = BakeLightmap(lit, world_instance);
+  // The bake takes every light, shadowed, and the sky ambient (engine/lightmap.h); the per-pixel
+  // path keeps the four strongest at the origin, unshadowed.
+  const BakeLighting bake{lights.lights, lights.any ? lights.sky_ambient : std::array<float, 3>{1, 1, 1}, lights.any};
+  LightmapResult baked = BakeLightmap(lit, bake);
   std::vector<std::array<glm::vec2, 3>> uvs(lit.size());
   if (baked.lightmap) {
     Lightmap& page = *baked.lightmap;

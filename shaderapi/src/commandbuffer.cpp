@@ -162,8 +162,8 @@ void CCommandBufferBuilder::BindVertexTexture(VertexTextureSampler_t stage, Shad
 void CCommandBufferBuilder::SetPixelShaderIndex(int index) { EmitScalars(CBCMD_SET_PSHINDEX, {std::int32_t{index}}); }
 void CCommandBufferBuilder::SetVertexShaderIndex(int index) { EmitScalars(CBCMD_SET_VSHINDEX, {std::int32_t{index}}); }
 
-void CInstanceCommandBufferBuilder::SetPixelShaderLocalLighting(int first_register) {
-  EmitScalars(CBICMD_SETPIXELSHADERLOCALLIGHTING, {std::int32_t{first_register}});
+void CInstanceCommandBufferBuilder::SetPixelShaderLocalLighting(int first_register, int first_light) {
+  EmitScalars(CBICMD_SETPIXELSHADERLOCALLIGHTING, {std::int32_t{first_register}, std::int32_t{first_light}});
 }
 void CInstanceCommandBufferBuilder::SetPixelShaderAmbientLightCube(int first_register) {
   EmitScalars(CBICMD_SETPIXELSHADERAMBIENTLIGHTCUBE, {std::int32_t{first_register}});

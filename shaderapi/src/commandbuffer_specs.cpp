@@ -62,18 +62,37 @@ void CBICMD_END_Run(Api&, const Instance&, const Ops&) {}
 void CBICMD_JUMP_Run(Api&, const Instance&, const Ops&) {}
 void CBICMD_JSR_Run(Api&, const Instance&, const Ops&) {}
 
+// One light's four registers as the pixel shader's p9LightContribution takes them (its comment
+// has the layout). A missing light is black with harmless parameters (no NaN from them).
+void PackLight(const InstanceLight* light, float* at) {
+  const InstanceLight none{};
+  const InstanceLight& l = light != nullptr ? *light : none;
+  const bool spot = l.kind == LightKind::kSpot;
+  std::array<float, 3> position = l.position;
+  if (l.kind == LightKind::kDirectional)  // far back along its direction (float keeps 10^8 to 8 units)
+    for (std::size_t i = 0; i < 3; ++i) position[i] = -l.direction[i] * 1.0e8f;
+  const float width = l.inner_cos - l.outer_cos;
+  std::copy(position.begin(), position.end(), at);
+  at[3] = !spot ? 1.0f : width > 0 ? 1.0f / width : 1.0e30f;  // past the inner cone the fringe saturates to 1
+  std::copy(l.color.begin(), l.color.end(), at + 4);
+  if (light == nullptr) std::fill(at + 4, at + 7, 0.0f);
+  at[7] = spot && l.exponent != 0.0f ? l.exponent : 1.0f;  // VRAD: exponents 0 and 1 are linear
+  std::copy(l.direction.begin(), l.direction.end(), at + 8);
+  at[11] = spot ? l.outer_cos : -2.0f;
+  const std::array<float, 3> attenuation = l.kind == LightKind::kDirectional ? std::array<float, 3>{1, 0, 0} : l.attenuation;
+  std::copy(attenuation.begin(), attenuation.end(), at + 12);
+  at[15] = spot ? 1.0f : 0.0f;
+}
+
 void CBICMD_SETPIXELSHADERLOCALLIGHTING_Run(Api& api, const Instance& instance, const Ops& ops) {
-  std::array<float, 4 * (1 + 2 * kMaxInstanceLights)> regs{};
+  std::array<float, 4 * kLightRegisters * kLightsPerCommand> regs{};
   const std::size_t lights = std::min(instance.lights.size(), static_cast<std::size_t>(kMaxInstanceLights));
-  regs[0] = static_cast<float>(lights);
-  for (std::size_t i = 0; i < lights; ++i) {
-    const InstanceLight& light = instance.lights[i];
-    float* at = &regs[4 + 8 * i];
-    std::copy(light.position.begin(), light.position.end(), at);
-    at[3] = light.range;
-    std::copy(light.color.begin(), light.color.end(), at + 4);
+  for (int k = 0; k < kLightsPerCommand; ++k) {
+    const long index = long{ops.Int(1)} + k;
+    const bool present = index >= 0 && static_cast<std::size_t>(index) < lights;
+    PackLight(present ? &instance.lights[static_cast<std::size_t>(index)] : nullptr, &regs[static_cast<std::size_t>(4 * kLightRegisters * k)]);
   }
-  api.SetPixelShaderConstant(ops.Int(0), regs.data(), 1 + 2 * kMaxInstanceLights);
+  api.SetPixelShaderConstant(ops.Int(0), regs.data(), kLightRegisters * kLightsPerCommand);
 }
 
 void CBICMD_SETPIXELSHADERAMBIENTLIGHTCUBE_Run(Api& api, const Instance& instance, const Ops& ops) {

@@ -84,11 +84,16 @@ void EnableSamplers(IShaderShadow& shadow, bool envmap, bool geometry) {
 
 const CommandBuffer& InstanceCommandBuffer(InstanceCommands which) {
   // Built on first use, after Connect registered the library's opcodes.
-  static const std::array<CInstanceCommandBufferBuilder, 5> buffers = [] {
-    std::array<CInstanceCommandBufferBuilder, 5> b;
+  static const std::array<CInstanceCommandBufferBuilder, 6> buffers = [] {
+    std::array<CInstanceCommandBufferBuilder, 6> b;
     for (std::size_t i = 0; i < b.size(); ++i) {
       b[i].SetPixelShaderAmbientLightCube(5);
-      b[i].SetPixelShaderLocalLighting(11);
+      if (i == static_cast<std::size_t>(InstanceCommands::kLighting) || i == static_cast<std::size_t>(InstanceCommands::kBlend20b)) {
+        b[i].SetPixelShaderLocalLighting(kLights20bPixelRegister, 0);
+      } else {  // ps_3_0
+        for (int first = 0; first < kMaxInstanceLights; first += kLightsPerCommand)
+          b[i].SetPixelShaderLocalLighting(kLights30PixelRegister + kLightRegisters * first, first);
+      }
     }
     b[static_cast<std::size_t>(InstanceCommands::kModelEnvmap)].BindEnvCubemapTexture(kEnvmapSampler);
     b[static_cast<std::size_t>(InstanceCommands::kModelEnvmap)].Emit(EnvCubemapParallaxOpcode(), {std::int32_t{kEnvmapParallaxFirstRegister}});

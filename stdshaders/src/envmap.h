@@ -55,7 +55,11 @@ void BlendDynamic(IMaterialVar** params, IShaderDynamicAPI& api, const ShaderDra
 // The per-instance buffers the shaders run, built once (their contents never change; the data
 // comes from the instance when they run): the lighting commands, then the cubemap's for a model
 // (`envmap`), or the blend command for a blended draw (`blend`, with ps30).
-enum class InstanceCommands { kLighting, kModel, kModelEnvmap, kBlend20b, kBlend30 };
+// kLighting: ps_2_b's two lights; kLighting30: ps_3_0's four (shaders/common/ps_constants.inc).
+// ps_2_b's lights 0 and 1 at c11..c18; ps_3_0's four at c48..c63 (shaders/common/ps_constants.inc).
+inline constexpr int kLights20bPixelRegister = 11;
+inline constexpr int kLights30PixelRegister = 48;
+enum class InstanceCommands { kLighting, kLighting30, kModel, kModelEnvmap, kBlend20b, kBlend30 };
 const CommandBuffer& InstanceCommandBuffer(InstanceCommands which);
 
 // c0 tint, c1 eye, c2 lighting control; lighting from the instance (the world passes one too).

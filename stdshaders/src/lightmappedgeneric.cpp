@@ -119,7 +119,7 @@ class LightmappedGenericShader final : public IShader {
     if (baked) {
       api.BindTexture(kLightmapSampler, context.instance->lightmap);
     } else if (context.instance != nullptr) {  // the world's lights, through the same commands models use
-      static_cast<void>(api.ExecuteInstanceCommandBuffer(InstanceCommandBuffer(InstanceCommands::kLighting), *context.instance));  // as above
+      static_cast<void>(api.ExecuteInstanceCommandBuffer(InstanceCommandBuffer(data.ps30 ? InstanceCommands::kLighting30 : InstanceCommands::kLighting), *context.instance));  // as above
     }
   }
 };

@@ -25,8 +25,14 @@ InstanceContext SampleInstance(ShaderAPITextureHandle_t cubemap) {
   }
   for (int i = 0; i < 5; ++i) {  // one more than CBICMD_SETPIXELSHADERLOCALLIGHTING passes
     const float f = static_cast<float>(i);
-    instance.lights.push_back(InstanceLight{{f, 0, 1}, {1, f, 0}, 100 + f});
+    InstanceLight light;
+    light.position = {f, 0, 1}, light.color = {1, f, 0}, light.attenuation = {1, f, 2};
+    instance.lights.push_back(light);
   }
+  // Light 1 a spot (cones 0.9 and 0.5, exponent 3), light 2 the sun.
+  instance.lights[1].kind = LightKind::kSpot, instance.lights[1].direction = {0, 1, 0};
+  instance.lights[1].inner_cos = 0.75f, instance.lights[1].outer_cos = 0.5f, instance.lights[1].exponent = 3;
+  instance.lights[2].kind = LightKind::kDirectional, instance.lights[2].direction = {0, 0, -1};
   return instance;
 }
 
@@ -37,49 +43,56 @@ TEST(InstanceCommands, BuiltinsWriteTheInstanceData) {
   CInstanceCommandBufferBuilder builder;
   builder.SetPixelShaderAmbientLightCube(10);
   builder.SetPixelShaderLocalLighting(20);
+  builder.SetPixelShaderLocalLighting(28, 2);
   builder.SetVertexShaderModelToWorld(40);
   builder.BindEnvCubemapTexture(SHADER_SAMPLER5);
   builder.End();
   const CommandBuffer buffer = builder.Take();
   EXPECT_EQ(Disassemble(buffer),
-            "instance command buffer, 36 bytes\n"
+            "instance command buffer, 56 bytes\n"
             "  0000: CBICMD_SETPIXELSHADERAMBIENTLIGHTCUBE register=c10..c15\n"
-            "  0008: CBICMD_SETPIXELSHADERLOCALLIGHTING register=c20..c28\n"
-            "  0016: CBICMD_SETVERTEXSHADERMODELTOWORLD register=c40..c42\n"
-            "  0024: CBICMD_BIND_ENV_CUBEMAP_TEXTURE sampler=s5\n"
-            "  0032: CBICMD_END\n");
+            "  0008: CBICMD_SETPIXELSHADERLOCALLIGHTING register=c20..c27 first=0\n"
+            "  0020: CBICMD_SETPIXELSHADERLOCALLIGHTING register=c28..c35 first=2\n"
+            "  0032: CBICMD_SETVERTEXSHADERMODELTOWORLD register=c40..c42\n"
+            "  0044: CBICMD_BIND_ENV_CUBEMAP_TEXTURE sampler=s5\n"
+            "  0052: CBICMD_END\n");
   ASSERT_TRUE(RunInstanceCommandBuffer(buffer, SampleInstance(cube), api));
   EXPECT_EQ(api.Calls(),
             (CallLog{
                 "SetPixelShaderConstant(c10, 6: (0 0.5 0.25 0) (1 1.5 1.25 0) (2 2.5 2.25 0) (3 3.5 3.25 0) (4 4.5 4.25 0) "
                 "(5 5.5 5.25 0))",
-                "SetPixelShaderConstant(c20, 9: (4 0 0 0) (0 0 1 100) (1 0 0 0) (1 0 1 101) (1 1 0 0) (2 0 1 102) (1 2 0 0) "
-                "(3 0 1 103) (1 3 0 0))",
+                // A point light: (position, 1), (colour, 1), (direction, -2), (attenuation, 0); the spot:
+                // 1 / (0.75 - 0.5) = 4, exponent 3, outer cos 0.5, kind 1; the sun 10^8 units up, no
+                // falloff; light 4 is past the four an instance passes.
+                "SetPixelShaderConstant(c20, 8: (0 0 1 1) (1 0 0 1) (0 0 -1 -2) (1 0 2 0) (1 0 1 4) (1 1 0 3) (0 1 0 0.5) (1 1 2 1))",
+                "SetPixelShaderConstant(c28, 8: (-0 -0 1e+08 1) (1 2 0 1) (0 0 -1 -2) (1 0 0 0) (3 0 1 1) (1 3 0 1) (0 0 -1 -2) (1 3 2 0))",
                 "SetVertexShaderConstant(c40, 3: (1 0 0 10) (0 2 0 20) (0 0 3 30))",
                 "BindTexture(s5, env_a)",
             }));
 }
 
-TEST(InstanceCommands, UnusedLightsAreZeroed) {
+TEST(InstanceCommands, UnusedLightsAreBlack) {
   FakeShaderAPI api;
   InstanceContext instance;
-  instance.lights.push_back(InstanceLight{{1, 2, 3}, {4, 5, 6}, 7});
+  InstanceLight light;
+  light.position = {1, 2, 3}, light.color = {4, 5, 6};
+  instance.lights.push_back(light);
   CInstanceCommandBufferBuilder builder;
   builder.SetPixelShaderLocalLighting(0);
   builder.End();
   ASSERT_TRUE(RunInstanceCommandBuffer(builder.Buffer(), instance, api));
   EXPECT_EQ(api.Calls().at(0),
-            "SetPixelShaderConstant(c0, 9: (1 0 0 0) (1 2 3 7) (4 5 6 0) (0 0 0 0) (0 0 0 0) (0 0 0 0) (0 0 0 0) (0 0 0 0) (0 0 0 0))");
+            "SetPixelShaderConstant(c0, 8: (1 2 3 1) (4 5 6 1) (0 0 -1 -2) (1 0 0 0) (0 0 0 1) (0 0 0 1) (0 0 -1 -2) (1 0 0 0))");
 }
 
 TEST(InstanceCommands, BuilderChecksRegisterSpans) {
   CInstanceCommandBufferBuilder builder;
   EXPECT_THROW(builder.SetPixelShaderAmbientLightCube(219), std::invalid_argument);
-  EXPECT_THROW(builder.SetPixelShaderLocalLighting(216), std::invalid_argument);
+  EXPECT_THROW(builder.SetPixelShaderLocalLighting(217), std::invalid_argument);
   EXPECT_THROW(builder.SetVertexShaderModelToWorld(254), std::invalid_argument);
   EXPECT_THROW(builder.BindEnvCubemapTexture(static_cast<Sampler_t>(-1)), std::invalid_argument);
   builder.SetPixelShaderAmbientLightCube(218);
-  builder.SetPixelShaderLocalLighting(215);
+  builder.SetPixelShaderLocalLighting(216);
   builder.SetVertexShaderModelToWorld(253);
   EXPECT_THROW(builder.Emit(CBICMD_JUMP, {std::uint32_t{0}}), std::invalid_argument);
   EXPECT_THROW(builder.Emit(0x7fff0000, {}), std::invalid_argument);

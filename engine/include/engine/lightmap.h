@@ -45,18 +45,60 @@ struct Lightmap {
                                               // vertices at one position get one uv
 };
 
+// What one light adds at `position` with unit normal `normal`, unshadowed: InstanceLight's formula
+// (shaderapi/instancecontext.h, VRAD's direct pass), in double. The pixel shader evaluates the
+// same in float (stdshaders/shaders/common/lighting.inc, p9LightContribution).
+glm::dvec3 LightContribution(const InstanceLight& light, const glm::dvec3& position, const glm::dvec3& normal);
+
 // The lighting the pixel shader computes at `position` with unit normal `normal` from an
 // instance's lights (the first kMaxInstanceLights) and ambient cube: lighting.inc's p9DiffuseLight,
-// in double. A map without light entities has a white ambient cube and no lights, so this is 1.
+// in double, without shadows. A map without light entities has a white ambient cube and no lights,
+// so this is 1.
 glm::dvec3 DiffuseLighting(const InstanceContext& lighting, const glm::dvec3& position, const glm::dvec3& normal);
 
-// Bakes `triangles` lit by `lighting`. Fails (with the reason) only when even the coarsest luxels
-// the budget allows do not fit one page; degenerate triangles get a one-luxel chart.
+// What the bake lights with: every light of the map, and an ambient colour. With `sky_ambient` the
+// ambient is VRAD's sky ambient (emit_skyambient): weighted at each luxel by the cosine-weighted
+// share of its hemisphere from which a ray escapes the world (kSkyAmbientRays directions); without,
+// it lights every luxel as it is (a map without light entities: 1, fullbright).
+struct BakeLighting {
+  std::vector<InstanceLight> lights;
+  std::array<float, 3> ambient{0, 0, 0};
+  bool sky_ambient = true;
+};
+
+// Shadow rays start this far off the surface along its normal (world units), so a face does not
+// shadow itself; a luxel of a chart's margin (outside its face) is first moved onto its face.
+inline constexpr double kShadowBias = 0.25;
+// How far a sun or sky ray goes before it reaches the sky: Source's MAX_TRACE_LENGTH
+// (public/worldsize.h: sqrt(3) * COORD_EXTENT, 32768 units).
+inline constexpr double kSkyDistance = 1.732050807569 * 32768.0;
+// Directions the sky ambient is sampled in, over the whole sphere (those below a luxel's horizon
+// are skipped); VRAD uses NUMVERTEXNORMALS (162).
+inline constexpr int kSkyAmbientRays = 162;
+
+// Bakes `triangles` lit by `lighting`: each luxel gets every light (shadowed by the triangles
+// themselves, traced with Embree: one rtcOccluded1 per luxel and light that reaches it) and the
+// ambient. Direct light only: no bounces (docs/stdshaders.md, "Lights"). Fails (with the reason)
+// only when even the coarsest luxels the budget allows do not fit one page; degenerate triangles
+// get a one-luxel chart.
 struct LightmapResult {
   std::optional<Lightmap> lightmap;
   std::string error;
 };
-[[nodiscard]] LightmapResult BakeLightmap(const std::vector<LightmapTriangle>& triangles, const InstanceContext& lighting,
+[[nodiscard]] LightmapResult BakeLightmap(const std::vector<LightmapTriangle>& triangles, const BakeLighting& lighting,
                                           const LightmapOptions& options = {});
+
+// The charting and packing alone, for any way of filling luxels. A chart is `width` x `height`
+// luxels; PackCharts places them on one page (shelves, tallest first) and returns each one's
+// corner, or the page size it would need when it does not fit `max_dimension`.
+struct ChartSize {
+  int width = 1, height = 1;
+};
+struct PackedCharts {
+  int width = 0, height = 0;             // the page
+  std::vector<std::array<int, 2>> corner;  // per chart, in luxels
+  bool fits = false;
+};
+PackedCharts PackCharts(const std::vector<ChartSize>& charts, int max_dimension);
 
 }  // namespace p9

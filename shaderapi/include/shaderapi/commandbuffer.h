@@ -48,6 +48,10 @@ inline constexpr int kMaxCommandOperands = 8;
 // Lights CBICMD_SETPIXELSHADERLOCALLIGHTING passes (Source's ps_2_b limit); further lights of
 // the instance are ignored — light selection upstream orders them by importance.
 inline constexpr int kMaxInstanceLights = 4;
+// Registers per light, and lights per CBICMD_SETPIXELSHADERLOCALLIGHTING: ps_2_b's 32 registers
+// hold two lights, ps_3_0 takes the other two with a second command (docs/stdshaders.md).
+inline constexpr int kLightRegisters = 4;
+inline constexpr int kLightsPerCommand = 2;
 
 // How an operand is encoded and checked.
 enum class OperandType : std::uint8_t {
@@ -212,7 +216,7 @@ class CInstanceCommandBufferBuilder : public CommandBufferBuilderBase {
  public:
   CInstanceCommandBufferBuilder() : CommandBufferBuilderBase(CommandBufferKind::kInstance) {}
 
-  void SetPixelShaderLocalLighting(int first_register);
+  void SetPixelShaderLocalLighting(int first_register, int first_light = 0);
   void SetPixelShaderAmbientLightCube(int first_register);
   void SetVertexShaderModelToWorld(int first_register);
   void BindEnvCubemapTexture(Sampler_t stage);

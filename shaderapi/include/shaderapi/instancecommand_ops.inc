@@ -6,8 +6,12 @@
 P9_CBICMD(CBICMD_END)
 P9_CBICMD(CBICMD_JUMP, P9_OPERAND(kTarget, "target"))
 P9_CBICMD(CBICMD_JSR, P9_OPERAND(kTarget, "target"))
-// c[reg] = (light count, 0, 0, 0); then per light (position, range), (colour, 0); unused lights 0.
-P9_CBICMD(CBICMD_SETPIXELSHADERLOCALLIGHTING, P9_REGISTERS(kPixelRegister, "register", 1 + 2 * kMaxInstanceLights))
+// Lights `first` and `first` + 1 of the instance, four registers each from c[reg], as
+// stdshaders' common/lighting.inc reads them: (position, 1 / (inner_cos - outer_cos)), (colour,
+// spot exponent), (direction, outer_cos), (attenuation, 1 for a spot); non-spots get outer_cos -2,
+// the sun a position 10^8 units back along its direction and attenuation (1, 0, 0). A light the
+// instance does not have (or past kMaxInstanceLights) is black.
+P9_CBICMD(CBICMD_SETPIXELSHADERLOCALLIGHTING, P9_REGISTERS(kPixelRegister, "register", kLightRegisters * kLightsPerCommand), P9_OPERAND(kInt32, "first"))
 // c[reg + i] = (ambient_cube[i], 0) for +X, -X, +Y, -Y, +Z, -Z.
 P9_CBICMD(CBICMD_SETPIXELSHADERAMBIENTLIGHTCUBE, P9_REGISTERS(kPixelRegister, "register", 6))
 // c[reg + i] = row i of the model-to-world matrix3x4_t.

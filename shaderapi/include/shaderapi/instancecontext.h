@@ -8,16 +8,36 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "shaderapi/types.h"
 
 namespace p9 {
 
+// A light as VRAD's direct pass sees it (utils/vrad/lightmap.cpp, GatherSampleStandardLightSSE and
+// GatherSampleSkyLightSSE). What it adds at a point p with unit normal n, L the unit vector to the
+// light and d its distance (at least 1):
+//   point: color * dot(n, L) / (c + l d + q d^2)
+//   spot:  the same * a (the cosine to the axis, dot(direction, -L)) * the fringe, 0 outside the
+//          outer cone; between the cones the fringe is ((a - outer_cos) / (inner_cos - outer_cos))
+//          to the power exponent (exponent 0 or 1: linear), inside the inner cone 1
+//   directional (light_environment's sun): color * dot(n, -direction), no falloff
+// (docs/stdshaders.md, "Lights"). The pixel shader (stdshaders' common/lighting.inc) and the
+// engine's bake (engine/lightmap.h) evaluate this one formula.
+enum class LightKind : std::uint8_t { kPoint, kSpot, kDirectional };
+
 struct InstanceLight {
-  std::array<float, 3> position{0, 0, 0};  // world space
-  std::array<float, 3> color{0, 0, 0};     // linear, already scaled by intensity
-  float range = 0;                         // 0 = no falloff limit
+  std::array<float, 3> position{0, 0, 0};  // world space (unused by directional lights)
+  std::array<float, 3> color{0, 0, 0};     // linear: the light at falloff 1 facing it (VRAD's intensity / 255)
+  LightKind kind = LightKind::kPoint;
+  std::array<float, 3> direction{0, 0, -1};    // unit: a spot's axis, the sun's direction of travel
+  std::array<float, 3> attenuation{1, 0, 0};   // constant, linear, quadratic
+  float inner_cos = 1, outer_cos = 1;          // spot cones' cosines (VRAD's stopdot, stopdot2)
+  float exponent = 0;                          // spot fringe exponent
+  float range = 0;  // "_distance": lights beyond it are not chosen for an instance (0: any distance)
+
+  friend bool operator==(const InstanceLight&, const InstanceLight&) = default;
 };
 
 struct InstanceContext {

@@ -7,8 +7,8 @@ layout(std140, binding = 1) uniform PSConstants {
   vec4 g_OutputMode;             // c3: x = MaterialViewState::output_mode (0 colour, 1 reflection, 2 position, 3 normal, 4 sample origin)
   vec4 g_Unused4;                // c4
   vec4 g_AmbientCube[6];         // c5..c10: CBICMD_SETPIXELSHADERAMBIENTLIGHTCUBE
-  vec4 g_LightCount;             // c11: CBICMD_SETPIXELSHADERLOCALLIGHTING (count, 0, 0, 0) ...
-  vec4 g_Lights[8];              // c12..c19: ... (position, range), (colour, 0) per light
+  vec4 g_Lights[8];              // c11..c18: CBICMD_SETPIXELSHADERLOCALLIGHTING, lights 0 and 1 (common/lighting.inc)
+  vec4 g_Unused19;               // c19
   vec4 g_Unused20;               // c20
   vec4 g_EnvmapOrigin;           // c21: (sample origin, 1 when correction is on)
   vec4 g_EnvmapParallaxObb[4];   // c22..c25: world -> unit box rows, then (0 0 0 1)
@@ -17,4 +17,7 @@ layout(std140, binding = 1) uniform PSConstants {
   vec4 g_EnvmapAabbMax;          // c28
   vec4 g_EnvmapObbOrigin;        // c29: obb: u(sample origin), the rows applied to the origin (per draw, in double)
   vec4 g_EnvmapObbInvRowLength2; // c30: obb: 1 / |row i|^2 (per draw)
+#if P9_LIGHTS > 2
+  layout(offset = 768) vec4 g_Lights30[16];  // c48..c63: ps_3_0's four lights (common/lighting.inc)
+#endif
 };

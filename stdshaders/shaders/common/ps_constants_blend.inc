@@ -9,7 +9,9 @@ layout(std140, binding = 1) uniform PSConstants {
   vec4 g_OutputMode;             // c3: x = MaterialViewState::output_mode
   vec4 g_BlendOrder;             // c4: each slot's place in the blending order (0 = first)
   layout(offset = 80) vec4 g_AmbientCube[6];  // c5..c10
-  vec4 g_LightCount;             // c11
-  vec4 g_Lights[8];              // c12..c19
-  vec4 g_Blend[6 * BLEND];       // c20 + 6k .. c25 + 6k: slot k
+  vec4 g_Lights[8];              // c11..c18: lights 0 and 1 (common/lighting.inc)
+  layout(offset = 320) vec4 g_Blend[6 * BLEND];  // c20 + 6k .. c25 + 6k: slot k
+#if P9_LIGHTS > 2
+  layout(offset = 768) vec4 g_Lights30[16];  // c48..c63: ps_3_0's four lights (common/lighting.inc)
+#endif
 };
