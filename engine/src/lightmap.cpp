@@ -233,6 +233,21 @@ class Occluders {
   Occluders& operator=(const Occluders&) = delete;
   bool Ready() const { return scene_ != nullptr; }
 
+  // How far along unit `dir` from `origin` the first triangle is, up to `distance` (else distance).
+  double Hit(const glm::dvec3& origin, const glm::dvec3& dir, double distance) const {
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    RTCRayHit rh{};
+    rh.ray.org_x = static_cast<float>(origin.x), rh.ray.org_y = static_cast<float>(origin.y), rh.ray.org_z = static_cast<float>(origin.z);
+    rh.ray.dir_x = static_cast<float>(dir.x), rh.ray.dir_y = static_cast<float>(dir.y), rh.ray.dir_z = static_cast<float>(dir.z);
+    rh.ray.tnear = 0.0f;
+    rh.ray.tfar = static_cast<float>(distance);
+    rh.ray.mask = 0xFFFFFFFFu;
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rtcIntersect1(scene_, &context, &rh);
+    return rh.hit.geomID == RTC_INVALID_GEOMETRY_ID ? distance : double{rh.ray.tfar};
+  }
+
   // Whether anything lies on the segment from `origin` along unit `dir` up to `distance`.
   bool Blocked(const glm::dvec3& origin, const glm::dvec3& dir, double distance) const {
     RTCIntersectContext context;
@@ -275,24 +290,31 @@ glm::dvec3 ClosestOnTriangle(const glm::dvec3& p, const glm::dvec3& a, const glm
 
 // Where a luxel's shadow rays start: its point moved onto the chart's own triangles (a margin
 // luxel lies past the face's edge, often inside the neighbouring brush), a little in from the
-// edge towards that triangle's centroid, then kShadowBias off the surface along the normal.
-glm::dvec3 ShadowOrigin(const Chart& c, const std::vector<LightmapTriangle>& triangles, const glm::dvec3& p, const glm::dvec3& n) {
+// edge towards that triangle's centroid, then kShadowBias off the surface along the normal. A
+// face may also run on under another brush (brushes overlap at a room's corners): as VRAD pulls a
+// sample that is in solid towards its face's centre, a point the centroid cannot see is moved to
+// just short of what is in the way, so the luxels the corner's bilinear filter reads see the room.
+glm::dvec3 ShadowOrigin(const Occluders& occluders, const Chart& c, const std::vector<LightmapTriangle>& triangles, const glm::dvec3& p, const glm::dvec3& n) {
   constexpr double kInset = 0.125;
   double best = std::numeric_limits<double>::infinity();
-  glm::dvec3 on = p;
+  glm::dvec3 on = p, centroid = p;
   for (std::size_t k : c.triangles) {
     const LightmapTriangle& t = triangles[k];
-    const glm::dvec3 a(t.position[0]), b(t.position[1]), cc(t.position[2]);
+    const glm::dvec3 a(t.position[0]), b(t.position[1]), cc(t.position[2]), middle = (a + b + cc) / 3.0;
     glm::dvec3 q = ClosestOnTriangle(p, a, b, cc);
     const double distance = glm::length(q - p);
     if (distance > 1e-9) {
-      const glm::dvec3 inward = (a + b + cc) / 3.0 - q;
+      const glm::dvec3 inward = middle - q;
       const double room = glm::length(inward);
       if (room > 0) q += inward * (std::min(kInset, room) / room);
     }
-    if (distance < best) best = distance, on = q;
+    if (distance < best) best = distance, on = q, centroid = middle;
   }
-  return on + n * kShadowBias;
+  const glm::dvec3 origin = on + n * kShadowBias, from = centroid + n * kShadowBias, to = origin - from;
+  const double length = glm::length(to);
+  if (!(length > kInset)) return origin;
+  const double clear = occluders.Hit(from, to / length, length);
+  return clear >= length ? origin : from + to * (std::max(clear - kInset, 0.0) / length);
 }
 
 // kSkyAmbientRays directions spread evenly over the sphere (a Fibonacci spiral).
@@ -326,14 +348,11 @@ double SkyVisibility(const BakeContext& b, const glm::dvec3& origin, const glm::
   return all > 0 ? seen / all : 0.0;
 }
 
-// One luxel: every light that reaches it unblocked, plus the ambient.
-glm::dvec3 BakeLuxel(const BakeContext& b, const Chart& c, const glm::dvec3& p, const glm::dvec3& n) {
+// One luxel: every light that reaches it unblocked, plus the ambient times `sky` (its sky
+// visibility, 1 without sky ambient).
+glm::dvec3 BakeLuxel(const BakeContext& b, const glm::dvec3& origin, const glm::dvec3& p, const glm::dvec3& n, double sky) {
   const std::array<float, 3>& a = b.lighting.ambient;
-  glm::dvec3 light(a[0], a[1], a[2]);
-  const bool any_light = !b.lighting.lights.empty() || b.lighting.sky_ambient;
-  if (!any_light) return light;
-  const glm::dvec3 origin = ShadowOrigin(c, b.triangles, p, n);
-  if (b.lighting.sky_ambient) light *= (a[0] > 0 || a[1] > 0 || a[2] > 0) ? SkyVisibility(b, origin, n) : 0.0;
+  glm::dvec3 light = glm::dvec3(a[0], a[1], a[2]) * sky;
   for (const InstanceLight& l : b.lighting.lights) {
     const glm::dvec3 add = LightContribution(l, p, n);
     if (!(add.x > 0 || add.y > 0 || add.z > 0)) continue;  // no light here: no ray
@@ -350,6 +369,35 @@ glm::dvec3 BakeLuxel(const BakeContext& b, const Chart& c, const glm::dvec3& p, 
     if (!b.occluders.Blocked(origin, dir, distance)) light += add;
   }
   return light;
+}
+
+// One chart's luxels into the page. The sky visibility, soft by nature, is traced every
+// kSkyAmbientStep luxels (and at the last row and column) and bilinearly interpolated between.
+void BakeChart(const BakeContext& b, const Chart& c, double luxel, Lightmap& out) {
+  const bool sky = b.lighting.sky_ambient && (b.lighting.ambient[0] > 0 || b.lighting.ambient[1] > 0 || b.lighting.ambient[2] > 0);
+  auto point = [&](int i, int j) { return ChartPoint(c, b.triangles[c.triangles.front()], c.s0 + i, c.t0 + j, luxel); };
+  const int gw = (c.width - 1 + kSkyAmbientStep - 1) / kSkyAmbientStep + 1, gh = (c.height - 1 + kSkyAmbientStep - 1) / kSkyAmbientStep + 1;
+  auto node = [&](int g, int size) { return std::min(g * kSkyAmbientStep, size - 1); };
+  std::vector<double> grid(static_cast<std::size_t>(gw) * static_cast<std::size_t>(gh), b.lighting.sky_ambient ? 0.0 : 1.0);
+  if (sky)
+    for (int gj = 0; gj < gh; ++gj)
+      for (int gi = 0; gi < gw; ++gi) {
+        const auto [p, n] = point(node(gi, c.width), node(gj, c.height));
+        grid[static_cast<std::size_t>(gj * gw + gi)] = SkyVisibility(b, ShadowOrigin(b.occluders, c, b.triangles, p, n), n);
+      }
+  for (int j = 0; j < c.height; ++j)
+    for (int i = 0; i < c.width; ++i) {
+      const auto [p, n] = point(i, j);
+      const int gi = std::min(i / kSkyAmbientStep, gw - 1), gj = std::min(j / kSkyAmbientStep, gh - 1);
+      const int gi1 = std::min(gi + 1, gw - 1), gj1 = std::min(gj + 1, gh - 1);
+      const int x0 = node(gi, c.width), x1 = node(gi1, c.width), y0 = node(gj, c.height), y1 = node(gj1, c.height);
+      const double fx = x1 > x0 ? double(i - x0) / (x1 - x0) : 0.0, fy = y1 > y0 ? double(j - y0) / (y1 - y0) : 0.0;
+      auto at = [&](int x, int y) { return grid[static_cast<std::size_t>(y * gw + x)]; };
+      const double visibility = (1 - fy) * ((1 - fx) * at(gi, gj) + fx * at(gi1, gj)) + fy * ((1 - fx) * at(gi, gj1) + fx * at(gi1, gj1));
+      const glm::dvec3 light = BakeLuxel(b, b.lighting.lights.empty() ? p : ShadowOrigin(b.occluders, c, b.triangles, p, n), p, n, visibility);
+      float* texel = &out.texels[(static_cast<std::size_t>(c.y + j) * static_cast<std::size_t>(out.width) + static_cast<std::size_t>(c.x + i)) * 4];
+      texel[0] = static_cast<float>(light.x), texel[1] = static_cast<float>(light.y), texel[2] = static_cast<float>(light.z), texel[3] = 1.0f;
+    }
 }
 
 }  // namespace
@@ -386,16 +434,7 @@ LightmapResult BakeLightmap(const std::vector<LightmapTriangle>& triangles, cons
   // Charts are independent: the threads take them in turn.
   std::atomic<std::size_t> next{0};
   auto work = [&] {
-    for (std::size_t k; (k = next.fetch_add(1)) < charts.size();) {
-      const Chart& c = charts[k];
-      for (int j = 0; j < c.height; ++j)
-        for (int i = 0; i < c.width; ++i) {
-          const auto [p, n] = ChartPoint(c, triangles[c.triangles.front()], c.s0 + i, c.t0 + j, luxel);
-          const glm::dvec3 light = BakeLuxel(context, c, p, n);
-          float* texel = &out.texels[(static_cast<std::size_t>(c.y + j) * static_cast<std::size_t>(out.width) + static_cast<std::size_t>(c.x + i)) * 4];
-          texel[0] = static_cast<float>(light.x), texel[1] = static_cast<float>(light.y), texel[2] = static_cast<float>(light.z), texel[3] = 1.0f;
-        }
-    }
+    for (std::size_t k; (k = next.fetch_add(1)) < charts.size();) BakeChart(context, charts[k], luxel, out);
   };
   std::vector<std::thread> threads;
   for (unsigned t = 1; t < std::max(1u, std::thread::hardware_concurrency()); ++t) threads.emplace_back(work);

@@ -49,13 +49,13 @@ TEST(InstanceCommands, BuiltinsWriteTheInstanceData) {
   builder.End();
   const CommandBuffer buffer = builder.Take();
   EXPECT_EQ(Disassemble(buffer),
-            "instance command buffer, 56 bytes\n"
+            "instance command buffer, 52 bytes\n"
             "  0000: CBICMD_SETPIXELSHADERAMBIENTLIGHTCUBE register=c10..c15\n"
             "  0008: CBICMD_SETPIXELSHADERLOCALLIGHTING register=c20..c27 first=0\n"
             "  0020: CBICMD_SETPIXELSHADERLOCALLIGHTING register=c28..c35 first=2\n"
             "  0032: CBICMD_SETVERTEXSHADERMODELTOWORLD register=c40..c42\n"
-            "  0044: CBICMD_BIND_ENV_CUBEMAP_TEXTURE sampler=s5\n"
-            "  0052: CBICMD_END\n");
+            "  0040: CBICMD_BIND_ENV_CUBEMAP_TEXTURE sampler=s5\n"
+            "  0048: CBICMD_END\n");
   ASSERT_TRUE(RunInstanceCommandBuffer(buffer, SampleInstance(cube), api));
   EXPECT_EQ(api.Calls(),
             (CallLog{

@@ -334,7 +334,7 @@ TEST(Lightmap, SkyAmbientIsTheShareOfTheHemisphereThatSeesTheSky) {
   std::vector<LightmapTriangle> triangles;
   Square(triangles, {-4096, -4096}, {4096, 4096}, 0, true, 0);
   const glm::vec3 a(-64, 0, 0), b(64, 0, 0), c(64, 0, 128), d(-64, 0, 128);
-  triangles.push_back(Tri(a, c, b, 1)), triangles.push_back(Tri(a, d, c, 1));  // facing -y
+  triangles.push_back(Tri(a, c, b, 1)), triangles.push_back(Tri(a, d, c, 1));  // facing +y (either way half its hemisphere is sky)
   LightmapOptions options;
   options.luxel_size = 64;  // the floor is large
   const LightmapResult result = BakeLightmap(triangles, Bake({}, 0.5f, true), options);
@@ -348,18 +348,29 @@ TEST(Lightmap, SkyAmbientIsTheShareOfTheHemisphereThatSeesTheSky) {
 }
 
 TEST(Lightmap, TheFloorNextToAWallIsNotShadowedByItAtItsEdge) {
-  // A floor meeting a wall at y = 0 (the wall's face is above, the wall's brush behind): the
-  // floor's margin luxels lie inside the wall, yet the floor up to the corner reads unshadowed.
-  std::vector<LightmapTriangle> triangles;
-  Square(triangles, {-128, -256}, {128, 0}, 0, true, 0);
-  const glm::vec3 a(-128, 0, 0), b(128, 0, 0), c(128, 0, 256), d(-128, 0, 256);
-  triangles.push_back(Tri(a, c, b, 1)), triangles.push_back(Tri(a, d, c, 1));  // facing -y, into the room
-  const std::vector<InstanceLight> lamp{Point({0, -128, 128}, {0, 0, 1}, {400, 400, 400})};
-  const LightmapResult result = BakeLightmap(triangles, Bake(lamp, 0), LightmapOptions{});
-  ASSERT_TRUE(result.lightmap) << result.error;
-  for (const double y : {-0.01, -0.5, -1.0, -3.0}) {
-    const double truth = DiffuseLighting(PerPixel(lamp, 0), {10, y, 0}, {0, 0, 1}).x;
-    EXPECT_NEAR(PageAt(triangles, *result.lightmap, 0, {10, y, 0}).x, truth, 1e-3 * truth) << y;
+  // A floor meeting a wall at y = 0: the floor's margin luxels lie inside the wall, and with
+  // `under` the floor's face runs on 16 units beneath the wall's brush (brushes overlap at a room's
+  // edges); either way the floor up to the corner reads as the per-pixel path, unshadowed.
+  for (const float under : {0.0f, 16.0f}) {
+    std::vector<LightmapTriangle> triangles;
+    Square(triangles, {-128, -256}, {128, under}, 0, true, 0);
+    const glm::vec3 a(-128, 0, 0), b(128, 0, 0), c(128, 0, 256), d(-128, 0, 256);
+    triangles.push_back(Tri(a, b, c, 1)), triangles.push_back(Tri(a, c, d, 1));  // facing -y, into the room
+    const glm::vec3 e(-128, 16, 0), f(128, 16, 0), g(128, 16, 256), h(-128, 16, 256);
+    triangles.push_back(Tri(e, g, f, 2)), triangles.push_back(Tri(e, h, g, 2));  // the brush's back, facing +y
+    Square(triangles, {-128, 0}, {128, 16}, 256, true, 3);                        // and its top
+    const std::vector<InstanceLight> lamp{Point({0, -128, 128}, {0, 0, 1}, {400, 400, 400})};
+    const LightmapResult result = BakeLightmap(triangles, Bake(lamp, 0), LightmapOptions{});
+    ASSERT_TRUE(result.lightmap) << result.error;
+    for (const double y : {-0.01, -0.5, -1.0, -3.0}) {
+      const double truth = DiffuseLighting(PerPixel(lamp, 0), {10, y, 0}, {0, 0, 1}).x;
+      EXPECT_NEAR(PageAt(triangles, *result.lightmap, 0, {10, y, 0}).x, truth, 1e-3 * truth) << under << " " << y;
+    }
+    // The wall itself up to the floor, likewise.
+    for (const double z : {0.01, 0.5, 1.0}) {
+      const double truth = DiffuseLighting(PerPixel(lamp, 0), {10, 0, z}, {0, -1, 0}).x;
+      EXPECT_NEAR(PageAt(triangles, *result.lightmap, 2, {10, 0, z}).x, truth, 1e-3 * truth) << under << " " << z;
+    }
   }
 }
 

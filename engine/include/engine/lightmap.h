@@ -73,8 +73,11 @@ inline constexpr double kShadowBias = 0.25;
 // (public/worldsize.h: sqrt(3) * COORD_EXTENT, 32768 units).
 inline constexpr double kSkyDistance = 1.732050807569 * 32768.0;
 // Directions the sky ambient is sampled in, over the whole sphere (those below a luxel's horizon
-// are skipped); VRAD uses NUMVERTEXNORMALS (162).
-inline constexpr int kSkyAmbientRays = 162;
+// are skipped), and every how many luxels of a chart (in each direction) it is traced, bilinear
+// between: VRAD traces NUMVERTEXNORMALS (162) directions at every luxel, which would make the bake
+// about 50 times slower (docs/performance.md, "Lightmaps").
+inline constexpr int kSkyAmbientRays = 64;
+inline constexpr int kSkyAmbientStep = 4;
 
 // Bakes `triangles` lit by `lighting`: each luxel gets every light (shadowed by the triangles
 // themselves, traced with Embree: one rtcOccluded1 per luxel and light that reaches it) and the
