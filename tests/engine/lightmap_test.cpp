@@ -353,7 +353,7 @@ TEST(Lightmap, TheFloorNextToAWallIsNotShadowedByItAtItsEdge) {
   // edges); either way the floor up to the corner reads as the per-pixel path, unshadowed.
   for (const float under : {0.0f, 16.0f}) {
     std::vector<LightmapTriangle> triangles;
-    Square(triangles, {-128, -256}, {128, under}, 0, true, 0);
+    Square(triangles, {-128, -255}, {128, under}, 0, true, 0);  // luxels at odd y: one 1 unit in
     const glm::vec3 a(-128, 0, 0), b(128, 0, 0), c(128, 0, 256), d(-128, 0, 256);
     triangles.push_back(Tri(a, b, c, 1)), triangles.push_back(Tri(a, c, d, 1));  // facing -y, into the room
     const glm::vec3 e(-128, 16, 0), f(128, 16, 0), g(128, 16, 256), h(-128, 16, 256);
@@ -372,6 +372,20 @@ TEST(Lightmap, TheFloorNextToAWallIsNotShadowedByItAtItsEdge) {
       EXPECT_NEAR(PageAt(triangles, *result.lightmap, 2, {10, 0, z}).x, truth, 1e-3 * truth) << under << " " << z;
     }
   }
+}
+
+TEST(Lightmap, ATiltedFaceDoesNotShadowItself) {
+  // A quad tilted about two axes (its vertices not on any grid), lit from in front: without the
+  // bias its own triangles would catch the rays that start on them.
+  const glm::dvec3 u = glm::normalize(glm::dvec3(1, 0.3, 0.2)), v = glm::normalize(glm::cross(glm::dvec3(0.1, -0.4, 1), u));
+  const glm::dvec3 n = glm::normalize(glm::cross(u, v)), o(13.7, -21.3, 5.1);
+  auto at = [&](double a, double b) { return glm::vec3(o + a * u + b * v); };
+  std::vector<LightmapTriangle> quad{Tri(at(-200, -200), at(200, -200), at(200, 200), 0), Tri(at(-200, -200), at(200, 200), at(-200, 200), 0)};
+  const glm::vec3 lamp_at(o + 150.0 * n + 40.0 * u);
+  const std::vector<InstanceLight> lamp{Point(lamp_at, {0, 0, 1}, {400, 400, 400})};
+  const LightmapResult result = BakeLightmap(quad, Bake(lamp));
+  ASSERT_TRUE(result.lightmap) << result.error;
+  EXPECT_LT(WorstRelativeError(quad, PerPixel(lamp), *result.lightmap), 1e-3);
 }
 
 TEST(Lightmap, AFlatFaceSharesOneChartAndItsVerticesOneCoordinate) {
