@@ -356,6 +356,16 @@ def light(origin, rgb_brightness="255 244 224 250"):
                             ("origin", vec(tuple(round(c) for c in origin)))])
 
 
+def light_spot(origin, pitch=-90, yaw=0, inner=25, outer=40, exponent=2, rgb_brightness="255 230 200 400"):
+    # Hammer writes a spot's pitch both in "angles" and as "pitch" (negative looks down, as VRAD reads it).
+    return Entity("light_spot", [("_light", rgb_brightness), ("_lightHDR", "-1 -1 -1 1"), ("_lightscaleHDR", "1"),
+                                 ("_inner_cone", str(inner)), ("_cone", str(outer)), ("_exponent", str(exponent)),
+                                 ("_quadratic_attn", "1"), ("_linear_attn", "0"), ("_constant_attn", "0"),
+                                 ("_fifty_percent_distance", "0"), ("_zero_percent_distance", "0"), ("style", "0"),
+                                 ("pitch", str(pitch)), ("angles", "%d %d 0" % (pitch, yaw)),
+                                 ("origin", vec(tuple(round(c) for c in origin)))])
+
+
 def light_environment(origin, pitch=-60, yaw=30):
     return Entity("light_environment", [("pitch", str(pitch)), ("angles", "0 %d 0" % yaw), ("_light", "255 250 235 120"),
                                         ("_lightHDR", "-1 -1 -1 1"), ("_lightscaleHDR", "1"), ("_ambient", "150 160 180 40"),
@@ -436,7 +446,7 @@ def hex_room():
     m.entities.append(volume_entity("hex_volume", [volume_solid(plan, h)]))
     sample = (80, -64, 64)
     m.entities.append(cubemap(sample, "hex_volume"))
-    m.entities += [light((0, 0, 224)), light((-96, 64, 200), "255 255 255 120")]
+    m.entities += [light((0, 0, 224)), light_spot((-64, 40, 200))]  # the spot: a pool of light on the floor
     m.entities.append(player_start((0, -180, 64), (0, 200, 0)))
     m.entities.append(camera("point_camera", "view_main", (0, -192, 160), (0, 96, 0)))
     m.entities.append(camera("point_camera", "view_corner", (-216, -24, 192), (128, 64, 0)))

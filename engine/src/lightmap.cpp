@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <thread>
@@ -266,21 +267,54 @@ class Occluders {
   RTCScene scene_ = nullptr;
 };
 
-// Where a luxel's shadow rays start: kShadowBias off its point along the normal, so a face does
-// not shadow itself. A chart's margin luxel lies past its face's edge, and a face may run on under
-// another brush (brushes overlap at a room's corners), so the point can be inside solid: as VRAD
-// pulls a sample that is in solid towards its face's centre, a point the face's centre (its first
-// triangle's centroid: brush faces are convex) cannot see is moved to just short of what is in the
-// way, and the luxels a corner's bilinear filter reads see the room.
+// The closest point of triangle abc to p (Ericson, Real-Time Collision Detection, 5.1.5).
+glm::dvec3 ClosestOnTriangle(const glm::dvec3& p, const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
+  const glm::dvec3 ab = b - a, ac = c - a, ap = p - a;
+  const double d1 = glm::dot(ab, ap), d2 = glm::dot(ac, ap);
+  if (d1 <= 0 && d2 <= 0) return a;
+  const glm::dvec3 bp = p - b;
+  const double d3 = glm::dot(ab, bp), d4 = glm::dot(ac, bp);
+  if (d3 >= 0 && d4 <= d3) return b;
+  const double vc = d1 * d4 - d3 * d2;
+  if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + ab * (d1 / (d1 - d3));
+  const glm::dvec3 cp = p - c;
+  const double d5 = glm::dot(ab, cp), d6 = glm::dot(ac, cp);
+  if (d6 >= 0 && d5 <= d6) return c;
+  const double vb = d5 * d2 - d1 * d6;
+  if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + ac * (d2 / (d2 - d6));
+  const double va = d3 * d6 - d5 * d4;
+  if (va <= 0 && d4 - d3 >= 0 && d5 - d6 >= 0) return b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6)));
+  const double denom = 1.0 / (va + vb + vc);
+  return a + ab * (vb * denom) + ac * (vc * denom);
+}
+
+// Where a luxel's shadow rays start: its point moved onto the chart's own triangles (a margin
+// luxel lies past the face's edge, often inside the neighbouring brush), a little in from the
+// edge towards that triangle's centroid, then kShadowBias off the surface along the normal. A
+// face may also run on under another brush (brushes overlap at a room's corners): as VRAD pulls a
+// sample that is in solid towards its face's centre, a point the centroid cannot see is moved to
+// just short of what is in the way, so the luxels the corner's bilinear filter reads see the room.
 glm::dvec3 ShadowOrigin(const Occluders& occluders, const Chart& c, const std::vector<LightmapTriangle>& triangles, const glm::dvec3& p, const glm::dvec3& n) {
-  constexpr double kShort = 0.125;
-  const LightmapTriangle& t = triangles[c.triangles.front()];
-  const glm::dvec3 centre = (glm::dvec3(t.position[0]) + glm::dvec3(t.position[1]) + glm::dvec3(t.position[2])) / 3.0;
-  const glm::dvec3 origin = p + n * kShadowBias, from = centre + n * kShadowBias, to = origin - from;
+  constexpr double kInset = 0.125;
+  double best = std::numeric_limits<double>::infinity();
+  glm::dvec3 on = p, centroid = p;
+  for (std::size_t k : c.triangles) {
+    const LightmapTriangle& t = triangles[k];
+    const glm::dvec3 a(t.position[0]), b(t.position[1]), cc(t.position[2]), middle = (a + b + cc) / 3.0;
+    glm::dvec3 q = ClosestOnTriangle(p, a, b, cc);
+    const double distance = glm::length(q - p);
+    if (distance > 1e-9) {
+      const glm::dvec3 inward = middle - q;
+      const double room = glm::length(inward);
+      if (room > 0) q += inward * (std::min(kInset, room) / room);
+    }
+    if (distance < best) best = distance, on = q, centroid = middle;
+  }
+  const glm::dvec3 origin = on + n * kShadowBias, from = centroid + n * kShadowBias, to = origin - from;
   const double length = glm::length(to);
-  if (!(length > kShort)) return origin;
+  if (!(length > kInset)) return origin;
   const double clear = occluders.Hit(from, to / length, length);
-  return clear >= length ? origin : from + to * (std::max(clear - kShort, 0.0) / length);
+  return clear >= length ? origin : from + to * (std::max(clear - kInset, 0.0) / length);
 }
 
 // kSkyAmbientRays directions spread evenly over the sphere (a Fibonacci spiral).

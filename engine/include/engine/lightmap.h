@@ -67,8 +67,8 @@ struct BakeLighting {
 };
 
 // Shadow rays start this far off the surface along its normal (world units), so a face does not
-// shadow itself; a start inside solid (a margin luxel past its face's edge, a face running on
-// under another brush) is pulled back towards the face's centre.
+// shadow itself; a margin luxel (past its face's edge) starts from its face, and a start inside
+// solid (a face running on under another brush) is pulled back towards the face's centre.
 inline constexpr double kShadowBias = 0.25;
 // How far a sun or sky ray goes before it reaches the sky: Source's MAX_TRACE_LENGTH
 // (public/worldsize.h: sqrt(3) * COORD_EXTENT, 32768 units).
