@@ -223,6 +223,22 @@ TEST(LightKeys, ASpotsConesAndAxisAndTheSunsDirectionAndAmbient) {
   EXPECT_NEAR(s.ambient[4][0], 0.2, 1e-6);
 }
 
+TEST(LightSelection, TheSunFirstThenTheBrightestHereAndNoneBeyondItsDistance) {
+  // At the origin: a near dim lamp (10 / 50^2 = 0.004), a far bright one (1000 / 300^2 = 0.011),
+  // one whose _distance (100) stops short of the origin (200 away), and the sun.
+  InstanceLight near = Point({0, 0, 50}, {0, 0, 1}, {10, 10, 10}), far = Point({300, 0, 0}, {0, 0, 1}, {1000, 1000, 1000});
+  InstanceLight cut = Point({0, 200, 0}, {0, 0, 1}, {1e6f, 1e6f, 1e6f});
+  cut.range = 100;
+  const InstanceLight sun = Sun({0, 0, -1}, {0.01f, 0.01f, 0.01f});
+  const std::vector<InstanceLight> chosen = StrongestLights({near, far, cut, sun}, glm::dvec3(0.0), 4);
+  ASSERT_EQ(chosen.size(), 3u);
+  EXPECT_EQ(chosen[0], sun);
+  EXPECT_EQ(chosen[1], far);
+  EXPECT_EQ(chosen[2], near);
+  // Within its distance it is the brightest after the sun.
+  EXPECT_EQ(StrongestLights({near, far, cut, sun}, glm::dvec3(0, 150, 0), 2)[1], cut);
+}
+
 TEST(LightKeys, BadValuesAreReportedWithTheEntityAndKey) {
   Diagnostics d;
   const SceneLights s = Collect({Entity(7, "light", {{"origin", "0 0 0"}, {"_light", "255 x 0"}, {"_quadratic_attn", "q"}})}, d);
