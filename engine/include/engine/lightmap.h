@@ -1,15 +1,17 @@
-// The world's lightmap: the lighting LightmappedGeneric would compute per pixel (the ambient cube
-// by the normal plus up to four lights, stdshaders/shaders/common/lighting.inc), baked once per
-// map into one RGBA16F page, so the pixel shader reads it with one bilinear fetch (Source: VRAD
-// bakes lightmaps, the engine binds the page and LightmappedGeneric samples it at SHADER_SAMPLER1).
+// The world's lightmap: the map's lights as VRAD's direct pass bakes them (every light per luxel,
+// Source's falloff, spot cones, the sun and sky ambient, each shadowed by the world's triangles;
+// no bounces), once per map into one RGBA16F page, so the pixel shader reads it with one bilinear
+// fetch (Source: VRAD bakes lightmaps, the engine binds the page and LightmappedGeneric samples it
+// at SHADER_SAMPLER1). The light formula is the one the pixel shader evaluates for models
+// (LightContribution; docs/stdshaders.md, "Lighting").
 //
 // Each face gets a chart: a grid of luxels in its plane, one luxel of margin around its bounds. A
 // face is the triangles given one `face` number when they share a plane and a vertex normal; any
 // other triangle (a displacement's, a smoothed one's) gets a chart of its own. A luxel holds the
 // lighting at the position and (normalised) normal the rasterizer would interpolate there,
 // extrapolated past the edges, so bilinear filtering anywhere inside reads only the face's own
-// chart and reproduces the per-pixel result to second order in the luxel size
-// (docs/performance.md, "What changed").
+// chart and, where nothing shadows it, reproduces the per-pixel result to second order in the
+// luxel size (docs/performance.md, "What changed").
 #pragma once
 
 #include <array>
