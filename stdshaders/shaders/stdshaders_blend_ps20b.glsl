@@ -5,6 +5,8 @@
 // DYNAMIC: "MODE0" "0..3"
 // DYNAMIC: "MODE1" "0..4"
 // SKIP: $MODE1 < $MODE0
+// LIGHTMAP 1: the world's baked lighting at s1 (engine/lightmap.h), 0: per pixel from the lights.
+// DYNAMIC: "LIGHTMAP" "0..1"
 #version 450
 #define BLEND 2
 #define P9_BLEND_UNUSED 4

@@ -14,6 +14,8 @@
 // SKIP: ($MODE0 >= 4 && $MODE0 <= 5) + ($MODE1 >= 4 && $MODE1 <= 5) + ($MODE2 >= 4 && $MODE2 <= 5) + ($MODE3 >= 4 && $MODE3 <= 5) >= 2
 // SKIP: ($MODE1 >= 4 && $MODE1 <= 5 || $MODE2 >= 4 && $MODE2 <= 5 || $MODE3 >= 4 && $MODE3 <= 5) && $MODE3 != 6
 // SKIP: $MODE2 == 5
+// LIGHTMAP 1: the world's baked lighting at s1 (engine/lightmap.h), 0: per pixel from the lights.
+// DYNAMIC: "LIGHTMAP" "0..1"
 #version 450
 P9_SPEC_CONSTANT(1) const int kMaxPlanes = 64;
 P9_SPEC_CONSTANT(2) const int kMaxTriangles = 192;

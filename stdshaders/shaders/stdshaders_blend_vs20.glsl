@@ -3,4 +3,5 @@
 // BLEND: two slots
 #version 450
 #define BLEND 2
+#define LIGHTMAP  // and the lightmap coordinate, for the world's blended draws
 #include "common/vs_body.inc"

@@ -3,4 +3,5 @@
 // BLEND: four slots
 #version 450
 #define BLEND 4
+#define LIGHTMAP  // and the lightmap coordinate, for the world's blended draws
 #include "common/vs_body.inc"

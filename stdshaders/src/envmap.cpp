@@ -62,6 +62,14 @@ std::vector<SpecConstant> LoopBoundConstants(int geometry_width, int mode, int c
           {2, static_cast<std::uint32_t>(std::clamp(triangles, 1, kMaxParallaxTriangles))}};
 }
 
+void EnableLightmapSampler(IShaderShadow& shadow) {
+  SamplerState lightmap;
+  lightmap.mip_filter = TextureFilter::kNone;
+  lightmap.address_u = lightmap.address_v = TextureAddress::kClamp;
+  shadow.EnableTexture(kLightmapSampler, true);
+  shadow.SetSamplerState(kLightmapSampler, lightmap);
+}
+
 void EnableSamplers(IShaderShadow& shadow, bool envmap, bool geometry) {
   SamplerState base;
   shadow.EnableTexture(SHADER_SAMPLER0, true);
@@ -109,6 +117,7 @@ bool IsBlended(IMaterialVar** params, bool envmap) { return envmap && params[kBl
 
 void BlendShadow(IMaterialVar** params, IShaderShadow& shadow, bool ps30) {
   EnableSamplers(shadow, true, ps30);
+  EnableLightmapSampler(shadow);
   SamplerState cube;
   cube.address_u = cube.address_v = cube.address_w = TextureAddress::kClamp;
   for (int k = 1; k < (ps30 ? kMaxBlendSamples : kMaxBlendSamplesPs20b); ++k) {

@@ -44,6 +44,9 @@ std::vector<SpecConstant> LoopBoundConstants(int geometry_width, int mode = 0, i
 
 // Samplers: base (trilinear, wrap), cube (trilinear, clamp), geometry (point, clamp, no mips).
 void EnableSamplers(IShaderShadow& shadow, bool envmap, bool geometry);
+// Source: SHADER_SAMPLER1, TEXTURE_LIGHTMAP; a page of charts, so bilinear, clamped and no mips.
+inline constexpr Sampler_t kLightmapSampler = SHADER_SAMPLER1;
+void EnableLightmapSampler(IShaderShadow& shadow);
 
 // Blending (docs/blending.md): whether the material draws blended (kBlend >= 2 and a cubemap),
 // its shadow state (the blend programs, a cube sampler per slot), and its dynamic step (the

@@ -21,17 +21,6 @@ class ContextData final : public CBasePerMaterialContextData {
 
 bool UsesPs30(int mode) { return mode >= static_cast<int>(ParallaxMode::kConvex); }
 
-// Source: SHADER_SAMPLER1, TEXTURE_LIGHTMAP; a page of charts, so bilinear, clamped and no mips.
-constexpr Sampler_t kLightmapSampler = SHADER_SAMPLER1;
-
-void EnableLightmapSampler(IShaderShadow& shadow) {
-  SamplerState lightmap;
-  lightmap.mip_filter = TextureFilter::kNone;
-  lightmap.address_u = lightmap.address_v = TextureAddress::kClamp;
-  shadow.EnableTexture(kLightmapSampler, true);
-  shadow.SetSamplerState(kLightmapSampler, lightmap);
-}
-
 class LightmappedGenericShader final : public IShader {
  public:
   const char* GetName() const override { return "LightmappedGeneric"; }

@@ -32,16 +32,19 @@ void SetEnvCubemapParallax(IShaderDynamicAPI& api, const InstanceContext& instan
 }
 
 // The dynamic combo of the blend pixel shader for slot modes in mode order (unused slots last).
-int BlendComboIndex(const std::array<int, kMaxBlendSamples>& modes, int count, bool ps30) {
+// LIGHTMAP 1 when the instance carries the world's lightmap page.
+int BlendComboIndex(const std::array<int, kMaxBlendSamples>& modes, int count, bool ps30, bool baked) {
   if (ps30) {
     stdshaders_blend_ps30_Dynamic_Index index;
     auto mode = [&](int k) { return k < count ? modes[static_cast<std::size_t>(k)] : 6; };
     index.SetMODE0(mode(0)), index.SetMODE1(mode(1)), index.SetMODE2(mode(2)), index.SetMODE3(mode(3));
+    index.SetLIGHTMAP(baked ? 1 : 0);
     return index.GetIndex();
   }
   stdshaders_blend_ps20b_Dynamic_Index index;
   index.SetMODE0(modes[0]);
   index.SetMODE1(count > 1 ? modes[1] : 4);
+  index.SetLIGHTMAP(baked ? 1 : 0);
   return index.GetIndex();
 }
 
@@ -75,7 +78,9 @@ void SetEnvCubemapBlend(IShaderDynamicAPI& api, const InstanceContext& instance,
   }
   api.SetPixelShaderConstant(4, order, 1);
   if (data.geometry != INVALID_SHADERAPI_TEXTURE_HANDLE) api.BindTexture(SHADER_SAMPLER5, data.geometry);
-  api.SetPixelShaderIndex(BlendComboIndex(sorted_modes, data.count, ps30));
+  const bool baked = instance.lightmap != INVALID_SHADERAPI_TEXTURE_HANDLE;
+  if (baked) api.BindTexture(SHADER_SAMPLER1, instance.lightmap);  // the world's page, as LightmappedGeneric binds it
+  api.SetPixelShaderIndex(BlendComboIndex(sorted_modes, data.count, ps30, baked));
 }
 
 class StdShadersDLL final : public IShaderDLL {

@@ -98,6 +98,10 @@ TEST(Blend, TheTraceListsEverySampleOfABlendedDraw) {
     if (draw.material.find("floor_mirror") == std::string::npos) continue;  // the sphere blends too, with its own set
     ++blended;
     EXPECT_EQ(view.trace[i].pixel_shader, "stdshaders_blend_ps20b") << "two aabb samples fit ps_2_b";
+    // Blended, the world still reads its lightmap (the page at s1), as it does unblended.
+    bool page = false;
+    for (const TracedTexture& t : view.trace[i].textures) page = page || (t.sampler == 1 && t.name.find("/lightmap") != std::string::npos);
+    EXPECT_TRUE(page) << "the blended floor binds the lightmap page at s1";
     ASSERT_EQ(draw.blend.size(), 2u);
     for (const SceneBlendSlot& slot : draw.blend) {
       const LoadedCubemap* sample = nullptr;
@@ -139,18 +143,22 @@ TEST(Blend, EverySetTheEngineMayAskForHasAValidatedCombo) {
         const bool fit = BlendComboFits(set, ps30);
         bool in_range = true;
         for (int m : set) in_range = in_range && m < modes;
-        std::int64_t index = -1;
-        if (in_range && ps30) {
-          stdshaders_blend_ps30_Dynamic_Index i;
-          auto at = [&](std::size_t k) { return k < set.size() ? set[k] : 6; };
-          i.SetMODE0(at(0)), i.SetMODE1(at(1)), i.SetMODE2(at(2)), i.SetMODE3(at(3));
-          index = i.GetIndex();
-        } else if (in_range && set.size() <= 2) {
-          stdshaders_blend_ps20b_Dynamic_Index i;
-          i.SetMODE0(set[0]), i.SetMODE1(set.size() > 1 ? set[1] : 4);
-          index = i.GetIndex();
+        // Both LIGHTMAP combos (the world's blended draws read the lightmap, props light per pixel).
+        bool has = in_range && (ps30 || set.size() <= 2);
+        for (const int lightmap : {0, 1}) {
+          std::int64_t index = -1;
+          if (in_range && ps30) {
+            stdshaders_blend_ps30_Dynamic_Index i;
+            auto at = [&](std::size_t k) { return k < set.size() ? set[k] : 6; };
+            i.SetMODE0(at(0)), i.SetMODE1(at(1)), i.SetMODE2(at(2)), i.SetMODE3(at(3)), i.SetLIGHTMAP(lightmap);
+            index = i.GetIndex();
+          } else if (in_range && set.size() <= 2) {
+            stdshaders_blend_ps20b_Dynamic_Index i;
+            i.SetMODE0(set[0]), i.SetMODE1(set.size() > 1 ? set[1] : 4), i.SetLIGHTMAP(lightmap);
+            index = i.GetIndex();
+          }
+          has = has && index >= 0 && !archive->Find(index).empty();
         }
-        const bool has = index >= 0 && !archive->Find(index).empty();
         fits += fit, present += has;
         EXPECT_EQ(fit, has) << name << ": modes " << ::testing::PrintToString(set);
       }

@@ -20,12 +20,19 @@ layout(binding = 5) uniform sampler2D GeometrySampler;
 #endif
 layout(location = 0) in vec3 v_worldPos;
 layout(location = 1) in vec3 v_worldNormal;
-layout(location = 2) in vec2 v_texcoord;
+layout(location = 2) in vec4 v_texcoord;  // the base uv, then the lightmap's
 layout(location = 3) in vec3 v_influence0;
 layout(location = 4) in vec3 v_influence1;
 #if BLEND > 2
 layout(location = 5) in vec3 v_influence2;
 layout(location = 6) in vec3 v_influence3;
+#endif
+#ifdef LIGHTMAP
+#if LIGHTMAP
+// The world's lightmap page, as LightmappedGeneric reads it (s1, bilinear, clamped, no mips).
+layout(binding = 1) uniform sampler2D LightmapSampler;
+#define P9_BAKED_LIGHTING 1
+#endif
 #endif
 layout(location = 0) out vec4 out_color;
 
@@ -83,8 +90,12 @@ vec4 p9BlendWeights(vec4 coverage, vec4 order, out float rest) {
 
 void main() {
   vec3 n = normalize(v_worldNormal);
-  vec4 texel = texture(BaseTexture, v_texcoord);
+  vec4 texel = texture(BaseTexture, v_texcoord.xy);
+#ifdef P9_BAKED_LIGHTING
+  vec3 colour = texel.rgb * texture(LightmapSampler, v_texcoord.zw).rgb;
+#else
   vec3 colour = texel.rgb * p9DiffuseLight(v_worldPos, n);
+#endif
   vec3 reflectWorld = reflect(v_worldPos - g_EyePos.xyz, n);
   vec3 base = vec3(0.0);  // fade_base * cube_base: what no influence covers
   vec4 coverage = vec4(0.0);

@@ -7,10 +7,13 @@ layout(location = 0) in vec3 in_position;
 layout(location = 1) in vec3 in_normal;
 layout(location = 4) in vec2 in_texcoord0;
 #ifdef LIGHTMAP
-// LightmappedGeneric's vertex shaders: the lightmap coordinate (texcoord 1). Meshes without one
-// read GL's default attribute (0, 0), which only the LIGHTMAP 0 pixel combos get.
+// LightmappedGeneric's and the blended vertex shaders: the lightmap coordinate (texcoord 1), after
+// the influences in the blended ones. Meshes without one read GL's default attribute (0, 0), which
+// only the LIGHTMAP 0 pixel combos get.
 layout(location = 5) in vec2 in_texcoord1;
+#ifndef BLEND
 layout(location = 3) out vec2 v_lightmapCoord;
+#endif
 #endif
 layout(std140, binding = 0) uniform VSConstants {
   layout(offset = 64) vec4 cModelViewProj[4];
@@ -21,7 +24,11 @@ layout(std140, binding = 0) uniform VSConstants {
 };
 layout(location = 0) out vec3 v_worldPos;
 layout(location = 1) out vec3 v_worldNormal;
+#if defined(BLEND) && defined(LIGHTMAP)
+layout(location = 2) out vec4 v_texcoord;  // the base uv, then the lightmap's (vs_3_0 has no output left for it)
+#else
 layout(location = 2) out vec2 v_texcoord;
+#endif
 #ifdef BLEND
 layout(location = 3) out vec3 v_influence0;
 layout(location = 4) out vec3 v_influence1;
@@ -41,9 +48,13 @@ void main() {
   v_worldPos = vec3(dot(cModel[0], p), dot(cModel[1], p), dot(cModel[2], p));
   // Normals by the model matrix's 3x3: props are rotated and uniformly scaled, never sheared.
   v_worldNormal = vec3(dot(cModel[0].xyz, in_normal), dot(cModel[1].xyz, in_normal), dot(cModel[2].xyz, in_normal));
+#if defined(BLEND) && defined(LIGHTMAP)
+  v_texcoord = vec4(in_texcoord0, in_texcoord1);
+#else
   v_texcoord = in_texcoord0;
 #ifdef LIGHTMAP
   v_lightmapCoord = in_texcoord1;
+#endif
 #endif
 #ifdef BLEND
   vec4 w = vec4(v_worldPos, 1.0);
