@@ -14,12 +14,15 @@
 // SKIP: ($MODE0 >= 4 && $MODE0 <= 5) + ($MODE1 >= 4 && $MODE1 <= 5) + ($MODE2 >= 4 && $MODE2 <= 5) + ($MODE3 >= 4 && $MODE3 <= 5) >= 2
 // SKIP: ($MODE1 >= 4 && $MODE1 <= 5 || $MODE2 >= 4 && $MODE2 <= 5 || $MODE3 >= 4 && $MODE3 <= 5) && $MODE3 != 6
 // SKIP: $MODE2 == 5
+// LIGHTMAP 1: the world's baked lighting at s1 (engine/lightmap.h), 0: per pixel from the lights.
+// DYNAMIC: "LIGHTMAP" "0..1"
 #version 450
 P9_SPEC_CONSTANT(1) const int kMaxPlanes = 64;
 P9_SPEC_CONSTANT(2) const int kMaxTriangles = 192;
 #define P9_MAX_PLANES kMaxPlanes
 #define P9_MAX_TRIANGLES kMaxTriangles
 #define P9_PARALLAX_GEOMETRY 1
+#define P9_LIGHTS 4  // ps_3_0: four lights (ps_2_b: two, common/lighting.inc)
 #define BLEND 4
 #define P9_BLEND_UNUSED 6
 #define P9_BLEND_MODE0 MODE0

@@ -69,6 +69,14 @@ std::vector<SpecConstant> LoopBoundConstants(int geometry_width, int mode, int c
           {2, static_cast<std::uint32_t>(std::clamp(triangles, 1, kMaxParallaxTriangles))}};
 }
 
+void EnableLightmapSampler(IShaderShadow& shadow) {
+  SamplerState lightmap;
+  lightmap.mip_filter = TextureFilter::kNone;
+  lightmap.address_u = lightmap.address_v = TextureAddress::kClamp;
+  shadow.EnableTexture(kLightmapSampler, true);
+  shadow.SetSamplerState(kLightmapSampler, lightmap);
+}
+
 void EnableSamplers(IShaderShadow& shadow, bool envmap, bool geometry) {
   SamplerState base;
   shadow.EnableTexture(SHADER_SAMPLER0, true);
@@ -95,11 +103,16 @@ void EnableSamplers(IShaderShadow& shadow, bool envmap, bool geometry) {
 
 const CommandBuffer& InstanceCommandBuffer(InstanceCommands which) {
   // Built on first use, after Connect registered the library's opcodes.
-  static const std::array<CInstanceCommandBufferBuilder, 5> buffers = [] {
-    std::array<CInstanceCommandBufferBuilder, 5> b;
+  static const std::array<CInstanceCommandBufferBuilder, 6> buffers = [] {
+    std::array<CInstanceCommandBufferBuilder, 6> b;
     for (std::size_t i = 0; i < b.size(); ++i) {
       b[i].SetPixelShaderAmbientLightCube(5);
-      b[i].SetPixelShaderLocalLighting(11);
+      if (i == static_cast<std::size_t>(InstanceCommands::kLighting) || i == static_cast<std::size_t>(InstanceCommands::kBlend20b)) {
+        b[i].SetPixelShaderLocalLighting(kLights20bPixelRegister, 0);
+      } else {  // ps_3_0
+        for (int first = 0; first < kMaxInstanceLights; first += kLightsPerCommand)
+          b[i].SetPixelShaderLocalLighting(kLights30PixelRegister + kLightRegisters * first, first);
+      }
     }
     b[static_cast<std::size_t>(InstanceCommands::kModelEnvmap)].BindEnvCubemapTexture(kEnvmapSampler);
     b[static_cast<std::size_t>(InstanceCommands::kModelEnvmap)].Emit(EnvCubemapParallaxOpcode(), {std::int32_t{kEnvmapParallaxFirstRegister}});
@@ -115,6 +128,7 @@ bool IsBlended(IMaterialVar** params, bool envmap) { return envmap && params[kBl
 
 void BlendShadow(IMaterialVar** params, IShaderShadow& shadow, bool ps30) {
   EnableSamplers(shadow, true, ps30);
+  EnableLightmapSampler(shadow);
   SamplerState cube;
   cube.address_u = cube.address_v = cube.address_w = TextureAddress::kClamp;
   for (int k = 1; k < (ps30 ? kMaxBlendSamples : kMaxBlendSamplesPs20b); ++k) {

@@ -21,17 +21,6 @@ class ContextData final : public CBasePerMaterialContextData {
 
 bool UsesPs30(int mode) { return mode >= static_cast<int>(ParallaxMode::kConvex); }
 
-// Source: SHADER_SAMPLER1, TEXTURE_LIGHTMAP; a page of charts, so bilinear, clamped and no mips.
-constexpr Sampler_t kLightmapSampler = SHADER_SAMPLER1;
-
-void EnableLightmapSampler(IShaderShadow& shadow) {
-  SamplerState lightmap;
-  lightmap.mip_filter = TextureFilter::kNone;
-  lightmap.address_u = lightmap.address_v = TextureAddress::kClamp;
-  shadow.EnableTexture(kLightmapSampler, true);
-  shadow.SetSamplerState(kLightmapSampler, lightmap);
-}
-
 class LightmappedGenericShader final : public IShader {
  public:
   const char* GetName() const override { return "LightmappedGeneric"; }
@@ -119,7 +108,7 @@ class LightmappedGenericShader final : public IShader {
     if (baked) {
       api.BindTexture(kLightmapSampler, context.instance->lightmap);
     } else if (context.instance != nullptr) {  // the world's lights, through the same commands models use
-      static_cast<void>(api.ExecuteInstanceCommandBuffer(InstanceCommandBuffer(InstanceCommands::kLighting), *context.instance));  // as above
+      static_cast<void>(api.ExecuteInstanceCommandBuffer(InstanceCommandBuffer(data.ps30 ? InstanceCommands::kLighting30 : InstanceCommands::kLighting), *context.instance));  // as above
     }
   }
 };
