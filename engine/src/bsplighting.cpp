@@ -193,19 +193,26 @@ void BspModelLighting::Light(const glm::dvec3& origin, const std::array<std::arr
 }
 
 std::optional<InstanceLight> InstanceLightFromWorldLight(const BspWorldLight& w) {
-  constexpr float kSunDistance = 1.0e6f;  // as the VMF path's sun (scenelights.cpp)
+  // dworldlight_t's intensity is in VRAD's 0..255 light units, as its luxels are before
+  // TexLightToLinear divides by 255 (shaderapi/instancecontext.h: the colour at falloff 1).
   InstanceLight light;
-  light.color = {w.intensity.x, w.intensity.y, w.intensity.z};
+  light.color = {w.intensity.x / 255.0f, w.intensity.y / 255.0f, w.intensity.z / 255.0f};
+  light.position = {w.origin.x, w.origin.y, w.origin.z};
+  light.direction = {w.normal.x, w.normal.y, w.normal.z};  // a spot's axis, the sun's direction of travel
+  light.attenuation = {w.constant_attn, w.linear_attn, w.quadratic_attn};
+  light.range = w.radius > 0 ? w.radius : 0.0f;
   switch (w.type) {
-    case BspEmitType::kSkyAmbient: return std::nullopt;
-    case BspEmitType::kSkylight: {
-      const glm::vec3 from = -w.normal * kSunDistance;
-      light.position = {from.x, from.y, from.z};
+    case BspEmitType::kSkyAmbient: return std::nullopt;  // in the leaf ambient samples already
+    case BspEmitType::kSkylight:
+      light.kind = LightKind::kDirectional;
+      light.attenuation = {1, 0, 0};
       return light;
-    }
-    default:
-      light.position = {w.origin.x, w.origin.y, w.origin.z};
-      light.range = w.radius > 0 ? w.radius : 0.0f;
+    case BspEmitType::kSpotlight:
+      light.kind = LightKind::kSpot;
+      light.inner_cos = w.stopdot, light.outer_cos = w.stopdot2, light.exponent = w.exponent;
+      return light;
+    default:  // point, surface and quake lights: VRAD stores their falloff in the three terms
+      light.kind = LightKind::kPoint;
       return light;
   }
 }

@@ -272,3 +272,74 @@ TEST(BspLighting, ABrushEntityIsDrawnAtItsOriginAndAngles) {
 
 }  // namespace
 }  // namespace p9
+
+namespace p9 {
+namespace {
+
+// World lights as the shaders' lights (dworldlight_t -> InstanceLight), field by field: VRAD's
+// 0..255 intensity over 255, the three attenuation terms, a spot's cones and axis, the sky light
+// as the directional sun; sky ambient is the leaf samples' business.
+TEST(BspLighting, WorldLightsBecomeTheShadersLights) {
+  BspWorldLight point;
+  point.type = BspEmitType::kPoint;
+  point.origin = {10, 20, 30}, point.intensity = {510, 255, 0};
+  point.constant_attn = 0.5f, point.linear_attn = 0.25f, point.quadratic_attn = 0.125f, point.radius = 300;
+  const std::optional<InstanceLight> p = InstanceLightFromWorldLight(point);
+  ASSERT_TRUE(p.has_value());
+  EXPECT_EQ(p->kind, LightKind::kPoint);
+  EXPECT_EQ(p->color, (std::array<float, 3>{2.0f, 1.0f, 0.0f}));
+  EXPECT_EQ(p->position, (std::array<float, 3>{10, 20, 30}));
+  EXPECT_EQ(p->attenuation, (std::array<float, 3>{0.5f, 0.25f, 0.125f}));
+  EXPECT_EQ(p->range, 300.0f);
+
+  BspWorldLight spot = point;
+  spot.type = BspEmitType::kSpotlight;
+  spot.normal = {0, 0, -1}, spot.stopdot = 0.9f, spot.stopdot2 = 0.7f, spot.exponent = 2;
+  const std::optional<InstanceLight> s = InstanceLightFromWorldLight(spot);
+  ASSERT_TRUE(s.has_value());
+  EXPECT_EQ(s->kind, LightKind::kSpot);
+  EXPECT_EQ(s->direction, (std::array<float, 3>{0, 0, -1}));
+  EXPECT_EQ(s->inner_cos, 0.9f);
+  EXPECT_EQ(s->outer_cos, 0.7f);
+  EXPECT_EQ(s->exponent, 2.0f);
+
+  BspWorldLight sun;
+  sun.type = BspEmitType::kSkylight;
+  sun.normal = {0.6f, 0, -0.8f}, sun.intensity = {255, 255, 255};
+  const std::optional<InstanceLight> d = InstanceLightFromWorldLight(sun);
+  ASSERT_TRUE(d.has_value());
+  EXPECT_EQ(d->kind, LightKind::kDirectional);
+  EXPECT_EQ(d->direction, (std::array<float, 3>{0.6f, 0, -0.8f}));
+  EXPECT_EQ(d->color, (std::array<float, 3>{1, 1, 1}));
+
+  BspWorldLight ambient;
+  ambient.type = BspEmitType::kSkyAmbient;
+  EXPECT_FALSE(InstanceLightFromWorldLight(ambient).has_value());
+}
+
+// A model's lights in a compiled map are the map's world lights (the HDR lump when it has one),
+// never its light entities; the sky ambient light is left out.
+TEST(BspLighting, AModelTakesTheStrongestWorldLightsOfTheChosenLumps) {
+  BspFile f;
+  test::AddRoom(f, "floor");
+  test::AddFixtureLightmaps(f, test::FixtureLighting::kBoth);
+  test::AddFixtureTree(f, test::FixtureLighting::kBoth);
+  BspWorldLight near_light, far_light, sky_ambient;
+  near_light.origin = {100, 100, 100}, near_light.intensity = {255, 255, 255}, near_light.quadratic_attn = 1;
+  far_light = near_light, far_light.origin = {-250, -250, 250};
+  sky_ambient.type = BspEmitType::kSkyAmbient;
+  f.hdr.worldlights = {far_light, near_light, sky_ambient};
+  f.ldr.worldlights = {far_light};
+  const BspModelLighting lighting(f, BspLightingSource::kHdr);
+  EXPECT_EQ(lighting.WorldLights().size(), 2u) << "the sky ambient light is left out";
+  InstanceContext instance;
+  lighting.Light({100, 100, 32}, {}, instance);
+  ASSERT_FALSE(instance.lights.empty());
+  EXPECT_EQ(instance.lights[0].position, (std::array<float, 3>{100, 100, 100})) << "the nearer light is the strongest";
+  const std::array<glm::dvec3, 6> want = BlendedCube(1, {100, 100, 32});
+  for (std::size_t k = 0; k < 6; ++k)
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(instance.ambient_cube[k][static_cast<std::size_t>(c)], want[k][c], 1e-5) << "face " << k;
+}
+
+}  // namespace
+}  // namespace p9

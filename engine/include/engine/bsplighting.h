@@ -71,9 +71,11 @@ class BspModelLighting {
   std::vector<InstanceLight> lights_;
 };
 
-// A dworldlight_t as the shaders' light: point, spot and surface lights at their origin with
-// their intensity; a sky light as the sun, far along -normal. Sky ambient (emit_skyambient) is
-// in the leaf ambient samples already, so it gives nullopt.
+// A dworldlight_t as the shaders' light (the one light model, shaderapi/instancecontext.h): point,
+// surface and quake lights with their three attenuation terms, spots with their cones
+// (stopdot, stopdot2) and exponent along `normal`, a sky light as the directional sun travelling
+// along `normal`; the colour is the intensity / 255 (VRAD's light units). Sky ambient
+// (emit_skyambient) is in the leaf ambient samples already, so it gives nullopt.
 std::optional<InstanceLight> InstanceLightFromWorldLight(const BspWorldLight& light);
 
 }  // namespace p9
