@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 #include <set>
 
 #include <glm/common.hpp>
@@ -52,22 +51,6 @@ struct Block {
   int x = 0, y = 0;
   std::int64_t first = -1;  // luxels in the chosen lump; -1: a shared one-texel block
 };
-
-// Shelves, tallest first, in a page `width` wide; returns the height used.
-int Shelve(std::vector<Block>& blocks, int width) {
-  std::vector<std::size_t> order(blocks.size());
-  std::iota(order.begin(), order.end(), std::size_t{0});
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return blocks[a].height > blocks[b].height; });
-  int x = 0, y = 0, shelf = 0;
-  for (std::size_t i : order) {
-    Block& b = blocks[i];
-    if (x + b.width > width) x = 0, y += shelf, shelf = 0;
-    b.x = x, b.y = y;
-    x += b.width;
-    shelf = std::max(shelf, b.height);
-  }
-  return y + shelf;
-}
 
 }  // namespace
 
@@ -121,20 +104,17 @@ std::optional<BspLightmapPage> BuildBspLightmap(const BspFile& file, const std::
     block_of[f] = blocks.size();
     blocks.push_back({face.lightmap_texture_size_in_luxels[0] + 1, face.lightmap_texture_size_in_luxels[1] + 1, 0, 0, first});
   }
-  double total = 0;
-  int widest = 1;
-  for (const Block& b : blocks) total += static_cast<double>(b.width) * b.height, widest = std::max({widest, b.width, b.height});
-  int width = 1;
-  while (width < std::sqrt(total)) width *= 2;
-  width = std::max(width, widest);
-  const int height = Shelve(blocks, width);
-  if (width > kMaxPageDimension || height > kMaxPageDimension) {
-    error = std::to_string(blocks.size() - 2) + " face lightmaps (" + std::to_string(static_cast<long long>(total)) + " luxels) do not fit a " +
-            std::to_string(kMaxPageDimension) + "² page";
+  std::vector<ChartSize> sizes;
+  for (const Block& b : blocks) sizes.push_back({b.width, b.height});
+  const PackedCharts packed = PackCharts(sizes, kMaxPageDimension);  // the one packer, BakeLightmap's
+  if (!packed.fits) {
+    error = std::to_string(blocks.size() - 2) + " face lightmaps need a " + std::to_string(packed.width) + "x" + std::to_string(packed.height) +
+            " page, over the " + std::to_string(kMaxPageDimension) + " limit";
     return std::nullopt;
   }
+  for (std::size_t b = 0; b < blocks.size(); ++b) blocks[b].x = packed.corner[b][0], blocks[b].y = packed.corner[b][1];
   Lightmap& page = out.page;
-  page.width = width, page.height = std::max(height, 1);
+  page.width = packed.width, page.height = std::max(packed.height, 1);
   page.texels.assign(static_cast<std::size_t>(page.width) * static_cast<std::size_t>(page.height) * 4, 0.0f);
   auto texel = [&](int x, int y) { return &page.texels[(static_cast<std::size_t>(y) * static_cast<std::size_t>(page.width) + static_cast<std::size_t>(x)) * 4]; };
   for (std::size_t b = 0; b < blocks.size(); ++b) {

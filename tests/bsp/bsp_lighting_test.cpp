@@ -12,6 +12,7 @@
 #include <glm/trigonometric.hpp>
 
 #include "bsp_fixture.h"
+#include "bsp_render.h"
 #include "engine/bsplighting.h"
 #include "engine/bspmap.h"
 #include "engine/renderer.h"
@@ -20,14 +21,6 @@
 
 namespace p9 {
 namespace {
-
-RenderSetup SetupOf(const test::BspFixture& fx, const std::filesystem::path& cache) {
-  RenderSetup setup;
-  setup.input = fx.bsp;
-  setup.games = {fx.game};
-  setup.cache = cache;
-  return setup;
-}
 
 Camera CameraOf(Renderer& r, const std::string& name, int width, int height) {
   Diagnostics d;
@@ -139,7 +132,7 @@ TEST(BspLighting, WallsShowTheirLuxelsInTheLinearOutput) {
     o.lighting = lighting;
     const test::BspFixture fx = test::WriteBspFixture(dir, o);
     Diagnostics d;
-    auto renderer = Renderer::Open(SetupOf(fx, dir / "cache"), d);
+    auto renderer = Renderer::Open(test::FixtureSetup(fx, dir / "cache"), d);
     ASSERT_NE(renderer, nullptr) << d.ToString();
     const BspFile faces = FixtureFaces(lighting);
     std::array<int, 6> seen{};
@@ -231,7 +224,7 @@ TEST(BspLighting, APropTakesItsLeafsAmbientSamplesBlended) {
   o.tree = true, o.prop = true;
   const test::BspFixture fx = test::WriteBspFixture(dir, o);
   Diagnostics d;
-  auto renderer = Renderer::Open(SetupOf(fx, dir / "cache"), d);
+  auto renderer = Renderer::Open(test::FixtureSetup(fx, dir / "cache"), d);
   ASSERT_NE(renderer, nullptr) << d.ToString();
   const Camera camera = CameraOf(*renderer, "view_main", 32, 24);
   // The cube's lighting origin is its bounds' centre, 8 units above its origin. At (100, 100, 32) it
@@ -249,7 +242,7 @@ TEST(BspLighting, ABrushEntityIsDrawnAtItsOriginAndAngles) {
   o.brush_entity = true;
   const test::BspFixture fx = test::WriteBspFixture(dir, o);
   Diagnostics d;
-  auto renderer = Renderer::Open(SetupOf(fx, dir / "cache"), d);
+  auto renderer = Renderer::Open(test::FixtureSetup(fx, dir / "cache"), d);
   ASSERT_NE(renderer, nullptr) << d.ToString();
   // Model space x 4..36, y -8..8, z 0; yaw 90 then the origin (0, 0, 100): x -8..8, y 4..36, z 100.
   glm::dvec3 lo(1e30), hi(-1e30);

@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "bsp_fixture.h"
+#include "bsp_render.h"
 #include "engine/bspmap.h"
 #include "engine/renderer.h"
 #include "scratch_dir.h"
@@ -71,14 +72,6 @@ TEST(BspMap, BlackBakedCubemapsArePlaceholdersNamedByTexture) {
   EXPECT_TRUE(PlaceholderCubemaps(*built_map).empty());
 }
 
-RenderSetup FixtureSetup(const test::BspFixture& fx, const std::filesystem::path& cache) {
-  RenderSetup setup;
-  setup.input = fx.bsp;
-  setup.games = {fx.game};
-  setup.cache = cache;
-  return setup;
-}
-
 Camera FixtureCamera(Renderer& r) {
   Diagnostics d;
   std::optional<Camera> camera = CameraFromEntity(r.GetScene().Map(), "view_main", d);
@@ -92,7 +85,7 @@ TEST(BspMap, RendersWithThePatchedMaterialsKeysAndThePakfilesHdrCubemap) {
   const auto dir = test::ScratchDir("bsp_tests", "render");
   const test::BspFixture fx = test::WriteBspFixture(dir);
   Diagnostics d;
-  auto renderer = Renderer::Open(FixtureSetup(fx, dir / "cache"), d);
+  auto renderer = Renderer::Open(test::FixtureSetup(fx, dir / "cache"), d);
   ASSERT_NE(renderer, nullptr) << d.ToString();
   EXPECT_FALSE(d.HasErrors()) << d.ToString();
   EXPECT_NE(d.ToString().find("wood_crate001a.mdl' (2 props) is not drawn"), std::string::npos) << d.ToString();
@@ -140,7 +133,7 @@ TEST(BspMap, RebuildCubemapsReplacesBlackPlaceholdersWithParallax9sOwn) {
   o.placeholder = true;
   const test::BspFixture fx = test::WriteBspFixture(dir, o);
   for (bool rebuild : {false, true}) {
-    RenderSetup setup = FixtureSetup(fx, dir / "cache");
+    RenderSetup setup = test::FixtureSetup(fx, dir / "cache");
     setup.rebuild_cubemaps = rebuild;
     setup.cubemap_size = 16;
     Diagnostics d;
@@ -183,7 +176,7 @@ TEST(BspMap, BrokenPakfileContentGetsLocatedMessages) {
   const auto map = ReadBspMap(fx.bsp, read);
   ASSERT_TRUE(map.has_value()) << read.ToString();
   EXPECT_NE(read.ToString().find("pakfile materials/maps/p9_box/c0_0_64.vtf"), std::string::npos) << read.ToString();
-  auto renderer = Renderer::Open(FixtureSetup(fx, dir / "cache"), read);
+  auto renderer = Renderer::Open(test::FixtureSetup(fx, dir / "cache"), read);
   ASSERT_NE(renderer, nullptr) << read.ToString();
   EXPECT_NE(read.ToString().find("\"$envmapparallaxobb2\" '[0 nan 0]' is not four numbers"), std::string::npos) << read.ToString();
   // An unreadable pakfile names the lump.

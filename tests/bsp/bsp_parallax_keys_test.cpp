@@ -10,6 +10,7 @@
 #include <map>
 
 #include "bsp_fixture.h"
+#include "bsp_render.h"
 #include "engine/bspmap.h"
 #include "engine/renderer.h"
 #include "materialsystem/envmapparallaxkeys.h"
@@ -50,13 +51,9 @@ Registers Read(const DrawRecord& r) {
 }
 
 Drawn Render(const test::BspFixture& fx, const std::filesystem::path& dir) {
-  RenderSetup setup;
-  setup.input = fx.bsp;
-  setup.games = {fx.game};
-  setup.cache = dir / "cache";
   Diagnostics d;
   Drawn out;
-  auto renderer = Renderer::Open(setup, d);
+  auto renderer = Renderer::Open(test::FixtureSetup(fx, dir / "cache"), d);
   out.diagnostics = d.ToString();
   if (renderer == nullptr) return out;
   const RenderedView view = renderer->Render(FixtureCamera(*renderer), std::nullopt, true);

@@ -8,27 +8,16 @@
 #include "scratch_dir.h"
 
 #include "bsp_builders.h"
+#include "parse_result.h"
 
 namespace p9 {
 namespace {
 
-struct Result {
-  std::optional<BspFile> file;
-  std::string messages;
-};
+using Result = test::ParseResult;
 
-Result Parse(const std::vector<std::byte>& bytes) {
-  Diagnostics diagnostics;
-  Result result;
-  result.file = ParseBsp(bytes, "bad.bsp", diagnostics);
-  result.messages = diagnostics.ToString();
-  return result;
-}
+Result Parse(const std::vector<std::byte>& bytes) { return test::ParseBytes(bytes); }
 
 Result ParseMap(const BspFile& file, const BspWriteOptions& options = {}) { return Parse(WriteBsp(file, options)); }
-
-#define EXPECT_MESSAGE(result, pattern) \
-  EXPECT_TRUE(std::regex_search((result).messages, std::regex(pattern))) << "expected /" << (pattern) << "/ in:\n" << (result).messages
 
 TEST(BspErrors, UnusableFilesGiveNullopt) {
   std::vector<std::byte> bytes = WriteBsp(test::BoxRoom());

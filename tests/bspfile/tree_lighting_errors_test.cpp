@@ -5,22 +5,14 @@
 #include <regex>
 
 #include "bsp_builders.h"
+#include "parse_result.h"
 
 namespace p9 {
 namespace {
 
-struct Result {
-  std::optional<BspFile> file;
-  std::string messages;
-};
+using Result = test::ParseResult;
 
-Result Parse(const std::vector<std::byte>& bytes) {
-  Diagnostics diagnostics;
-  Result result;
-  result.file = ParseBsp(bytes, "bad.bsp", diagnostics);
-  result.messages = diagnostics.ToString();
-  return result;
-}
+Result Parse(const std::vector<std::byte>& bytes) { return test::ParseBytes(bytes); }
 
 // LitBoxRoom changed by `change`, written and read.
 template <typename Change>
@@ -31,9 +23,6 @@ Result ParseLit(Change change) {
   EXPECT_TRUE(r.file);
   return r;
 }
-
-#define EXPECT_MESSAGE(result, pattern) \
-  EXPECT_TRUE(std::regex_search((result).messages, std::regex(pattern))) << "expected /" << (pattern) << "/ in:\n" << (result).messages
 
 TEST(TreeErrors, TheBuilderMapIsClean) {
   const Result r = ParseLit([](BspFile&) {});
