@@ -336,3 +336,46 @@ TEST(BspLighting, AModelTakesTheStrongestWorldLightsOfTheChosenLumps) {
 
 }  // namespace
 }  // namespace p9
+
+namespace p9 {
+namespace {
+
+// The page's texel a vertex reads (its uv is a texel centre).
+glm::vec3 TexelAt(const Lightmap& page, const glm::vec2& uv) {
+  const int x = static_cast<int>(uv.x * static_cast<float>(page.width)), y = static_cast<int>(uv.y * static_cast<float>(page.height));
+  const float* t = &page.texels[(static_cast<std::size_t>(y) * static_cast<std::size_t>(page.width) + static_cast<std::size_t>(x)) * 4];
+  return {t[0], t[1], t[2]};
+}
+
+// SURF_NOLIGHT faces are fullbright even with luxels of their own, as the engine draws them; a
+// face whose styles lack style 0 is black (nothing static lights it).
+TEST(BspLighting, NoLightFacesAreFullbrightAndFacesWithoutStyleZeroBlack) {
+  BspFile f = FixtureFaces(test::FixtureLighting::kLdr);
+  f.texinfo[static_cast<std::size_t>(f.faces[3].texinfo)].flags |= kSurfNoLight;
+  f.faces[0].styles = {5, 255, 255, 255};  // the floor: only a switchable style
+  BuildTexdataStrings(f);
+  const std::vector<BspDrawFace> faces = BuildBspFaces(f);
+  std::string error;
+  const std::optional<BspLightmapPage> page = BuildBspLightmap(f, faces, error);
+  ASSERT_TRUE(page.has_value()) << error;
+  int checked = 0;
+  for (std::size_t i = 0; i < faces.size(); ++i) {
+    if (faces[i].face != 3 && faces[i].face != 0 && faces[i].face != 2) continue;
+    for (const glm::vec2& uv : page->uvs[i]) {
+      const glm::vec3 t = TexelAt(page->page, uv);
+      const glm::vec3 want = faces[i].face == 3 ? glm::vec3(1.0f) : glm::vec3(0.0f);
+      if (faces[i].face == 2) {
+        EXPECT_LT(t.x, 1.0f) << "a lit face reads its own luxels";
+        EXPECT_GT(t.x, 0.0f) << "a lit face reads its own luxels";
+      } else {
+        EXPECT_EQ(t, want) << (faces[i].face == 3 ? "SURF_NOLIGHT" : "no style 0");
+      }
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, 12);
+  EXPECT_EQ(page->summary.faces_lit, 3) << "six faces: one unlit, one SURF_NOLIGHT, one without style 0";
+}
+
+}  // namespace
+}  // namespace p9
