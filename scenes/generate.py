@@ -356,6 +356,13 @@ def light(origin, rgb_brightness="255 244 224 250"):
                             ("origin", vec(tuple(round(c) for c in origin)))])
 
 
+def even_light(origin, rgb_brightness="255 244 224 250"):
+    """A light whose falloff is constant (_constant_attn 1, _quadratic_attn 0): lit by the angle alone."""
+    e = light(origin, rgb_brightness)
+    e.keys = [(k, {"_quadratic_attn": "0", "_constant_attn": "1"}.get(k, v)) for k, v in e.keys]
+    return e
+
+
 def light_spot(origin, pitch=-90, yaw=0, inner=25, outer=40, exponent=2, rgb_brightness="255 230 200 400"):
     # Hammer writes a spot's pitch both in "angles" and as "pitch" (negative looks down, as VRAD reads it).
     return Entity("light_spot", [("_light", rgb_brightness), ("_lightHDR", "-1 -1 -1 1"), ("_lightscaleHDR", "1"),
@@ -628,7 +635,10 @@ def two_rooms():
     m.entities.append(Entity("prop_dynamic", [("targetname", "mover"), ("model", "models/parallax9/sphere.obj"),
                                               ("angles", "0 0 0"), ("DefaultAnim", ""), ("solid", "6"), ("skin", "0"),
                                               ("modelscale", "1"), ("origin", "160 256 64")]))
-    m.entities += [light((256, 256, 224)), light((848, 256, 168), "255 244 224 200"), light_environment((128, 128, 128))]
+    # The lamps light without distance falloff (_constant_attn 1, a Source light's own keys), so the
+    # rooms are lit evenly, as this scene was drawn: VRAD's default 1/d^2 from lamps 32 and 24 units
+    # under the ceilings leaves hot spots whose reflections outshine the doorway band it is for.
+    m.entities += [even_light((256, 256, 224)), even_light((848, 256, 168), "255 244 224 200"), light_environment((128, 128, 128))]
     m.entities.append(player_start((96, 128, 64), (848, 256, 64)))
     m.entities.append(camera("point_camera", "two_rooms_camera", (192, 112, 176), (800, 280, 24)))
     m.entities.append(camera("info_target", "view_hall", (1136, 416, 160), (384, 192, 40)))

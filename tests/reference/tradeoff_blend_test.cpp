@@ -173,7 +173,14 @@ TEST(TradeoffBlend, TwoRoomsSeamAndPropPath) {
   ASSERT_EQ(k1->step_rmse.size(), 23u);
   ASSERT_TRUE(k1->max_step && k2->max_step);
   EXPECT_GT(k1->prop_pixels.front(), 10);
-  EXPECT_LE(*k2->max_step, 0.5 * *k1->max_step) << "K = 1 " << *k1->max_step << " at step " << k1->max_at << ", K = 2 " << *k2->max_step;
+  // Blending spreads the switch between the rooms' samples over the steps the influences overlap:
+  // the largest step and the step where K = 1 switches both fall. (With VRAD's shadowed light the
+  // doorway itself changes the sphere's reflection over three steps at every K, so the fall is
+  // no longer the 0.23x of the unshadowed lighting: docs/blending.md.)
+  EXPECT_LT(*k2->max_step, *k1->max_step) << "K = 1 " << *k1->max_step << " at step " << k1->max_at << ", K = 2 " << *k2->max_step;
+  const auto at_switch = k2->step_rmse.at(static_cast<std::size_t>(k1->max_at - 1));
+  ASSERT_TRUE(at_switch.has_value());
+  EXPECT_LT(*at_switch, 0.75 * *k1->max_step) << "K = 1 " << *k1->max_step << " at step " << k1->max_at << ", K = 2 " << *at_switch << " there";
 }
 
 }  // namespace
