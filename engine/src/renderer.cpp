@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cctype>
 
+#include "engine/bsplighting.h"
 #include "engine/bspmap.h"
 #include "engine/buildcubemaps.h"
 #include "vbsp/mapcompile.h"
@@ -235,6 +236,12 @@ bool Renderer::Impl::LoadBsp(const RenderSetup& setup, Diagnostics& diagnostics)
   if (setup.rebuild_cubemaps) options.rebuilt = setup.cache;
   auto source = LoadBspMapSource(*bsp, options, *materials, diagnostics);
   if (!source) return false;
+  // Which of the map's lumps light it (HDR first, docs/bsp.md "Baked lighting").
+  const BspLightingSummary lit = SummarizeBspLighting(bsp->file);
+  Note(setup, lit.source == BspLightingSource::kNone
+                  ? std::string("the map has no lightmaps: its faces are drawn fullbright")
+                  : "world lit by the map's " + std::string(lit.source == BspLightingSource::kHdr ? "HDR" : "LDR") + " lightmaps (" +
+                        std::to_string(lit.faces_lit) + " faces)");
   source->sky = LoadSkySource(*bsp, source->map, source->lightmap.has_value(), diagnostics);
   scene = Scene::FromSource(std::move(*source), setup.games, *materials, *api, diagnostics);
   return scene != nullptr;

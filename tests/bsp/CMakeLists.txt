@@ -48,6 +48,13 @@ p9_cli_test(NAME cli.inspect_bsp_sky_without_game
   COMMAND $<TARGET_FILE:parallax9> inspect ${P9_BSP_OUT}/sky_nogame/p9_box.bsp
   OUTPUT "sky: sky_day01_01, 0 of 6 faces found, no sky faces \\(never drawn\\), 3D skybox \\(sky_camera\\)"
          "default view: info_player_start .no targetname. id 42 at \\(0 -100 0\\), angles \\(0 90 0\\)")
+p9_cli_test(NAME cli.render_bsp_says_its_lighting
+  CLEAN ${P9_BSP_OUT}/render_lit
+  BEFORE ${P9_MAKE_BSP} ${P9_BSP_OUT}/render_lit --lit
+  COMMAND $<TARGET_FILE:parallax9> render ${P9_BSP_OUT}/render_lit/p9_box.bsp --game ${P9_BSP_OUT}/render_lit/game --size 32x24
+          -o ${P9_BSP_OUT}/render_lit/out.exr
+  OUTPUT "world lit by the map's HDR lightmaps \\(5 faces\\)" "wrote .*out.exr"
+  FILES ${P9_BSP_OUT}/render_lit/out.exr)
 p9_cli_test(NAME cli.inspect_bsp_lighting_text
   CLEAN ${P9_BSP_OUT}/lighting_text
   BEFORE ${P9_MAKE_BSP} ${P9_BSP_OUT}/lighting_text --lit --version 19
