@@ -1,5 +1,6 @@
 #include "engine/renderer.h"
 
+#include <dlfcn.h>
 #include <fcntl.h>
 #include <sys/file.h>
 #include <unistd.h>
@@ -7,6 +8,7 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 #include <algorithm>
@@ -87,9 +89,39 @@ void Note(const RenderSetup& setup, const std::string& line) {
 
 }  // namespace
 
-std::string BuildStamp(const std::filesystem::path& vmf, const RenderSetup& setup) {
+std::string BuildBinariesStamp(const std::filesystem::path& lib_dir) {
+  std::vector<std::filesystem::path> files = {lib_dir / "libp9_engine.so", lib_dir / "libp9_stdshaders.so"};
+  std::error_code ec;
+  for (std::filesystem::recursive_directory_iterator it(lib_dir / "p9_stdshaders", ec), end; !ec && it != end; it.increment(ec))
+    if (it->is_regular_file(ec)) files.push_back(it->path());
+  std::sort(files.begin() + 2, files.end());
+  std::string out;
+  for (const std::filesystem::path& f : files) {
+    if (!std::filesystem::is_regular_file(f, ec)) continue;
+    const std::string bytes = ReadAll(f);
+    // std::hash's bytes hash (libstdc++'s, not instrumented by the sanitizers): fast on megabytes.
+    out += std::filesystem::relative(f, lib_dir, ec).string() + ":" + std::to_string(bytes.size()) + ":" +
+           std::to_string(std::hash<std::string_view>{}(bytes)) + ";";
+  }
+  return out;
+}
+
+// The folder libp9_engine.so was loaded from (dladdr on one of its functions).
+std::string LoadedBuildStamp() {
+  static const std::string stamp = [] {
+    Dl_info info{};
+    if (dladdr(reinterpret_cast<void*>(&BuildBinariesStamp), &info) == 0 || info.dli_fname == nullptr) return std::string();
+    std::error_code ec;
+    const std::filesystem::path lib = std::filesystem::canonical(info.dli_fname, ec);
+    return ec ? std::string() : BuildBinariesStamp(lib.parent_path());
+  }();
+  return stamp;
+}
+
+std::string BuildStamp(const std::filesystem::path& vmf, const RenderSetup& setup, const std::string& binaries) {
   std::uint64_t h = kFnvOffset;
   Mix(h, P9_ENGINE_VERSION);
+  Mix(h, binaries);
   Mix(h, std::to_string(kCompiledMapVersion));
   const std::string map_text = ReadAll(vmf);
   Mix(h, map_text);

@@ -83,10 +83,20 @@ class Renderer {
 };
 
 // A stamp of everything a compile and cubemap build depend on: the map's bytes, the game
-// directories, the VMT files its materials resolve to, the options and the tool's version.
+// directories, the VMT files its materials resolve to, the options, the tool's version and its
+// build (BuildBinariesStamp of the loaded libraries).
 // MAP.bsp (any case), which Renderer::Open loads as compiled rather than compiling it.
 bool IsBspPath(const std::filesystem::path& path);
 
-std::string BuildStamp(const std::filesystem::path& vmf, const RenderSetup& setup);
+// `binaries` is the build's own part (LoadedBuildStamp).
+std::string LoadedBuildStamp();
+std::string BuildStamp(const std::filesystem::path& vmf, const RenderSetup& setup, const std::string& binaries = LoadedBuildStamp());
+
+// The part of the stamp that is the build itself: every library file the drawing depends on in
+// `lib_dir` (libp9_engine.so, libp9_stdshaders.so and its combo archives in p9_stdshaders/) as
+// "name:size:hash;" in name order, so a rebuilt light model or shader library never reuses
+// cubemaps an earlier build baked. Missing files are left out. LoadedBuildStamp is it for the folder
+// this library was loaded from, computed once per process.
+std::string BuildBinariesStamp(const std::filesystem::path& lib_dir);
 
 }  // namespace p9
