@@ -10,6 +10,7 @@
 #include "engine/bspmap.h"
 #include "engine/bsplighting.h"
 #include "engine/camera.h"
+#include "engine/sky.h"
 #include "entitykeys.h"
 #include "vbsp/vpd.h"
 
@@ -121,9 +122,9 @@ Placement PlacementOf(const VmfEntity& e) {
 DrawOwner OwnerOf(const VmfEntity& e) { return {e.classname, std::string(e.GetOr("targetname", "")), e.id}; }
 
 // One part per drawing entity (the world first, then the brush entities in model order), each
-// batched by material, and each triangle's lightmap coordinates in the order BuildWorld reads
-// them (parts, batches, triangles).
-void BuildParts(const BspMap& map, const VmfMap& entities, const BspLightmapPage* page, MapSource& source) {
+// batched by material; returns each triangle's lightmap coordinates in the order BuildWorld reads
+// them (parts, batches, triangles), empty without a page.
+std::vector<std::array<glm::vec2, 3>> BuildParts(const BspMap& map, const VmfMap& entities, const BspLightmapPage* page, MapSource& source) {
   const FaceOwners owners = OwnersOf(map.file, entities);
   std::vector<std::vector<std::size_t>> faces_of_model(owners.entity_of_model.size());
   for (std::size_t f = 0; f < map.faces.size(); ++f) {
@@ -162,10 +163,7 @@ void BuildParts(const BspMap& map, const VmfMap& entities, const BspLightmapPage
     }
     source.world.push_back(std::move(part));
   }
-  if (page != nullptr) {
-    source.lightmap = page->page;
-    source.lightmap->uvs = std::move(uvs);
-  }
+  return uvs;
 }
 
 void ReportStaticProps(const BspMap& map, Diagnostics& diagnostics) {
@@ -207,12 +205,18 @@ std::optional<MapSource> LoadBspMapSource(BspMap& map, const BspLoadOptions& opt
     source.compiled.cubemaps.push_back({std::move(vpd), texture, cubemap});
   }
   std::string error;
-  const std::optional<BspLightmapPage> page = BuildBspLightmap(map.file, map.faces, error);
+  std::optional<BspLightmapPage> page = BuildBspLightmap(map.file, map.faces, error);
   if (!page) diagnostics.Warning({map.path.string(), 0, 0}, "the map's lightmaps: " + error + "; the world is lit from its light entities instead");
-  BuildParts(map, source.map, page ? &*page : nullptr, source);
+  std::vector<std::array<glm::vec2, 3>> uvs = BuildParts(map, source.map, page ? &*page : nullptr, source);
+  source.sky = LoadSkySource(map, source.map, page ? &*page : nullptr, diagnostics);  // the 3D skybox reads the same page
   // A map VRAD lit brings its models' light; one without it keeps the light entities'.
-  if (const BspLighting* lit = ChosenLighting(map.file, SummarizeBspLighting(map.file).source, nullptr); lit && !lit->Empty())
-    source.model_lighting = std::make_shared<BspModelLighting>(map.file, SummarizeBspLighting(map.file).source);
+  const BspLightingSource lighting = page ? page->summary.source : SummarizeBspLighting(map.file).source;
+  if (const BspLighting* lit = ChosenLighting(map.file, lighting, nullptr); lit && !lit->Empty())
+    source.model_lighting = std::make_shared<BspModelLighting>(map.file, lighting);
+  if (page) {
+    source.lightmap = std::move(page->page);  // the texels move on to the scene's lightmap texture
+    source.lightmap->uvs = std::move(uvs);
+  }
   ReportStaticProps(map, diagnostics);
   return source;
 }

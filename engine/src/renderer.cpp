@@ -36,10 +36,13 @@ void Mix(std::uint64_t& h, std::string_view bytes) {
 }
 
 std::string ReadAll(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  if (!in) return {};
+  std::string bytes(static_cast<std::size_t>(std::max<std::streamoff>(in.tellg(), 0)), '\0');
+  in.seekg(0);
+  in.read(bytes.data(), static_cast<std::streamsize>(bytes.size()));  // one read, no stream copy (the stamp reads libraries)
+  bytes.resize(static_cast<std::size_t>(std::max<std::streamsize>(in.gcount(), 0)));
+  return bytes;
 }
 
 // An exclusive lock on a cache directory (flock(2) on DIR/.lock) for the life of the object, so two
@@ -274,7 +277,6 @@ bool Renderer::Impl::LoadBsp(const RenderSetup& setup, Diagnostics& diagnostics)
                   ? std::string("the map has no lightmaps: its faces are drawn fullbright")
                   : "world lit by the map's " + std::string(lit.source == BspLightingSource::kHdr ? "HDR" : "LDR") + " lightmaps (" +
                         std::to_string(lit.faces_lit) + " faces)");
-  source->sky = LoadSkySource(*bsp, source->map, source->lightmap.has_value(), diagnostics);
   scene = Scene::FromSource(std::move(*source), setup.games, *materials, *api, diagnostics);
   return scene != nullptr;
 }

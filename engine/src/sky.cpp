@@ -178,7 +178,7 @@ bool VmfHasSkyFaces(const VmfMap& map) {
   return has(map.world) || std::any_of(map.entities.begin(), map.entities.end(), has);
 }
 
-std::shared_ptr<const SkySource> LoadSkySource(const BspMap& map, const VmfMap& entities, bool lit, Diagnostics& diagnostics) {
+std::shared_ptr<const SkySource> LoadSkySource(const BspMap& map, const VmfMap& entities, const BspLightmapPage* page, Diagnostics& diagnostics) {
   auto out = std::make_shared<SkySource>();
   out->sky_faces = BspHasSkyFaces(map.file);
   const auto camera = FindSkyCamera(entities, diagnostics);
@@ -189,9 +189,7 @@ std::shared_ptr<const SkySource> LoadSkySource(const BspMap& map, const VmfMap& 
     diagnostics.Warning({map.path.string(), 0, 0}, Where(*camera) + ": " + problem + "; no 3D skybox");
     return out;
   }
-  std::optional<BspLightmapPage> page;
-  if (lit) page = BuildBspLightmap(map.file, map.faces, problem);
-  out->room = std::make_shared<const Skybox3D>(BuildSkybox3D(*camera, map.faces, area, page ? &*page : nullptr));
+  out->room = std::make_shared<const Skybox3D>(BuildSkybox3D(*camera, map.faces, area, page));
   return out;
 }
 

@@ -57,15 +57,15 @@ MapView ViewOf(const BspMap& map, const FileSystem& files) {
   return v;
 }
 
-nlohmann::ordered_json ViewJson(const MapView& v) {
-  nlohmann::ordered_json sky = {{"name", v.sky}, {"faces_found", v.sky_faces_found}, {"sky_surfaces", v.sky_surfaces}, {"sky_camera", v.sky_camera}};
-  nlohmann::ordered_json spawn = nullptr;
-  if (v.spawn) {
-    const glm::dvec3& o = v.spawn->entity_origin;
-    const glm::dvec3& a = v.spawn->camera.angles;
-    spawn = {{"classname", v.spawn->classname}, {"origin", {o.x, o.y, o.z}}, {"angles", {a.x, a.y, a.z}}};
-  }
-  return {{"sky", sky}, {"spawn", spawn}};
+nlohmann::ordered_json SkyJson(const MapView& v) {
+  return {{"name", v.sky}, {"faces_found", v.sky_faces_found}, {"sky_surfaces", v.sky_surfaces}, {"sky_camera", v.sky_camera}};
+}
+
+nlohmann::ordered_json SpawnJson(const MapView& v) {
+  if (!v.spawn) return nullptr;
+  const glm::dvec3& o = v.spawn->entity_origin;
+  const glm::dvec3& a = v.spawn->camera.angles;
+  return {{"classname", v.spawn->classname}, {"origin", {o.x, o.y, o.z}}, {"angles", {a.x, a.y, a.z}}};
 }
 
 nlohmann::ordered_json BspJson(const BspMap& map, const MapView& view) {
@@ -91,8 +91,8 @@ nlohmann::ordered_json BspJson(const BspMap& map, const MapView& view) {
           {"faces", map.file.faces.size()},
           {"displacements", map.file.dispinfo.size()},
           {"lighting", LightingJson(map)},
-          {"sky", ViewJson(view)["sky"]},
-          {"spawn", ViewJson(view)["spawn"]}};
+          {"sky", SkyJson(view)},
+          {"spawn", SpawnJson(view)}};
 }
 
 void PrintSummary(const BspMap& map, const MapView& view) {

@@ -99,10 +99,11 @@ struct SkySource {
 };
 
 // A compiled map's sky: BspHasSkyFaces, and the 3D skybox (FindSkyCamera, SkyboxAreaFaces,
-// BuildSkybox3D; the lightmap page is rebuilt as LoadBspMapSource builds it when `lit`), null
-// without a sky_camera or without sky faces. Problems are one warning naming the map and the
-// sky_camera, and no room.
-[[nodiscard]] std::shared_ptr<const SkySource> LoadSkySource(const BspMap& map, const VmfMap& entities, bool lit, Diagnostics& diagnostics);
+// BuildSkybox3D, its triangles reading `page`, the world's lightmap page, when the map has one),
+// null without a sky_camera or without sky faces. Problems are one warning naming the map and the
+// sky_camera, and no room. LoadBspMapSource calls it with the page it built.
+[[nodiscard]] std::shared_ptr<const SkySource> LoadSkySource(const BspMap& map, const VmfMap& entities, const BspLightmapPage* page,
+                                                             Diagnostics& diagnostics);
 
 // scale * (p - origin) as matrix3x4_t rows (InstanceContext::model_to_world).
 std::array<float, 12> SkyboxToWorld(const glm::dvec3& origin, double scale);
