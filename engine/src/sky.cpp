@@ -21,7 +21,7 @@ constexpr std::int32_t kContentsSolid = 1;  // CONTENTS_SOLID (public/bspflags.h
 // The six materials of `name`, or the first that is missing.
 bool FindFaces(const std::string& name, IMaterialSystem& materials, std::array<IMaterial*, 6>& faces, std::string& missing) {
   for (std::size_t i = 0; i < faces.size(); ++i) {
-    const std::string material = "skybox/" + name + std::string(kSkyFaces[i].suffix);
+    const std::string material = SkyFaceMaterial(name, static_cast<int>(i));
     faces[i] = materials.FindMaterial(material, TEXTURE_GROUP_SKYBOX, false);
     if (faces[i] == nullptr || faces[i]->IsErrorMaterial()) {
       missing = material;

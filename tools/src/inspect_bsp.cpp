@@ -49,10 +49,10 @@ MapView ViewOf(const BspMap& map, const FileSystem& files) {
   const VmfMap entities = BspEntitiesAsVmf(map);
   v.sky = std::string(entities.world.GetOr("skyname", ""));
   if (!v.sky.empty())
-    for (const SkyFace& face : kSkyFaces) v.sky_faces_found += files.Exists("materials/skybox/" + v.sky + std::string(face.suffix) + ".vmt") ? 1 : 0;
+    for (int face = 0; face < 6; ++face) v.sky_faces_found += files.Exists("materials/" + SkyFaceMaterial(v.sky, face) + ".vmt") ? 1 : 0;
   v.sky_surfaces = BspHasSkyFaces(map.file);
-  for (const VmfEntity& e : entities.entities) v.sky_camera = v.sky_camera || EqualsIgnoreCase(e.classname, "sky_camera");
-  Diagnostics quiet;  // a map without any camera entity has no default view: "spawn" is null
+  Diagnostics quiet;  // a bad sky_camera or no camera entity at all: no 3D skybox, "spawn" null
+  v.sky_camera = FindSkyCamera(entities, quiet).has_value();
   v.spawn = DefaultCameraOf(entities, true, quiet);
   return v;
 }

@@ -43,6 +43,11 @@ inline constexpr std::array<SkyFace, 6> kSkyFaces = {{
     {"dn", {0, 0, -1}, {0, -1, 0}, {1, 0, 0}},
 }};
 
+// Face `face`'s material, skybox/<name><suffix>, as R_LoadNamedSkys names it.
+inline std::string SkyFaceMaterial(std::string_view name, int face) {
+  return "skybox/" + std::string(name) + std::string(kSkyFaces[static_cast<std::size_t>(face)].suffix);
+}
+
 struct SkyVertex {
   glm::vec3 position;  // on the cube of half-size 1 around the origin
   glm::vec2 uv;        // texture origin at the top-left
