@@ -37,7 +37,7 @@ if(P9_BUILD_TESTS)
 endif()
 
 # Libraries in dependency order (docs/architecture.md). A folder joins the build once it has code.
-foreach(dir tier1 mathlib shaderapi bitmap shadercompile texturepack stability filesystem materialsystem stdshaders bspfile vmf vbsp engine reference tools)
+foreach(dir tier1 mathlib shaderapi bitmap shadercompile texturepack stability filesystem studio materialsystem stdshaders bspfile vmf vbsp engine reference tools)
   if(EXISTS ${CMAKE_SOURCE_DIR}/${dir}/CMakeLists.txt)
     add_subdirectory(${dir})
   endif()
