@@ -166,14 +166,6 @@ std::vector<std::array<glm::vec2, 3>> BuildParts(const BspMap& map, const VmfMap
   return uvs;
 }
 
-void ReportStaticProps(const BspMap& map, Diagnostics& diagnostics) {
-  std::map<std::string, int> counts;
-  for (const BspStaticProp& p : map.file.static_props.props) ++counts[p.model];
-  for (const auto& [model, n] : counts)
-    diagnostics.Warning({map.path.string(), 0, 0}, "static prop model " + QuoteForMessage(model) + " (" + std::to_string(n) +
-                                                       (n == 1 ? " prop" : " props") + ") is not drawn: MDL models are not supported");
-}
-
 }  // namespace
 
 std::optional<MapSource> LoadBspMapSource(BspMap& map, const BspLoadOptions& options, IMaterialSystem& materials, Diagnostics& diagnostics) {
@@ -217,7 +209,8 @@ std::optional<MapSource> LoadBspMapSource(BspMap& map, const BspLoadOptions& opt
     source.lightmap = std::move(page->page);  // the texels move on to the scene's lightmap texture
     source.lightmap->uvs = std::move(uvs);
   }
-  ReportStaticProps(map, diagnostics);
+  source.static_props = CollectStaticProps(map.file.static_props, map.path.string(), files, diagnostics);
+  if (lighting != BspLightingSource::kNone) source.vhv_prefix = lighting == BspLightingSource::kHdr ? "sp_hdr_" : "sp_";
   return source;
 }
 

@@ -30,7 +30,9 @@ std::optional<MapSource> LoadVmfMapSource(const std::filesystem::path& vmf, cons
   if (!map) return std::nullopt;
   auto loaded = LoadCompiledMap(compiled, vmf.stem().string(), materials, diagnostics);
   if (!loaded) return std::nullopt;
-  MapSource source{std::move(*map), std::move(*loaded), {}, std::nullopt, nullptr};
+  MapSource source;
+  source.map = std::move(*map);
+  source.compiled = std::move(*loaded);
   std::vector<CompiledBrush> brushes = BuildMapBrushes(source.map, diagnostics);
   for (CompiledBrush& b : brushes)
     for (BrushSide& side : b.sides)

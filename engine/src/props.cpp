@@ -10,6 +10,7 @@
 #include <set>
 #include <sstream>
 #include <system_error>
+#include <tuple>
 
 #include <glm/geometric.hpp>
 #include <tiny_obj_loader.h>
@@ -17,7 +18,7 @@
 #include "engine/camera.h"  // AngleMatrix
 #include "vbsp/winding.h"  // kMaxMapCoord
 #include "entitykeys.h"
-#include "filesystem/filesystem.h"  // ResolveCaseInsensitive
+#include "filesystem/filesystem.h"
 #include "materialsystem/icubemaptexture.h"
 
 namespace p9 {
@@ -31,14 +32,6 @@ std::string Lowercase(std::string_view text) {
 
 bool EndsWithIgnoreCase(std::string_view text, std::string_view suffix) {
   return text.size() >= suffix.size() && EqualsIgnoreCase(text.substr(text.size() - suffix.size()), suffix);
-}
-
-// "models\Props/Crate.obj" -> "models/Props/Crate.obj" (case kept for the exact match first).
-std::string NormalizeModelName(std::string_view model) {
-  std::string out(model);
-  std::replace(out.begin(), out.end(), '\\', '/');
-  while (!out.empty() && out.front() == '/') out.erase(0, 1);
-  return out;
 }
 
 struct PropReporter {
@@ -295,16 +288,16 @@ class MeshBuilder {
 std::uint32_t PropInstance::CubemapGeometry() const { return is_static ? CUBEMAP_APPLY_STATIC_PROPS : CUBEMAP_APPLY_DYNAMIC_PROPS; }
 
 bool IsPropClassname(std::string_view classname) {
-  return EqualsIgnoreCase(classname, "prop_static") || EqualsIgnoreCase(classname, "prop_dynamic") ||
-         EqualsIgnoreCase(classname, "prop_physics");
+  for (const char* name : {"prop_static", "prop_dynamic", "prop_dynamic_override", "prop_physics", "prop_physics_override"})
+    if (EqualsIgnoreCase(classname, name)) return true;
+  return false;
 }
 
-std::optional<std::filesystem::path> ResolveModelPath(std::string_view model, const std::vector<std::filesystem::path>& games) {
-  const std::string name = NormalizeModelName(model);
-  if (name.empty()) return std::nullopt;
-  for (const auto& game : games)
-    if (auto path = ResolveCaseInsensitive(game, name)) return path;  // filesystem's: exact, else ignoring case
-  return std::nullopt;
+std::string NormalizeModelName(std::string_view model) {
+  std::string out(model);
+  std::replace(out.begin(), out.end(), '\\', '/');
+  while (!out.empty() && out.front() == '/') out.erase(0, 1);
+  return out;
 }
 
 std::array<float, 12> ModelToWorld(const glm::dvec3& origin, const glm::dvec3& angles, double scale) {
@@ -317,7 +310,55 @@ std::array<float, 12> ModelToWorld(const glm::dvec3& origin, const glm::dvec3& a
   return rows;
 }
 
-std::vector<PropInstance> CollectProps(const VmfMap& map, const std::vector<std::filesystem::path>& games, Diagnostics& diagnostics) {
+namespace {
+
+bool IsDrawnModelFormat(std::string_view name) { return EndsWithIgnoreCase(name, ".obj") || EndsWithIgnoreCase(name, ".mdl"); }
+
+std::string SearchPathList(const FileSystem& files) {
+  std::string out;
+  for (const std::string& path : files.SearchPaths()) out += (out.empty() ? "" : ", ") + path;
+  return out.empty() ? "none given" : out;
+}
+
+// The model's FileSystem name and where it was found; nullopt when no search path has it or the
+// name leaves the search paths.
+std::optional<std::pair<std::string, std::string>> FindModel(const FileSystem& files, std::string_view model) {
+  const std::string name = NormalizeModelName(model);
+  if (name.empty() || name.find("..") != std::string::npos) return std::nullopt;
+  const std::optional<FileLocation> found = files.Find(name);
+  if (!found) return std::nullopt;
+  return std::make_pair(name, found->origin);
+}
+
+// The prop's keys other than its model; false when one is bad (reported).
+bool ReadPlacement(const VmfEntity& e, const PropReporter& r, PropInstance& p) {
+  auto origin = TripleKey(e, "origin", std::nullopt, "x y z", r);
+  // Beyond Source's map limit the float model_to_world rows overflow (and nothing is drawn there).
+  if (origin && (std::fabs(origin->x) > kMaxMapCoord || std::fabs(origin->y) > kMaxMapCoord || std::fabs(origin->z) > kMaxMapCoord)) {
+    r.Error("\"origin\" " + QuoteForMessage(e.GetOr("origin", "")) + " is outside the map limit ±16384");
+    origin.reset();
+  }
+  const auto angles = TripleKey(e, "angles", glm::dvec3(0.0), "pitch yaw roll", r);
+  bool ok = origin && angles;
+  if (const auto text = e.Get("modelscale"); text && !text->empty()) {
+    const auto value = ParseFiniteNumber(*text);
+    if (value && *value > 0) p.scale = *value;
+    else r.Error("\"modelscale\" " + QuoteForMessage(*text) + " is not a positive number"), ok = false;
+  }
+  if (const auto text = e.Get("skin"); text && !text->empty()) {
+    const auto value = ParseFiniteNumber(*text);
+    if (value && *value >= 0 && *value <= 1e6 && std::floor(*value) == *value) p.skin = static_cast<int>(*value);
+    else r.Error("\"skin\" " + QuoteForMessage(*text) + " is not a whole number from 0"), ok = false;
+  }
+  if (!ok) return false;
+  p.origin = *origin;
+  p.angles = *angles;
+  return true;
+}
+
+}  // namespace
+
+std::vector<PropInstance> CollectProps(const VmfMap& map, const FileSystem& files, Diagnostics& diagnostics) {
   std::vector<PropInstance> props;
   std::set<std::string> warned_formats;
   for (const VmfEntity& e : map.entities) {
@@ -328,49 +369,75 @@ std::vector<PropInstance> CollectProps(const VmfMap& map, const std::vector<std:
       r.Error("has no \"model\"");
       continue;
     }
-    if (!EndsWithIgnoreCase(model, ".obj")) {
+    if (!IsDrawnModelFormat(model)) {
       if (warned_formats.insert(Lowercase(NormalizeModelName(model))).second)
         diagnostics.Warning({map.file, 0, 0}, "model " + QuoteForMessage(model) + " (first used by " + e.classname + " entity " +
-                                                  std::to_string(e.id) + ") is not an .obj file; parallax9 loads OBJ models only, so props using it are skipped");
-      continue;
-    }
-    auto origin = TripleKey(e, "origin", std::nullopt, "x y z", r);
-    // Beyond Source's map limit the float model_to_world rows overflow (and nothing is drawn there).
-    if (origin && (std::fabs(origin->x) > kMaxMapCoord || std::fabs(origin->y) > kMaxMapCoord || std::fabs(origin->z) > kMaxMapCoord)) {
-      r.Error("\"origin\" " + QuoteForMessage(e.GetOr("origin", "")) + " is outside the map limit ±16384");
-      origin.reset();
-    }
-    const auto angles = TripleKey(e, "angles", glm::dvec3(0.0), "pitch yaw roll", r);
-    double scale = 1;
-    bool scale_ok = true;
-    if (const auto text = e.Get("modelscale"); text && !text->empty()) {
-      const auto value = ParseFiniteNumber(*text);
-      scale_ok = value && *value > 0;
-      if (scale_ok) scale = *value;
-      else r.Error("\"modelscale\" " + QuoteForMessage(*text) + " is not a positive number");
-    }
-    if (!origin || !angles || !scale_ok) continue;
-    const auto path = ResolveModelPath(model, games);
-    if (!path) {
-      std::string searched;
-      for (const auto& game : games) searched += (searched.empty() ? "" : ", ") + game.string();
-      r.Error("model " + QuoteForMessage(model) + " is in no game directory (searched: " + (searched.empty() ? "none given" : searched) + ")");
+                                                  std::to_string(e.id) + ") is neither an .mdl nor an .obj file, so props using it are skipped");
       continue;
     }
     PropInstance p;
+    if (!ReadPlacement(e, r, p)) continue;
+    const auto found = FindModel(files, model);
+    if (!found) {
+      r.Error("model " + QuoteForMessage(model) + " is in no search path (searched: " + SearchPathList(files) + ")");
+      continue;
+    }
     p.entity_id = e.id;
     p.classname = e.classname;
     p.targetname = std::string(e.GetOr("targetname", ""));
     p.model = std::string(model);
-    p.model_path = *path;
-    p.origin = *origin;
-    p.angles = *angles;
-    p.scale = scale;
+    std::tie(p.model_file, p.model_origin) = *found;
     p.model_to_world = ModelToWorld(p.origin, p.angles, p.scale);
     p.is_static = EqualsIgnoreCase(e.classname, "prop_static");
     props.push_back(std::move(p));
   }
   return props;
+}
+
+std::vector<PropInstance> CollectStaticProps(const BspStaticProps& lump, const std::string& bsp_file, const FileSystem& files,
+                                             Diagnostics& diagnostics) {
+  constexpr std::uint32_t kUseLightingOrigin = 0x2;  // STATIC_PROP_USE_LIGHTING_ORIGIN (public/gamebspfile.h)
+  std::vector<PropInstance> props;
+  std::map<std::string, std::optional<std::pair<std::string, std::string>>> found;  // per model name
+  std::map<std::string, int> missing;
+  for (std::size_t i = 0; i < lump.props.size(); ++i) {
+    const BspStaticProp& s = lump.props[i];
+    auto [it, added] = found.try_emplace(s.model);
+    if (added && IsDrawnModelFormat(s.model)) it->second = FindModel(files, s.model);
+    if (!it->second) {
+      ++missing[s.model];
+      continue;
+    }
+    PropInstance p;
+    p.entity_id = static_cast<int>(i);
+    p.classname = "static_prop";
+    p.model = s.model;
+    std::tie(p.model_file, p.model_origin) = *it->second;
+    p.origin = glm::dvec3(s.origin);
+    p.angles = glm::dvec3(s.angles);
+    p.scale = s.uniform_scale > 0 && std::isfinite(s.uniform_scale) ? s.uniform_scale : 1.0;
+    p.skin = std::max(0, s.skin);
+    p.static_prop = static_cast<int>(i);
+    if ((s.flags & kUseLightingOrigin) != 0) p.lighting_origin = glm::dvec3(s.lighting_origin);
+    p.model_to_world = ModelToWorld(p.origin, p.angles, p.scale);
+    p.is_static = true;
+    props.push_back(std::move(p));
+  }
+  for (const auto& [model, n] : missing)
+    diagnostics.Warning({bsp_file, 0, 0}, "static prop model " + QuoteForMessage(model) + " (" + std::to_string(n) + (n == 1 ? " prop" : " props") +
+                                              ") is not drawn: " + (IsDrawnModelFormat(model) ? "it is in no search path (searched: " + SearchPathList(files) + ")"
+                                                                                              : std::string("it is neither an .mdl nor an .obj file")));
+  return props;
+}
+
+std::optional<ModelMesh> LoadPropModel(const FileSystem& files, const PropInstance& prop, Diagnostics& diagnostics) {
+  if (EndsWithIgnoreCase(prop.model_file, ".mdl")) return LoadMdlModel(files, prop.model_file, prop.skin, diagnostics);
+  const FileData data = files.ReadFile(prop.model_file);
+  if (!data.Ok()) {
+    diagnostics.Error({prop.model_file, 0, 0}, data.error.empty() ? "cannot read the model" : data.error);
+    return std::nullopt;
+  }
+  return LoadObjModelText(std::string(data.Text()), data.origin, diagnostics);
 }
 
 std::optional<ModelMesh> LoadObjModel(const std::filesystem::path& path, Diagnostics& diagnostics) {
@@ -383,8 +450,10 @@ std::optional<ModelMesh> LoadObjModel(const std::filesystem::path& path, Diagnos
   }
   std::ostringstream buffer;
   buffer << stream.rdbuf();
-  const std::string text = buffer.str();
+  return LoadObjModelText(buffer.str(), file, diagnostics);
+}
 
+std::optional<ModelMesh> LoadObjModelText(const std::string& text, const std::string& file, Diagnostics& diagnostics) {
   const ObjScan scan = ScanObj(text, file, diagnostics);
   if (!scan.ok) return std::nullopt;
 
@@ -457,6 +526,7 @@ std::optional<ModelMesh> LoadObjModel(const std::filesystem::path& path, Diagnos
 }
 
 glm::dvec3 LightingOrigin(const PropInstance& prop, const ModelMesh& mesh) {
+  if (prop.lighting_origin) return *prop.lighting_origin;
   const glm::dvec3 centre = (glm::dvec3(mesh.bounds_min) + glm::dvec3(mesh.bounds_max)) * 0.5;
   glm::dvec3 world{0.0};
   for (int i = 0; i < 3; ++i) {

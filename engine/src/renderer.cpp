@@ -277,7 +277,7 @@ bool Renderer::Impl::LoadBsp(const RenderSetup& setup, Diagnostics& diagnostics)
                   ? std::string("the map has no lightmaps: its faces are drawn fullbright")
                   : "world lit by the map's " + std::string(lit.source == BspLightingSource::kHdr ? "HDR" : "LDR") + " lightmaps (" +
                         std::to_string(lit.faces_lit) + " faces)");
-  scene = Scene::FromSource(std::move(*source), setup.games, *materials, *api, diagnostics);
+  scene = Scene::FromSource(std::move(*source), *materials, *api, diagnostics);
   return scene != nullptr;
 }
 

@@ -12,6 +12,7 @@
 #include "engine/cubemapselect.h"
 #include "engine/lightmap.h"
 #include "engine/sky.h"
+#include "engine/staticproplight.h"
 #include "vbsp/worldmesh.h"
 #include "scenelights.h"
 #include "shaderapi/commandbuffer.h"
@@ -23,6 +24,9 @@ namespace {
 
 constexpr VertexFormat_t kModelFormat = VERTEX_POSITION | VERTEX_NORMAL | VERTEX_TEXCOORD_SIZE(0, 2);
 constexpr VertexFormat_t kWorldFormat = kModelFormat | VERTEX_TEXCOORD_SIZE(1, 2);  // + the lightmap coordinate
+// + a static prop's baked light (the vertex shader passes it on; other meshes read GL's default
+// attribute, (0, 0, 0, 1), and add no light).
+constexpr VertexFormat_t kVertexLitModelFormat = kModelFormat | VERTEX_COLOR;
 
 struct Batch {
   std::vector<std::array<glm::vec3, 3>> triangles;  // world space, kept for ray tracing
@@ -50,6 +54,7 @@ struct PropDraw {
   glm::dvec3 lighting_origin{0.0};
   int cubemap = -1;
   InstanceContext instance;
+  VertexFormat_t format = kModelFormat;  // kVertexLitModelFormat: lit by its baked vertex colours
 };
 
 // Fills a procedural texture from RGBA texels made on the CPU: the compile step's geometry
@@ -134,6 +139,26 @@ void EmitModelVertex(const ModelVertex& v, std::vector<float>& out) {
   out.insert(out.end(), {v.pos.x, v.pos.y, v.pos.z, v.normal.x, v.normal.y, v.normal.z, v.uv.x, v.uv.y});
 }
 
+// A static prop's batch with VRAD's light per vertex in the colour stream (Source: the prop's colour
+// mesh, a second vertex stream; here one interleaved stream per prop).
+MeshHandle UploadVertexLitBatch(IShaderAPI& api, const ModelMesh& mesh, const std::vector<glm::vec3>& light, const ModelBatch& batch) {
+  MeshDesc desc;
+  desc.format = kVertexLitModelFormat;
+  std::map<std::uint32_t, std::uint32_t> remap;
+  for (std::uint32_t i = batch.first_index; i < batch.first_index + batch.index_count; ++i) {
+    const std::uint32_t index = mesh.indices[i];
+    auto [it, added] = remap.emplace(index, static_cast<std::uint32_t>(remap.size()));
+    if (added) {
+      const ModelVertex& v = mesh.vertices[index];
+      const auto source = static_cast<std::size_t>(v.source_vertex);
+      const glm::vec3 c = v.source_vertex >= 0 && source < light.size() ? light[source] : glm::vec3(0.0f);
+      desc.vertices.insert(desc.vertices.end(), {v.pos.x, v.pos.y, v.pos.z, v.normal.x, v.normal.y, v.normal.z, c.r, c.g, c.b, 1.0f, v.uv.x, v.uv.y});
+    }
+    desc.indices.push_back(it->second);
+  }
+  return api.CreateMesh(desc);
+}
+
 // Whether any of the box lo..hi can be inside the view volume of `view_projection` (rows, world ->
 // clip, D3D9's 0 <= z <= w): false only when all of it is outside one of the six planes (the
 // box's corner furthest along each plane's normal is behind it). Source culls the world's
@@ -196,7 +221,7 @@ struct Scene::Impl {
     for (SkyBox::Drawn& d : drawn) draws->push_back({std::move(d.material), std::move(d.shader), std::move(d.owner), {}});
   }
   void BuildWorld(std::vector<WorldPart> parts, std::optional<Lightmap> own, Diagnostics& diagnostics);
-  void BuildProps(const std::vector<std::filesystem::path>& games, Diagnostics& diagnostics);
+  void BuildProps(std::vector<PropInstance> static_props, const std::string& vhv_prefix, Diagnostics& diagnostics);
   void UploadGeometry();
   void UpdatePropInstances();
   IMaterial* Material(const std::string& name, const char* group) {
@@ -253,15 +278,25 @@ void Scene::Impl::BuildWorld(std::vector<WorldPart> parts, std::optional<Lightma
   }
 }
 
-void Scene::Impl::BuildProps(const std::vector<std::filesystem::path>& games, Diagnostics& diagnostics) {
-  std::map<std::filesystem::path, std::optional<ModelMesh>> models;
-  for (PropInstance& prop : CollectProps(map, games, diagnostics)) {
-    auto [it, added] = models.try_emplace(prop.model_path);
-    if (added) it->second = LoadObjModel(prop.model_path, diagnostics);
+void Scene::Impl::BuildProps(std::vector<PropInstance> static_props, const std::string& vhv_prefix, Diagnostics& diagnostics) {
+  const FileSystem& files = materials.GetFileSystem();
+  std::vector<PropInstance> all = std::move(static_props);
+  int unlit_static = 0;  // static props of a lit map without (usable) baked vertex light
+  for (PropInstance& p : CollectProps(map, files, diagnostics)) all.push_back(std::move(p));
+  std::map<std::pair<std::string, int>, std::optional<ModelMesh>> models;  // by (FileSystem key, skin)
+  for (PropInstance& prop : all) {
+    auto [it, added] = models.try_emplace(std::make_pair(NormalizeFileKey(prop.model_file), prop.skin));
+    if (added) it->second = LoadPropModel(files, prop, diagnostics);
     if (!it->second) continue;
     const ModelMesh& mesh = *it->second;
     PropDraw draw;
     draw.lighting_origin = LightingOrigin(prop, mesh);
+    // A static prop VRAD lit brings its vertex colours (sp_N.vhv); the others take the light cache.
+    std::optional<std::vector<glm::vec3>> light;
+    if (prop.static_prop >= 0 && !vhv_prefix.empty() && mesh.studio) {
+      light = StaticPropLight(files, vhv_prefix + std::to_string(prop.static_prop) + ".vhv", *mesh.studio, diagnostics);
+      if (!light) ++unlit_static;
+    }
     for (const ModelBatch& batch : mesh.batches) {
       IMaterial* material = Material(batch.material, TEXTURE_GROUP_MODEL);
       material->FindVar("$p9_geometrywidth", nullptr, false)->SetIntValue(geometry != nullptr ? geometry->GetActualWidth() : 0);
@@ -274,15 +309,25 @@ void Scene::Impl::BuildProps(const std::vector<std::filesystem::path>& games, Di
       for (std::uint32_t i = batch.first_index; i + 2 < batch.first_index + batch.index_count; i += 3)
         triangles.push_back({world_point(mesh.vertices[mesh.indices[i]].pos), world_point(mesh.vertices[mesh.indices[i + 1]].pos),
                              world_point(mesh.vertices[mesh.indices[i + 2]].pos)});
-      draw.batches.push_back({std::move(triangles), UploadBatch(api, mesh.vertices, mesh.indices, batch.first_index, batch.index_count, EmitModelVertex),
-                              material, batch.material, {prop.classname, prop.targetname, prop.entity_id}, {}, false, glm::vec3(0.0f), glm::vec3(0.0f)});
+      const MeshHandle handle = light ? UploadVertexLitBatch(api, mesh, *light, batch)
+                                      : UploadBatch(api, mesh.vertices, mesh.indices, batch.first_index, batch.index_count, EmitModelVertex);
+      draw.batches.push_back({std::move(triangles), handle, material, batch.material, {prop.classname, prop.targetname, prop.entity_id}, {}, false,
+                              glm::vec3(0.0f), glm::vec3(0.0f)});
     }
     draw.cubemap = SelectCubemap(glm::vec3(draw.lighting_origin), prop.CubemapGeometry(), Candidates());
     draw.instance.model_to_world = prop.model_to_world;
     LightModel(draw.lighting_origin, draw.instance);
+    if (light) {  // VRAD's light replaces the light cache's (its world lights are baked in)
+      draw.format = kVertexLitModelFormat;
+      draw.instance.lights.clear();
+      draw.instance.ambient_cube = {};
+    }
     draw.prop = std::move(prop);
     props.push_back(std::move(draw));
   }
+  if (unlit_static > 0)
+    diagnostics.Warning({map.file, 0, 0}, std::to_string(unlit_static) + " static prop" + (unlit_static == 1 ? " has" : "s have") + " no " + vhv_prefix +
+                                              "N.vhv vertex light in the pakfile; lit from the leaf ambient cube and world lights instead");
 }
 
 void Scene::Impl::UploadGeometry() {
@@ -447,11 +492,10 @@ std::unique_ptr<Scene> Scene::Load(const std::filesystem::path& vmf, const Scene
     if (!materials.GetFileSystem().AddGame(game, diagnostics)) return nullptr;
   auto source = LoadVmfMapSource(vmf, options.compiled, materials, diagnostics);
   if (!source) return nullptr;
-  return FromSource(std::move(*source), options.games, materials, api, diagnostics);
+  return FromSource(std::move(*source), materials, api, diagnostics);
 }
 
-std::unique_ptr<Scene> Scene::FromSource(MapSource source, const std::vector<std::filesystem::path>& games, IMaterialSystem& materials,
-                                         IShaderAPI& api, Diagnostics& diagnostics) {
+std::unique_ptr<Scene> Scene::FromSource(MapSource source, IMaterialSystem& materials, IShaderAPI& api, Diagnostics& diagnostics) {
   auto impl = std::make_unique<Impl>(materials, api);
   impl->map = std::move(source.map);
   impl->compiled = std::move(source.compiled);
@@ -459,7 +503,7 @@ std::unique_ptr<Scene> Scene::FromSource(MapSource source, const std::vector<std
   impl->lights = CollectLights(impl->map, diagnostics);
   impl->UploadGeometry();
   impl->BuildWorld(std::move(source.world), std::move(source.lightmap), diagnostics);
-  impl->BuildProps(games, diagnostics);
+  impl->BuildProps(std::move(source.static_props), source.vhv_prefix, diagnostics);
   impl->UpdatePropInstances();
   impl->sky = SkyBox::Load(impl->map, source.sky, materials, api, diagnostics);
   return std::unique_ptr<Scene>(new Scene(std::move(impl)));
@@ -489,7 +533,7 @@ void Scene::Draw(const MaterialViewState& view, std::vector<SceneDraw>* draws, b
   }
   if (skip_props) return;
   for (const PropDraw& p : impl_->props)
-    for (const Batch& b : p.batches) draw(b, kModelFormat, p.instance);
+    for (const Batch& b : p.batches) draw(b, p.format, p.instance);
 }
 
 std::vector<std::array<glm::vec3, 3>> Scene::TrianglesAsDrawn(const std::array<float, 3>& eye) const {

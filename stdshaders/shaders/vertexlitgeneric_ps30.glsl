@@ -14,6 +14,7 @@ P9_SPEC_CONSTANT(2) const int kMaxTriangles = 768;
 #define P9_MAX_TRIANGLES kMaxTriangles
 #define P9_PARALLAX_GEOMETRY 1
 #define P9_LIGHTS 4  // ps_3_0: four lights (ps_2_b: two, common/lighting.inc)
+#define P9_VERTEX_LIGHT 1  // a static prop's baked light
 #include "common/ps_constants.inc"
 #include "common/lighting.inc"
 #include "common/parallax_correct.inc"

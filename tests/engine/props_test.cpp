@@ -76,21 +76,34 @@ TEST(Props, ClassnamesMatchIgnoringCase) {
   EXPECT_TRUE(IsPropClassname("prop_static"));
   EXPECT_TRUE(IsPropClassname("Prop_Dynamic"));
   EXPECT_TRUE(IsPropClassname("PROP_PHYSICS"));
+  EXPECT_TRUE(IsPropClassname("prop_dynamic_override"));
+  EXPECT_TRUE(IsPropClassname("prop_physics_override"));
   EXPECT_FALSE(IsPropClassname("prop_detail"));
   EXPECT_FALSE(IsPropClassname("env_cubemap"));
 }
 
-TEST(Props, ModelPathsResolveIgnoringCaseInGameOrder) {
+// The FileSystem over `dirs` in order (a prop's model is found as any game file is).
+FileSystem Files(const std::vector<std::filesystem::path>& dirs) {
+  FileSystem files;
+  for (const auto& dir : dirs) EXPECT_EQ(files.AddDirectory(dir), "");
+  return files;
+}
+
+TEST(Props, ModelsAreFoundThroughTheFileSystemInSearchOrder) {
   const TempDir first("order");
-  const auto own = first.Write("models/Crate.obj", "v 0 0 0\n");
-  ASSERT_TRUE(ResolveModelPath("models/crate.obj", {kGame}));
-  EXPECT_EQ(*ResolveModelPath("MODELS\\CRATE.OBJ", {kGame}), kGame / "models" / "crate.obj");
-  EXPECT_EQ(*ResolveModelPath("/models/crate.obj", {first.path(), kGame}), own) << "the first game directory wins";
-  EXPECT_EQ(*ResolveModelPath("models/malformed.obj", {first.path(), kGame}), kGame / "models" / "malformed.obj");
-  EXPECT_FALSE(ResolveModelPath("models/none.obj", {first.path(), kGame}));
-  EXPECT_FALSE(ResolveModelPath("models/../models/crate.obj", {kGame})) << "names stay inside the game directory";
-  EXPECT_FALSE(ResolveModelPath("models", {kGame})) << "a directory is not a model";
-  EXPECT_FALSE(ResolveModelPath("", {kGame}));
+  first.Write("models/Crate.obj", "v 0 0 0\n");
+  VmfMap map = test::EmptyMap("order.vmf");
+  for (const char* model : {"MODELS\\CRATE.OBJ", "/models/malformed.obj", "models/none.obj", "models/../models/crate.obj", "models"})
+    map.entities.push_back(Prop(static_cast<int>(map.entities.size()) + 1, "prop_static", {{"model", model}, {"origin", "0 0 0"}}));
+  Diagnostics d;
+  const auto props = CollectProps(map, Files({first.path(), kGame}), d);
+  ASSERT_EQ(props.size(), 2u) << d.ToString();
+  EXPECT_EQ(props[0].model_file, "MODELS/CRATE.OBJ");
+  EXPECT_EQ(props[0].model_origin, (first.path() / "models" / "Crate.obj").string()) << "the first search path wins, ignoring case";
+  EXPECT_EQ(props[1].model_file, "models/malformed.obj") << "a leading slash is dropped";
+  EXPECT_EQ(props[1].model_origin, (kGame / "models" / "malformed.obj").string());
+  EXPECT_EQ(d.ErrorCount(), 2u) << d.ToString();  // none.obj and the ".." name; "models" is skipped as another format
+  EXPECT_NE(d.ToString().find("'models/../models/crate.obj' is in no search path"), std::string::npos) << d.ToString();
 }
 
 TEST(Props, CollectsObjPropsWithTheirTransform) {
@@ -100,7 +113,7 @@ TEST(Props, CollectsObjPropsWithTheirTransform) {
   map.entities.push_back(Prop(12, "prop_physics", {{"model", "models/crate.obj"}, {"origin", "1 2 3"}, {"angles", "30 45 60"}}));
   map.entities.push_back(Prop(13, "env_cubemap", {{"model", "models/crate.obj"}, {"origin", "0 0 0"}}));
   Diagnostics d;
-  const auto props = CollectProps(map, {kGame}, d);
+  const auto props = CollectProps(map, Files({kGame}), d);
   EXPECT_TRUE(d.Empty()) << d.ToString();
   ASSERT_EQ(props.size(), 3u);
 
@@ -108,7 +121,8 @@ TEST(Props, CollectsObjPropsWithTheirTransform) {
   EXPECT_EQ(s.entity_id, 10);
   EXPECT_EQ(s.classname, "prop_static");
   EXPECT_EQ(s.model, "models/CRATE.obj");
-  EXPECT_EQ(s.model_path, kGame / "models" / "crate.obj");
+  EXPECT_EQ(s.model_file, "models/CRATE.obj");
+  EXPECT_EQ(s.model_origin, (kGame / "models" / "crate.obj").string());
   EXPECT_TRUE(s.is_static);
   EXPECT_EQ(s.CubemapGeometry(), CUBEMAP_APPLY_STATIC_PROPS);
   EXPECT_DOUBLE_EQ(s.scale, 2);
@@ -136,18 +150,18 @@ TEST(Props, CollectsObjPropsWithTheirTransform) {
 
 TEST(Props, OtherModelFormatsAreSkippedWithOneWarningPerModel) {
   VmfMap map = test::EmptyMap();
-  map.entities.push_back(Prop(10, "prop_static", {{"model", "models/props/barrel.mdl"}, {"origin", "0 0 0"}}));
-  map.entities.push_back(Prop(11, "prop_static", {{"model", "Models/Props/Barrel.MDL"}, {"origin", "0 0 0"}}));
-  map.entities.push_back(Prop(12, "prop_dynamic", {{"model", "models/props/lamp.mdl"}, {"origin", "0 0 0"}}));
+  map.entities.push_back(Prop(10, "prop_static", {{"model", "models/props/barrel.smd"}, {"origin", "0 0 0"}}));
+  map.entities.push_back(Prop(11, "prop_static", {{"model", "Models/Props/Barrel.SMD"}, {"origin", "0 0 0"}}));
+  map.entities.push_back(Prop(12, "prop_dynamic", {{"model", "models/props/lamp.dmx"}, {"origin", "0 0 0"}}));
   map.entities.push_back(Prop(13, "prop_dynamic", {{"model", "models/crate.obj"}, {"origin", "0 0 0"}}));
   Diagnostics d;
-  const auto props = CollectProps(map, {kGame}, d);
+  const auto props = CollectProps(map, Files({kGame}), d);
   ASSERT_EQ(props.size(), 1u);
   EXPECT_EQ(props[0].entity_id, 13);
   EXPECT_FALSE(d.HasErrors()) << d.ToString();
   ASSERT_EQ(d.All().size(), 2u) << d.ToString();
-  EXPECT_NE(d.All()[0].message.find("'models/props/barrel.mdl' (first used by prop_static entity 10)"), std::string::npos) << d.ToString();
-  EXPECT_NE(d.All()[1].message.find("lamp.mdl"), std::string::npos) << d.ToString();
+  EXPECT_NE(d.All()[0].message.find("'models/props/barrel.smd' (first used by prop_static entity 10)"), std::string::npos) << d.ToString();
+  EXPECT_NE(d.All()[1].message.find("lamp.dmx"), std::string::npos) << d.ToString();
 }
 
 TEST(Props, BadKeysAndMissingModelsAreErrorsAndThePropIsLeftOut) {
@@ -159,13 +173,18 @@ TEST(Props, BadKeysAndMissingModelsAreErrorsAndThePropIsLeftOut) {
   map.entities.push_back(Prop(24, "prop_static", {{"model", "models/crate.obj"}, {"origin", "0 0 0"}, {"modelscale", "-1"}}));
   map.entities.push_back(Prop(25, "prop_static", {{"model", "models/crate.obj"}, {"origin", "0 0 0"}, {"modelscale", "big"}}));
   map.entities.push_back(Prop(26, "prop_physics", {{"model", "models/props/missing.obj"}, {"origin", "0 0 0"}}));
+  map.entities.push_back(Prop(27, "prop_dynamic_override", {{"model", "models/props/missing.mdl"}, {"origin", "0 0 0"}}));
+  map.entities.push_back(Prop(28, "prop_static", {{"model", "models/crate.obj"}, {"origin", "0 0 0"}, {"skin", "1.5"}}));
+  map.entities.push_back(Prop(29, "prop_static", {{"model", "models/crate.obj"}, {"origin", "0 0 0"}, {"skin", "-1"}}));
   Diagnostics d;
-  EXPECT_TRUE(CollectProps(map, {kGame}, d).empty());
+  EXPECT_TRUE(CollectProps(map, Files({kGame}), d).empty());
   const std::string text = d.ToString();
-  EXPECT_EQ(d.ErrorCount(), 7u) << text;
+  EXPECT_EQ(d.ErrorCount(), 10u) << text;
   for (const char* expected : {"bad.vmf", "prop_static entity 20: has no \"model\"", "entity 21: has no \"origin\"", "'0 0 zero'",
                                "'0 90' is not three numbers (pitch yaw roll)", "'-1' is not a positive number", "'big'",
-                               "prop_physics entity 26: model 'models/props/missing.obj' is in no game directory (searched: " })
+                               "prop_physics entity 26: model 'models/props/missing.obj' is in no search path (searched: ",
+                               "prop_dynamic_override entity 27: model 'models/props/missing.mdl' is in no search path",
+                               "entity 28: \"skin\" '1.5' is not a whole number from 0", "entity 29: \"skin\" '-1'"})
     EXPECT_NE(text.find(expected), std::string::npos) << expected << "\n" << text;
   EXPECT_NE(text.find(kGame.string()), std::string::npos) << "the searched directories are listed";
 }

@@ -262,7 +262,9 @@ TEST(Limits, PropOriginsOutsideTheMapLimitAreRefused) {
     const auto map =
         LoadVmfFromBuffer("props.vmf", World("") + Entity(9, "prop_static", "\t\"model\" \"models/tri.obj\"\n\t\"origin\" \"" + origin + "\"\n"), d);
     ASSERT_TRUE(map) << d.ToString();
-    EXPECT_TRUE(CollectProps(*map, {dir}, d).empty()) << origin;
+    FileSystem files;
+    ASSERT_EQ(files.AddDirectory(dir), "");
+    EXPECT_TRUE(CollectProps(*map, files, d).empty()) << origin;
     EXPECT_TRUE(Mentions(d, "props.vmf: error: prop_static entity 9: \"origin\" '" + origin + "'")) << d.ToString();
   }
 }

@@ -90,7 +90,8 @@ struct BspLoadOptions {
 // with the parallax data of its SampleMaterial (ReadEnvmapParallaxKeys: the VDC or Mapbase keys give
 // the OBB mode; none otherwise; each problem a warning naming the material), and builds the world
 // from the drawn faces. Patched materials whose base only the game holds are resolved first.
-// Static props are reported once per model (MDL models are not drawn).
+// Static props become MapSource::static_props (CollectStaticProps; a model in no search path is one
+// warning per model), lit by the pakfile's sp_hdr_N.vhv / sp_N.vhv (vhv_prefix) when VRAD lit the map.
 [[nodiscard]] std::optional<MapSource> LoadBspMapSource(BspMap& map, const BspLoadOptions& options, IMaterialSystem& materials,
                                                         Diagnostics& diagnostics);
 

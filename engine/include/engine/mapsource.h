@@ -13,6 +13,7 @@
 #include "engine/bsplighting.h"
 #include "engine/lightmap.h"
 #include "engine/mapload.h"
+#include "engine/props.h"
 #include "materialsystem/imaterialsystem.h"
 #include "vbsp/worldmesh.h"
 #include "vmf/vmf.h"
@@ -48,6 +49,11 @@ struct MapSource {
   // A compiled map's sky faces and 3D skybox room (engine/sky.h LoadSkySource); null for a VMF,
   // whose sides say where its sky is.
   std::shared_ptr<const SkySource> sky = nullptr;
+  // A compiled map's static props (the sprp game lump, CollectStaticProps); a VMF's are entities.
+  std::vector<PropInstance> static_props;
+  // Which of the pakfile's static prop lighting files a BSP's lighting reads: "sp_hdr_" (HDR) or
+  // "sp_" (LDR), then N.vhv; empty: none (a VMF, or a map VRAD did not light).
+  std::string vhv_prefix;
 };
 
 // A VMF and its compile output: brushes rebuilt from the VMF (the compile output keeps no mesh),

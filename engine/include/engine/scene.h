@@ -63,8 +63,8 @@ class Scene {
 
   // A map from either source (mapsource.h), drawn the same way. The material system must already
   // search what the source's materials come from.
-  [[nodiscard]] static std::unique_ptr<Scene> FromSource(MapSource source, const std::vector<std::filesystem::path>& games,
-                                                         IMaterialSystem& materials, IShaderAPI& api, Diagnostics& diagnostics);
+  // Models are read through the material system's FileSystem (the game, the pakfile).
+  [[nodiscard]] static std::unique_ptr<Scene> FromSource(MapSource source, IMaterialSystem& materials, IShaderAPI& api, Diagnostics& diagnostics);
 
   const VmfMap& Map() const;
   const LoadedMap& Compiled() const;

@@ -37,9 +37,18 @@ vec3 p9LightContribution(vec4 a, vec4 b, vec4 c, vec4 d, vec3 worldPos, vec3 n) 
   return b.rgb * (max(dot(n, l), 0.0) * falloff);
 }
 
+#ifdef P9_VERTEX_LIGHT
+// Models: a static prop's baked light per vertex (common/vs_body.inc), zero for other meshes; the
+// engine gives such props no lights and a black ambient cube, as VRAD baked them in.
+layout(location = 7) in vec3 v_vertexLight;
+#endif
+
 vec3 p9DiffuseLight(vec3 worldPos, vec3 n) {
   if (g_LightingControl.x > 0.5) return vec3(1.0);
   vec3 light = p9AmbientLight(n);
+#ifdef P9_VERTEX_LIGHT
+  light += v_vertexLight;
+#endif
 #if P9_LIGHTS > 2
   // ps_3_0: a loop over indexed registers (aL), not unrolled, to stay within 512 slots.
   [[dont_unroll]] for (int i = 0; i < 16; i += 4)

@@ -6,6 +6,11 @@
 layout(location = 0) in vec3 in_position;
 layout(location = 1) in vec3 in_normal;
 layout(location = 4) in vec2 in_texcoord0;
+// A static prop's baked light (VRAD's .vhv colours, linear; Source: the colour mesh stream that
+// VertexLitGeneric's STATIC_LIGHT_VERTEX reads). Meshes without a colour read GL's default
+// attribute (0, 0, 0, 1), so they add no light and need no combo.
+layout(location = 3) in vec4 in_color;
+layout(location = 7) out vec3 v_vertexLight;
 #ifdef LIGHTMAP
 // LightmappedGeneric's and the blended vertex shaders: the lightmap coordinate (texcoord 1), after
 // the influences in the blended ones. Meshes without one read GL's default attribute (0, 0), which
@@ -46,6 +51,7 @@ void main() {
   vec4 p = vec4(in_position, 1.0);
   gl_Position = vec4(dot(cModelViewProj[0], p), dot(cModelViewProj[1], p), dot(cModelViewProj[2], p), dot(cModelViewProj[3], p));
   v_worldPos = vec3(dot(cModel[0], p), dot(cModel[1], p), dot(cModel[2], p));
+  v_vertexLight = in_color.rgb;
   // Normals by the model matrix's 3x3: props are rotated and uniformly scaled, never sheared.
   v_worldNormal = vec3(dot(cModel[0].xyz, in_normal), dot(cModel[1].xyz, in_normal), dot(cModel[2].xyz, in_normal));
 #if defined(BLEND) && defined(LIGHTMAP)
