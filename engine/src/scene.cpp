@@ -317,11 +317,7 @@ void Scene::Impl::BuildProps(std::vector<PropInstance> static_props, const std::
     draw.cubemap = SelectCubemap(glm::vec3(draw.lighting_origin), prop.CubemapGeometry(), Candidates());
     draw.instance.model_to_world = prop.model_to_world;
     LightModel(draw.lighting_origin, draw.instance);
-    if (light) {  // VRAD's light replaces the light cache's (its world lights are baked in)
-      draw.format = kVertexLitModelFormat;
-      draw.instance.lights.clear();
-      draw.instance.ambient_cube = {};
-    }
+    if (light) draw.format = kVertexLitModelFormat;  // UpdatePropInstances sets its light
     draw.prop = std::move(prop);
     props.push_back(std::move(draw));
   }
@@ -346,6 +342,16 @@ void Scene::Impl::UploadGeometry() {
 // The per-instance cubemap and parallax data; re-made when cubemaps are reloaded or re-moded.
 void Scene::Impl::UpdatePropInstances() {
   for (PropDraw& p : props) {
+    if (p.format == kVertexLitModelFormat) {
+      // VRAD's light replaces the light cache's (its world lights are baked in), except in the
+      // blended shaders, which have no vertex output left for it (common/vs_body.inc).
+      if (blend >= 2) {
+        LightModel(p.lighting_origin, p.instance);
+      } else {
+        p.instance.lights.clear();
+        p.instance.ambient_cube = {};
+      }
+    }
     if (p.cubemap < 0) {
       p.instance.env_cubemap = INVALID_SHADERAPI_TEXTURE_HANDLE;
       p.instance.extension.clear();

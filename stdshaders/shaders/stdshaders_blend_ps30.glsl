@@ -23,7 +23,6 @@ P9_SPEC_CONSTANT(2) const int kMaxTriangles = 192;
 #define P9_MAX_TRIANGLES kMaxTriangles
 #define P9_PARALLAX_GEOMETRY 1
 #define P9_LIGHTS 4  // ps_3_0: four lights (ps_2_b: two, common/lighting.inc)
-#define P9_VERTEX_LIGHT 1  // a blended static prop's baked light (zero for the world)
 #define BLEND 4
 #define P9_BLEND_UNUSED 6
 #define P9_BLEND_MODE0 MODE0

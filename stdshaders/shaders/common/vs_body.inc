@@ -6,11 +6,14 @@
 layout(location = 0) in vec3 in_position;
 layout(location = 1) in vec3 in_normal;
 layout(location = 4) in vec2 in_texcoord0;
+#ifndef BLEND
 // A static prop's baked light (VRAD's .vhv colours, linear; Source: the colour mesh stream that
 // VertexLitGeneric's STATIC_LIGHT_VERTEX reads). Meshes without a colour read GL's default
-// attribute (0, 0, 0, 1), so they add no light and need no combo.
+// attribute (0, 0, 0, 1), so they add no light and need no combo. The blended shaders have no
+// output left for it (vs_3_0's eleven with four slots): blended, such a prop takes the light cache.
 layout(location = 3) in vec4 in_color;
 layout(location = 7) out vec3 v_vertexLight;
+#endif
 #ifdef LIGHTMAP
 // LightmappedGeneric's and the blended vertex shaders: the lightmap coordinate (texcoord 1), after
 // the influences in the blended ones. Meshes without one read GL's default attribute (0, 0), which
@@ -51,7 +54,9 @@ void main() {
   vec4 p = vec4(in_position, 1.0);
   gl_Position = vec4(dot(cModelViewProj[0], p), dot(cModelViewProj[1], p), dot(cModelViewProj[2], p), dot(cModelViewProj[3], p));
   v_worldPos = vec3(dot(cModel[0], p), dot(cModel[1], p), dot(cModel[2], p));
+#ifndef BLEND
   v_vertexLight = in_color.rgb;
+#endif
   // Normals by the model matrix's 3x3: props are rotated and uniformly scaled, never sheared.
   v_worldNormal = vec3(dot(cModel[0].xyz, in_normal), dot(cModel[1].xyz, in_normal), dot(cModel[2].xyz, in_normal));
 #if defined(BLEND) && defined(LIGHTMAP)
