@@ -134,7 +134,7 @@ bool ReadBodyParts(const Reader& in, MdlFile& mdl, std::int32_t num_skinref) {
   Budget budget{static_cast<std::int64_t>(in.Size())};
   for (std::int32_t b = 0; b < count; ++b) {
     const std::size_t at = static_cast<std::size_t>(index) + static_cast<std::size_t>(b) * kStudioBodyPartSize;
-    const std::string where = Indexed("bodypart", {static_cast<std::size_t>(b)});
+    const std::string where = "bodypart " + std::to_string(b);
     StudioBodyPart part;
     auto name = in.String(where, static_cast<std::int64_t>(at) + in.I32(at));
     if (!name) return false;
