@@ -7,7 +7,7 @@ endif()
 
 # The libraries the fuzzers reach get coverage instrumentation (-fsanitize=fuzzer-no-link); they
 # are otherwise built as usual. shaderapi is linked (materialsystem needs it) but not fuzzed.
-set(P9_FUZZED_LIBRARIES tier1 vmf vbsp engine filesystem bspfile materialsystem texturepack shadercompile)
+set(P9_FUZZED_LIBRARIES tier1 vmf vbsp engine filesystem bspfile studio materialsystem texturepack shadercompile)
 foreach(lib ${P9_FUZZED_LIBRARIES})
   target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link)
 endforeach()
@@ -53,3 +53,16 @@ add_executable(p9_fuzz_make_bsp_seeds ${CMAKE_CURRENT_SOURCE_DIR}/make_bsp_seeds
 target_link_libraries(p9_fuzz_make_bsp_seeds PRIVATE p9::bspfile)
 target_include_directories(p9_fuzz_make_bsp_seeds PRIVATE ${CMAKE_SOURCE_DIR}/tests/bspfile)
 p9_warnings(p9_fuzz_make_bsp_seeds)
+
+# Studio models: each file fuzzed alone and with the fixture writer's other two (fuzz_studio.h).
+foreach(part mdl vvd vtx)
+  p9_fuzzer(${part} LIBS p9::studio)
+  target_sources(fuzz_${part} PRIVATE ${CMAKE_SOURCE_DIR}/tests/studio/studio_writer.cpp)
+  target_include_directories(fuzz_${part} PRIVATE ${CMAKE_SOURCE_DIR}/tests/studio)
+endforeach()
+
+# The studio seeds, written with the fixture writer (`build-fuzz/bin/p9_fuzz_make_studio_seeds fuzz/corpus`).
+add_executable(p9_fuzz_make_studio_seeds ${CMAKE_CURRENT_SOURCE_DIR}/make_studio_seeds.cpp ${CMAKE_SOURCE_DIR}/tests/studio/studio_writer.cpp)
+target_link_libraries(p9_fuzz_make_studio_seeds PRIVATE glm::glm)
+target_include_directories(p9_fuzz_make_studio_seeds PRIVATE ${CMAKE_SOURCE_DIR}/tests/studio)
+p9_warnings(p9_fuzz_make_studio_seeds)

@@ -1,0 +1,46 @@
+// Writes the studio model seeds of the fuzz corpus with the tests' fixture writer
+// (tests/studio/studio_writer.h): the cube, two body parts with two skins, two bones, a LOD fixup
+// table, a model without tangents; each file into its target's folder.
+// Usage: p9_fuzz_make_studio_seeds CORPUS_DIR (writes mdl/, vvd/, vtx/).
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "studio_writer.h"
+
+namespace {
+
+bool Save(const std::filesystem::path& path, const std::vector<std::byte>& bytes) {
+  std::filesystem::create_directories(path.parent_path());
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+  return static_cast<bool>(out);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc != 2) {
+    std::fprintf(stderr, "usage: %s CORPUS_DIR\n", argv[0]);
+    return 2;
+  }
+  const std::filesystem::path dir = argv[1];
+  p9::test::StudioFixtureDesc fixups = p9::test::CubeModelDesc(8.0f);
+  fixups.lod_fixups = true;
+  fixups.num_lods = 2;
+  p9::test::StudioFixtureDesc bare = p9::test::TwoBoneDesc();
+  bare.tangents = false;
+  bare.version = 44;
+  const std::pair<const char*, p9::test::StudioFixtureDesc> models[] = {
+      {"cube", p9::test::CubeModelDesc(16.0f)}, {"twoparts", p9::test::TwoBodyPartsDesc()},
+      {"twobone", p9::test::TwoBoneDesc()}, {"fixups", fixups}, {"notangents", bare}};
+  bool ok = true;
+  for (const auto& [name, desc] : models) {
+    const p9::test::StudioFixture f = p9::test::WriteStudioModel(desc);
+    ok &= Save(dir / "mdl" / (std::string(name) + ".mdl"), f.mdl);
+    ok &= Save(dir / "vvd" / (std::string(name) + ".vvd"), f.vvd);
+    ok &= Save(dir / "vtx" / (std::string(name) + ".dx90.vtx"), f.vtx);
+  }
+  if (!ok) std::fprintf(stderr, "make_studio_seeds: cannot write into %s\n", dir.string().c_str());
+  return ok ? 0 : 1;
+}
