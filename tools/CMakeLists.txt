@@ -5,7 +5,7 @@ target_compile_definitions(parallax9 PRIVATE P9_VERSION="${PROJECT_VERSION}"
   P9_DEFAULT_SCENE="${CMAKE_SOURCE_DIR}/scenes/box_room.vmf" P9_DEFAULT_GAME="${CMAKE_SOURCE_DIR}/scenes/game")
 # Only shipped libraries: test support (testscene) stays with the tests.
 target_link_libraries(parallax9 PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json p9::shaderapi p9::bitmap)
-foreach(lib shadercompile tier1 texturepack stability materialsystem engine reference tradeoff)
+foreach(lib shadercompile tier1 texturepack stability materialsystem studio engine reference tradeoff)
   if(TARGET ${lib})
     target_link_libraries(parallax9 PRIVATE p9::${lib})
   endif()

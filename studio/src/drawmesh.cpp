@@ -35,6 +35,7 @@ std::vector<glm::mat4> SkinMatrices(const MdlFile& mdl) {
 }
 
 StudioDrawVertex Skin(const StudioModelData& m, const std::vector<glm::mat4>& skin, int vvd_index) {
+  // Source blends the matrices, not the transformed points (ComputeSkinMatrix); the same sum.
   const VvdVertex& v = m.vvd.vertices[static_cast<std::size_t>(vvd_index)];
   glm::mat4 blend(0.0f);
   for (int k = 0; k < v.num_bones; ++k)
@@ -74,6 +75,20 @@ void StripTriangles(const VtxStripGroup& group, const VtxStrip& strip, std::vect
 
 }  // namespace
 
+std::vector<StudioDrawVertex> StudioBindPoseVertices(const StudioModelData& m) {
+  const std::vector<glm::mat4> skinning = SkinMatrices(m.mdl);
+  std::vector<StudioDrawVertex> out;
+  out.reserve(m.vvd.vertices.size());
+  for (std::size_t i = 0; i < m.vvd.vertices.size(); ++i) out.push_back(Skin(m, skinning, static_cast<int>(i)));
+  return out;
+}
+
+std::size_t StudioStripGroupTriangles(const VtxStripGroup& group) {
+  std::vector<std::uint32_t> indices;
+  for (const VtxStrip& strip : group.strips) StripTriangles(group, strip, indices);
+  return indices.size() / 3;
+}
+
 std::vector<std::array<float, 12>> StudioRestBoneToModel(const MdlFile& mdl) {
   std::vector<glm::mat4> world;
   std::vector<std::array<float, 12>> out;
@@ -95,7 +110,7 @@ std::optional<StudioDrawMesh> BuildStudioDrawMesh(const StudioModelData& m, int 
                                       " skin families): family 0 is drawn");
     family = 0;
   }
-  const std::vector<glm::mat4> skinning = SkinMatrices(mdl);
+  const std::vector<StudioDrawVertex> skinned = StudioBindPoseVertices(m);
   StudioDrawMesh out;
   for (std::size_t b = 0; b < mdl.bodyparts.size(); ++b) {
     if (mdl.bodyparts[b].models.empty()) continue;
@@ -114,7 +129,7 @@ std::optional<StudioDrawMesh> BuildStudioDrawMesh(const StudioModelData& m, int 
       const int base = model.vertex_index + mesh.vertex_offset;
       for (const VtxStripGroup& group : lod.meshes[k].strip_groups) {
         const auto first = static_cast<std::uint32_t>(out.vertices.size());
-        for (const VtxVertex& v : group.vertices) out.vertices.push_back(Skin(m, skinning, base + v.orig_mesh_vert_id));
+        for (const VtxVertex& v : group.vertices) out.vertices.push_back(skinned[static_cast<std::size_t>(base + v.orig_mesh_vert_id)]);
         std::vector<std::uint32_t> local;
         for (const VtxStrip& strip : group.strips) StripTriangles(group, strip, local);
         for (const std::uint32_t i : local) out.indices.push_back(first + i);

@@ -154,7 +154,11 @@ std::optional<StudioModelData> LoadStudioModel(const FileSystem& fs, std::string
     }
   }
   if (!vtx) Error(d, names.vtx, "not found in the game's search paths (nor " + base + ".vtx, .dx80.vtx or .sw.vtx)");
-  if (!vvd || !vtx) return std::nullopt;
+  if (!vvd || !vtx) {
+    // The .mdl's own problems still say more than a missing sibling (a file that is no model).
+    static_cast<void>(ReadMdl(*mdl, names.mdl, d));
+    return std::nullopt;
+  }
   return Load(std::string(mdl_path), names, *mdl, *vvd, *vtx, d);
 }
 

@@ -1,5 +1,5 @@
 // `parallax9 inspect MAP.vmf [--windings] [--json]`: what the compile step sees in a map; MAP.bsp:
-// what VBSP left in a compiled one (inspect_bsp.cpp).
+// what VBSP left in a compiled one (inspect_bsp.cpp); MODEL.mdl: a studio model (inspect_mdl.cpp).
 #include <cstdio>
 
 #include <nlohmann/json.hpp>
@@ -7,6 +7,7 @@
 #include "command.h"
 #include "engine/renderer.h"  // IsBspPath
 #include "inspect_bsp.h"
+#include "inspect_mdl.h"
 #include "vbsp/brush.h"
 #include "vbsp/cubemaps.h"
 
@@ -61,6 +62,13 @@ Summary Summarise(const VmfMap& map, const std::vector<CompiledBrush>& brushes) 
 }
 
 int RunInspect(const std::string& path, bool windings, bool json, const std::vector<std::string>& games) {
+  if (IsMdlPath(path)) {
+    if (windings) {
+      std::fprintf(stderr, "parallax9 inspect: error: --windings lists a VMF's brushes; '%s' is a studio model\n", path.c_str());
+      return kExitUsage;
+    }
+    return RunInspectMdl(path, json, games);
+  }
   if (IsBspPath(path)) {
     if (windings) {
       std::fprintf(stderr, "parallax9 inspect: error: --windings lists a VMF's brushes; '%s' is a compiled map (its faces are counted without it)\n", path.c_str());
@@ -108,15 +116,15 @@ int RunInspect(const std::string& path, bool windings, bool json, const std::vec
 }
 
 const bool registered = RegisterCommand({[](CLI::App& app) {
-  auto* sub = app.add_subcommand("inspect", "Show what the compile step sees in a VMF map (solids, windings, cubemaps), or what VBSP left in a BSP");
+  auto* sub = app.add_subcommand("inspect", "Show what the compile step sees in a VMF map (solids, windings, cubemaps), what VBSP left in a BSP, or a studio model (.mdl)");
   auto path = std::make_shared<std::string>();
   auto windings = std::make_shared<bool>(false);
   auto json = std::make_shared<bool>(false);
-  sub->add_option("map", *path, "Hammer map (.vmf) or compiled map (.bsp)")->required();
+  sub->add_option("map", *path, "Hammer map (.vmf), compiled map (.bsp) or studio model (.mdl)")->required();
   sub->add_flag("--windings", *windings, "List every compiled solid with its sides' planes and winding vertices");
   sub->add_flag("--json", *json, "Machine-readable output");
   auto games = std::make_shared<std::vector<std::string>>();
-  sub->add_option("--game", *games, "Game folder(s) holding the base VMTs a BSP's patched materials include");
+  sub->add_option("--game", *games, "Game folder(s) holding the base VMTs a BSP's patched materials include, or a model's materials");
   return std::function<int()>([=] { return RunInspect(*path, *windings, *json, *games); });
 }});
 

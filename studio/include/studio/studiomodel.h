@@ -69,6 +69,12 @@ struct StudioDrawMesh {
 // triangles.
 [[nodiscard]] std::optional<StudioDrawMesh> BuildStudioDrawMesh(const StudioModelData& m, int skin, Diagnostics& d);
 
+// Every VVD LOD 0 vertex skinned to the bind pose as BuildStudioDrawMesh skins it (index i is
+// vvd.vertices[i]); the bounds of all of them are the model's LOD 0 bounds.
+std::vector<StudioDrawVertex> StudioBindPoseVertices(const StudioModelData& m);
+// The triangles a strip group draws (a triangle list's indices / 3; a strip's non-degenerate ones).
+std::size_t StudioStripGroupTriangles(const VtxStripGroup& group);
+
 // Each bone's rest bone-to-model transform (Source: the rest pos/quat concatenated down the
 // parent chain as R_ConcatTransforms does), rows of a matrix3x4_t.
 std::vector<std::array<float, 12>> StudioRestBoneToModel(const MdlFile& mdl);
