@@ -2,15 +2,15 @@
 # and patched materials, inspected and compared from the command line. The maps are written by the
 # tests (bsp_fixture.h), with bspfile's writer, libzip and the VTF and VPK test writers.
 p9_test(bsp_tests
-  SOURCES bsp_map_test.cpp bsp_tradeoff_test.cpp bsp_lighting_test.cpp bsp_parallax_keys_test.cpp
-  LIBS p9::engine p9::bspfile p9::filesystem p9::tradeoff
+  SOURCES bsp_map_test.cpp bsp_tradeoff_test.cpp bsp_lighting_test.cpp bsp_parallax_keys_test.cpp bsp_studio_test.cpp
+  LIBS p9::engine p9::bspfile p9::filesystem p9::tradeoff p9::studio_writer
   COST 20)
 add_dependencies(bsp_tests stdshaders)
 
 # (Regexes avoid an unpaired \\[: CMake does not split a list at a ';' inside square brackets.)
 # The fixture as files, for the command-line tests (each test writes its own folder first).
 add_executable(make_bsp_fixture make_bsp_fixture.cpp)
-target_link_libraries(make_bsp_fixture PRIVATE p9::bspfile p9::filesystem p9::materialsystem)
+target_link_libraries(make_bsp_fixture PRIVATE p9::bspfile p9::filesystem p9::materialsystem p9::studio_writer)
 p9_warnings(make_bsp_fixture)
 set(P9_BSP_OUT ${CMAKE_CURRENT_BINARY_DIR}/cli)
 set(P9_MAKE_BSP $<TARGET_FILE:make_bsp_fixture>)

@@ -17,6 +17,7 @@
 #include "../filesystem/vpk_writer.h"
 #include "../materialsystem/vtf_writer.h"
 #include "bsp_lighting_fixture.h"
+#include "bsp_studio_fixture.h"
 #include "bspfile/bspfile.h"
 #include "filesystem/zip.h"
 
@@ -36,6 +37,10 @@ struct BspFixtureOptions {
   bool brush_entity = false;  // a func_brush drawing model 1
   bool prop = false;          // a prop_dynamic with an OBJ cube at (100, 100, 32)
   bool spawn = false;         // an info_player_start, a sky_camera, and five of the game's six sky_day01_01 faces
+  // The static props are three studio blocks (bsp_studio_fixture.h, in the pakfile): 0 turned by yaw,
+  // lit by its sp_hdr_0.vhv (sp_0.vhv black); 1 by pitch, skin 1 (chrome); 2 by roll, its lighting
+  // origin given. Otherwise two props of a model the game does not have.
+  bool studio = false;
   // The floor's parallax keys (FixtureFloorPatch / FixtureFloorBase):
   std::string parallax_switch = "1";  // "$envmapparallax"'s value (Mapbase); "" writes none (the VDC convention)
   bool replace = false;               // stock VBSP's "replace" block; the base VMT then sets every key replaced
@@ -223,17 +228,43 @@ inline BspFixture WriteBspFixture(const std::filesystem::path& dir, const BspFix
   BuildTexdataStrings(f);
   f.cubemaps.push_back({{0, 0, 64}, 5});
   f.static_props.version = 10;
-  f.static_props.models = {"models/props_junk/wood_crate001a.mdl"};
+  f.static_props.models = {o.studio ? kBlockModel : "models/props_junk/wood_crate001a.mdl"};
   BspStaticProp prop;
   prop.origin = {100, 100, 0};
   prop.model = f.static_props.models[0];
   f.static_props.props = {prop, prop};
   f.static_props.props[1].origin = {-100, 100, 0};
+  if (o.studio) {
+    // A camera looking at each block from 60, 60 units back and 40 up (pitch atan(40 / 84.85)).
+    const std::array<glm::vec3, 3> centres{{{92, 116, 4}, {-96, 108, 24}, {116, -104, 8}}};
+    for (std::size_t i = 0; i < centres.size(); ++i) {
+      const glm::vec3 at = centres[i] + glm::vec3(-60, -60, 40);
+      f.entities.push_back({{{"classname", "info_target"}, {"targetname", "view_prop" + std::to_string(i)},
+                             {"origin", std::to_string(at.x) + " " + std::to_string(at.y) + " " + std::to_string(at.z)},
+                             {"angles", "25.2394 45 0"}, {"hammerid", std::to_string(50 + i)}}});
+    }
+    f.static_props.props[0].angles = {0, 90, 0};
+    f.static_props.props[1].origin = {-100, 100, 40}, f.static_props.props[1].angles = {90, 0, 0}, f.static_props.props[1].skin = 1;
+    f.static_props.props.push_back(prop);
+    f.static_props.props[2].origin = {100, -100, 0}, f.static_props.props[2].angles = {0, 0, 90};
+    f.static_props.props[2].flags = 0x2, f.static_props.props[2].lighting_origin = {-200, -200, 100};  // STATIC_PROP_USE_LIGHTING_ORIGIN
+  }
 
   const std::string patch = FixtureFloorPatch(o);
   const std::vector<std::byte> ldr = CubemapVtf(false, o.placeholder), hdr = CubemapVtf(true, o.placeholder), vmt = ToBytes(patch);
   std::vector<ZipInput> pak = {{"materials/maps/" + o.name + "/c0_0_64.vtf", ldr}, {"materials/" + out.floor_material + ".vmt", vmt}};
   if (o.hdr) pak.push_back({"materials/maps/" + o.name + "/c0_0_64.hdr.vtf", hdr});
+  const auto block = BlockFiles();
+  const std::vector<std::byte> vhv = BlockVhv(), black_vhv = [&] {
+    std::vector<std::byte> b = vhv;
+    for (std::size_t i = 512; i + 3 < b.size(); i += 4) b[i] = b[i + 1] = b[i + 2] = std::byte{0};
+    return b;
+  }();
+  if (o.studio) {
+    for (const auto& [name, bytes] : block) pak.push_back({name, bytes});
+    pak.push_back({"sp_hdr_0.vhv", vhv});
+    pak.push_back({"sp_0.vhv", black_vhv});
+  }
   if (const std::string e = BuildZip(pak, ZipCompression::kStore, f.pakfile); !e.empty()) throw std::runtime_error(e);
 
   BspWriteOptions w;
@@ -261,7 +292,9 @@ inline BspFixture WriteBspFixture(const std::filesystem::path& dir, const BspFix
             {"materials/dev/p9_wall.vmt", "\"LightmappedGeneric\"\n{\n\t\"$basetexture\" \"" + wall_texture + "\"\n}\n"},
             {"materials/dev/p9_grey.vtf", std::string(reinterpret_cast<const char*>(grey_vtf.data()), grey_vtf.size())},
             {"materials/dev/p9_white.vtf", std::string(reinterpret_cast<const char*>(white_vtf.data()), white_vtf.size())},
-            {"materials/p9/cube.vmt", "\"VertexLitGeneric\"\n{\n\t\"$basetexture\" \"dev/p9_white\"\n}\n"}});
+            {"materials/p9/cube.vmt", "\"VertexLitGeneric\"\n{\n\t\"$basetexture\" \"dev/p9_white\"\n}\n"},
+            {BlockMaterials()[0].first, BlockMaterials()[0].second},
+            {BlockMaterials()[1].first, BlockMaterials()[1].second}});
   // Five of the six sky faces (all but "dn"), loose, so a count shows.
   if (o.spawn)
     for (const char* suffix : {"rt", "lf", "bk", "ft", "up"}) {

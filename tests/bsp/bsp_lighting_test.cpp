@@ -22,13 +22,8 @@
 namespace p9 {
 namespace {
 
-Camera CameraOf(Renderer& r, const std::string& name, int width, int height) {
-  Diagnostics d;
-  Camera c = CameraFromEntity(r.GetScene().Map(), name, d).value_or(Camera{});
-  EXPECT_FALSE(d.HasErrors()) << d.ToString();
-  c.width = width, c.height = height;
-  return c;
-}
+using test::CameraOf;
+using test::PixelRay;
 
 // The fixture's faces and their extents, built in memory by the fixture's own code (no reader).
 BspFile FixtureFaces(test::FixtureLighting lighting) {
@@ -36,14 +31,6 @@ BspFile FixtureFaces(test::FixtureLighting lighting) {
   test::AddRoom(f, "floor");
   test::AddFixtureLightmaps(f, lighting);
   return f;
-}
-
-// The ray through pixel (x, y)'s centre: D3DXMatrixPerspectiveFovLH with the horizontal fov.
-std::pair<glm::dvec3, glm::dvec3> PixelRay(const Camera& c, int x, int y) {
-  const AngleBasis b = AngleVectors(c.angles);
-  const double t = std::tan(glm::radians(c.fov_x_degrees) / 2);
-  const double nx = (x + 0.5) / c.width * 2 - 1, ny = 1 - (y + 0.5) / c.height * 2;
-  return {c.origin, glm::normalize(b.forward + b.right * (nx * t) + b.up * (ny * t * c.height / c.width))};
 }
 
 // The ceiling displacement's triangles as the fixture builds them: the 5 x 5 grid from corner

@@ -3,10 +3,10 @@
 # on the files make_compare_fixture writes.
 p9_test(compare_tests
   SOURCES compare_test.cpp
-  LIBS p9::engine p9::bspfile p9::filesystem)
+  LIBS p9::engine p9::bspfile p9::filesystem p9::studio_writer)
 
 add_executable(compare_make_fixture make_compare_fixture.cpp)
-target_link_libraries(compare_make_fixture PRIVATE p9::bspfile p9::filesystem p9::materialsystem glm::glm)
+target_link_libraries(compare_make_fixture PRIVATE p9::bspfile p9::filesystem p9::materialsystem glm::glm p9::studio_writer)
 p9_warnings(compare_make_fixture)
 
 # Each test writes its own folder, so tests run in parallel never share (or remove) each other's files.
