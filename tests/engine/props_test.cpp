@@ -10,6 +10,7 @@
 #include <glm/geometric.hpp>
 
 #include "engine/camera.h"
+#include "../bsp/bsp_studio_fixture.h"
 #include "map_builders.h"
 #include "materialsystem/icubemaptexture.h"
 
@@ -344,6 +345,95 @@ TEST(ObjModel, RandomTextNeverCrashes) {
       EXPECT_TRUE(d.HasErrors()) << "round " << round;
     }
   }
+}
+
+}  // namespace
+}  // namespace p9
+
+// ---- studio models and static props ------------------------------------------------------------
+
+namespace p9 {
+namespace {
+
+// The block's three files under `dir` (loose, as a game folder holds them); `materials` adds its VMTs.
+FileSystem BlockGame(const TempDir& dir, bool materials) {
+  for (const auto& [name, bytes] : test::BlockFiles()) dir.Write(name, std::string(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+  if (materials)
+    for (const auto& [name, vmt] : test::BlockMaterials()) dir.Write(name, vmt);
+  return Files({dir.path()});
+}
+
+TEST(StudioProps, StaticPropsTakeTheirLumpsPlacementSkinAndLightingOrigin) {
+  const TempDir dir("static_props");
+  const FileSystem files = BlockGame(dir, true);
+  BspStaticProps lump;
+  lump.models = {test::kBlockModel, "models/none.mdl", "models/x.smd"};
+  BspStaticProp a;
+  a.model = lump.models[0], a.origin = {1, 2, 3}, a.angles = {0, 90, 0}, a.skin = 1, a.uniform_scale = 2;
+  a.flags = 0x2, a.lighting_origin = {7, 8, 9};
+  BspStaticProp b = a;
+  b.flags = 0, b.skin = 0, b.uniform_scale = 1;
+  BspStaticProp missing = a, other = a;
+  missing.model = lump.models[1], other.model = lump.models[2];
+  lump.props = {a, missing, b, missing, other};
+  Diagnostics d;
+  const auto props = CollectStaticProps(lump, "m.bsp", files, d);
+  ASSERT_EQ(props.size(), 2u) << d.ToString();
+  EXPECT_EQ(props[0].static_prop, 0);
+  EXPECT_EQ(props[1].static_prop, 2) << "indices stay the lump's (sp_2.vhv), past the props left out";
+  EXPECT_EQ(props[0].classname, "static_prop");
+  EXPECT_TRUE(props[0].is_static);
+  EXPECT_EQ(props[0].skin, 1);
+  ASSERT_TRUE(props[0].lighting_origin);
+  ExpectNear(*props[0].lighting_origin, {7, 8, 9});
+  EXPECT_FALSE(props[1].lighting_origin);
+  // Yaw 90, scale 2: model +X -> +2Y.
+  ExpectNear(Apply(props[0].model_to_world, {1, 0, 0}), {1, 4, 3});
+  EXPECT_EQ(d.ErrorCount(), 0u) << d.ToString();
+  ASSERT_EQ(d.All().size(), 2u) << d.ToString();
+  EXPECT_NE(d.ToString().find("m.bsp: warning: static prop model 'models/none.mdl' (2 props) is not drawn: it is in no search path"),
+            std::string::npos) << d.ToString();
+  EXPECT_NE(d.ToString().find("'models/x.smd' (1 prop) is not drawn: it is neither an .mdl nor an .obj file"), std::string::npos) << d.ToString();
+}
+
+TEST(StudioProps, AModelsMaterialsComeFromItsCdmaterialsInOrder) {
+  const TempDir dir("mdl_materials");
+  const FileSystem files = BlockGame(dir, true);
+  for (const int skin : {0, 1}) {
+    Diagnostics d;
+    const auto mesh = LoadMdlModel(files, test::kBlockModel, skin, d);
+    ASSERT_TRUE(mesh) << d.ToString();
+    EXPECT_TRUE(d.Empty()) << d.ToString();
+    ASSERT_EQ(mesh->batches.size(), 1u);
+    EXPECT_EQ(mesh->batches[0].material, skin == 0 ? "models/p9/block" : "models/p9/block_chrome") << "the second folder has it";
+    EXPECT_EQ(mesh->indices.size(), 36u);
+    ExpectNear(glm::dvec3(mesh->bounds_max), glm::dvec3(test::kBlockSize));
+    for (const ModelVertex& v : mesh->vertices) EXPECT_GE(v.source_vertex, 0);
+  }
+}
+
+TEST(StudioProps, AMissingMaterialIsOneWarningAndTheFirstCandidate) {
+  const TempDir dir("mdl_no_materials");
+  const FileSystem files = BlockGame(dir, false);
+  Diagnostics d;
+  const auto mesh = LoadMdlModel(files, test::kBlockModel, 0, d);
+  ASSERT_TRUE(mesh) << d.ToString();
+  ASSERT_EQ(d.All().size(), 1u) << d.ToString();
+  EXPECT_NE(d.ToString().find("models/p9/block.mdl: warning: materials not found in any $cdmaterials folder (drawn as the error material): "
+                              "'models/p9_missing/block'"),
+            std::string::npos)
+      << d.ToString();
+  EXPECT_EQ(mesh->batches[0].material, "models/p9_missing/block");
+}
+
+TEST(StudioProps, AStaticPropsLightingOriginIsWhereItIsLit) {
+  PropInstance prop;
+  prop.model_to_world = ModelToWorld({100, 0, 0}, {0, 0, 0}, 1);
+  ModelMesh mesh;
+  mesh.bounds_max = {10, 10, 10};
+  ExpectNear(LightingOrigin(prop, mesh), {105, 5, 5});
+  prop.lighting_origin = glm::dvec3(-1, -2, -3);
+  ExpectNear(LightingOrigin(prop, mesh), {-1, -2, -3});
 }
 
 }  // namespace
