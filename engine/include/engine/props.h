@@ -1,7 +1,7 @@
 // Props: prop_static / prop_dynamic / prop_physics entities and a BSP's static props, with their
 // models: Source's compiled .mdl/.vvd/.dx90.vtx (the studio library) or Wavefront OBJ source meshes,
 // found through the game's FileSystem (loose folders, VPKs, the map's pakfile).
-// OBJ conventions (docs/entities.md "Props and OBJ models"):
+// OBJ conventions (docs/entities.md "Props, studio models and OBJ models"):
 //   * OBJ coordinates are Source model space: X forward, Y left, Z up, in world units;
 //   * OBJ faces are counter-clockwise seen from the front; ModelMesh triangles are clockwise
 //     (D3D9's front face, as the world mesh), so every triangle's winding is reversed;
