@@ -2,6 +2,8 @@
 // 2013 header; versions 44-49 share them for everything read here (docs/studio.md).
 #include "studio/mdl.h"
 
+#include <algorithm>
+
 #include "reader.h"
 
 namespace p9 {
@@ -84,7 +86,9 @@ bool ReadSkins(const Reader& in, MdlFile& mdl, std::int32_t& num_skinref) {
     in.Error("studiohdr_t: numskinref " + std::to_string(num_skinref) + " or numskinfamilies " + std::to_string(families) + " is negative");
     return false;
   }
-  if (!in.CheckArray("skin table (short)", index, static_cast<std::int64_t>(num_skinref) * families, 2)) return false;
+  // A family costs at least one entry's bytes even without references, so a garbage family count
+  // cannot make a huge empty table.
+  if (!in.CheckArray("skin table (short)", index, static_cast<std::int64_t>(std::max(num_skinref, 1)) * families, 2)) return false;
   for (std::int32_t f = 0; f < families; ++f) {
     std::vector<int> row;
     for (std::int32_t r = 0; r < num_skinref; ++r) {

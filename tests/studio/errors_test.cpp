@@ -95,6 +95,15 @@ TEST(StudioErrors, SkinTextureOutOfRange) {
   EXPECT_THAT(LoadError(f), HasSubstr("models/test/cube.mdl: error: skin family[0] reference 0: texture 7 is out of range (1 textures)"));
 }
 
+TEST(StudioErrors, SkinFamiliesPastTheFile) {
+  // Found by fuzz_mdl: families without references once made a huge empty table.
+  auto f = test::WriteStudioModel(test::TwoBoneDesc());
+  Put32(f.mdl, 220, 0);       // numskinref
+  Put32(f.mdl, 224, 249856);  // numskinfamilies
+  EXPECT_THAT(LoadError(f), HasSubstr("skin table (short): 249856 records of 2 bytes at offset " + std::to_string(f.layout.mdl_skins) +
+                                      " run past the end of the file"));
+}
+
 TEST(StudioErrors, MeshMaterialOutOfRange) {
   auto f = test::WriteCubeModel();
   Put32(f.mdl, f.layout.mdl_first_mesh, 3);
