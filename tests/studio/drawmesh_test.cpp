@@ -70,6 +70,35 @@ TEST(StudioDrawMesh, CubeIsTwelveClockwiseTrianglesAtTheWrittenPositions) {
   for (const auto& [face, count] : per_face) EXPECT_EQ(count, 2) << "face " << face;
 }
 
+// Every triangle of the draw mesh is clockwise seen from the front of its vertex normals.
+void ExpectClockwise(const StudioDrawMesh& mesh) {
+  for (std::size_t t = 0; t * 3 < mesh.indices.size(); ++t) {
+    const auto& a = mesh.vertices[mesh.indices[3 * t]];
+    const auto& b = mesh.vertices[mesh.indices[3 * t + 1]];
+    const auto& c = mesh.vertices[mesh.indices[3 * t + 2]];
+    EXPECT_LT(glm::dot(glm::cross(b.pos - a.pos, c.pos - a.pos), a.normal), 0.0f) << "triangle " << t;
+  }
+}
+
+TEST(StudioDrawMesh, TriangleStripsKeepTheFirstTrianglesWinding) {
+  auto m = Load(test::WriteCubeModel());
+  // The cube's strip group holds each face's mesh vertices 0, 2, 1, 3 as group vertices 4k..4k+3;
+  // the face's triangles (0,2,1), (0,3,2) are the strip mesh 1,0,2,3 = group 2,0,1,3. All six
+  // faces in one strip joined by degenerate triangles (the last index and the next first twice).
+  VtxStripGroup& group = m.vtx.bodyparts[0].models[0].lods[0].meshes[0].strip_groups[0];
+  group.indices.clear();
+  for (std::uint16_t k = 0; k < 6; ++k) {
+    if (k > 0) group.indices.insert(group.indices.end(), {group.indices.back(), static_cast<std::uint16_t>(4 * k + 2)});
+    for (const int i : {2, 0, 1, 3}) group.indices.push_back(static_cast<std::uint16_t>(4 * k + i));
+  }
+  group.strips = {{static_cast<int>(group.indices.size()), 0, 24, 0, 1, kVtxStripIsTriStrip}};
+  EXPECT_EQ(StudioStripGroupTriangles(group), 12u);
+  Diagnostics d;
+  const auto mesh = Build(m, 0, d);
+  ASSERT_EQ(mesh.indices.size(), 36u);
+  ExpectClockwise(mesh);
+}
+
 TEST(StudioDrawMesh, BodyGroupZeroOfEachPartAndTheSkinFamily) {
   const auto m = Load(test::WriteStudioModel(test::TwoBodyPartsDesc()));
   Diagnostics d;
