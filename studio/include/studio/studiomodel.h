@@ -66,7 +66,7 @@ struct StudioDrawMesh {
 // LOD 0, body group 0 (models[0]) of each body part, skin family `skin` (out of range: family 0
 // and a warning), each vertex skinned to the bind pose: the weighted sum over its bones of
 // bone-to-model(rest) x poseToBone. Order: body part, model, mesh; one batch per mesh that has
-// triangles.
+// triangles. `m` is a model LoadStudioModel* returned (whose cross-file indices are checked).
 [[nodiscard]] std::optional<StudioDrawMesh> BuildStudioDrawMesh(const StudioModelData& m, int skin, Diagnostics& d);
 
 // Every VVD LOD 0 vertex skinned to the bind pose as BuildStudioDrawMesh skins it (index i is
