@@ -7,7 +7,7 @@ target_link_libraries(studio_writer PUBLIC glm::glm)
 p9_warnings(studio_writer)
 
 p9_test(studio_tests
-  SOURCES reader_test.cpp errors_test.cpp drawmesh_test.cpp load_test.cpp
+  SOURCES reader_test.cpp errors_test.cpp drawmesh_test.cpp load_test.cpp layout_test.cpp
   LIBS p9::studio p9::studio_writer)
 
 # `parallax9 inspect MODEL.mdl` (docs/studio.md): the fixtures as files, written by each test first.
