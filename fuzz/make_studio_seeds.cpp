@@ -1,6 +1,6 @@
 // Writes the studio model seeds of the fuzz corpus with the tests' fixture writer
 // (tests/studio/studio_writer.h): the cube, two body parts with two skins, two bones, a LOD fixup
-// table, a model without tangents; each file into its target's folder.
+// table, a model without tangents, the later branches' VTX records; each file into its target's folder.
 // Usage: p9_fuzz_make_studio_seeds CORPUS_DIR (writes mdl/, vvd/, vtx/).
 #include <cstdio>
 #include <filesystem>
@@ -31,9 +31,13 @@ int main(int argc, char** argv) {
   p9::test::StudioFixtureDesc bare = p9::test::TwoBoneDesc();
   bare.tangents = false;
   bare.version = 44;
+  p9::test::StudioFixtureDesc topology = p9::test::TwoBodyPartsDesc();
+  topology.strips_per_group = 2;
+  topology.vtx_topology = true;
   const std::pair<const char*, p9::test::StudioFixtureDesc> models[] = {
       {"cube", p9::test::CubeModelDesc(16.0f)}, {"twoparts", p9::test::TwoBodyPartsDesc()},
-      {"twobone", p9::test::TwoBoneDesc()}, {"fixups", fixups}, {"notangents", bare}};
+      {"twobone", p9::test::TwoBoneDesc()}, {"fixups", fixups}, {"notangents", bare},
+      {"topology", topology}};
   bool ok = true;
   for (const auto& [name, desc] : models) {
     const p9::test::StudioFixture f = p9::test::WriteStudioModel(desc);

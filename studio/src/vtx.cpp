@@ -14,7 +14,9 @@ using studio::Reader;
 // As in mdl.cpp: records listed over and over are budgeted to the file's size.
 class Walker {
  public:
-  explicit Walker(const Reader& in) : in_(in), left_(static_cast<std::int64_t>(in.Size())) {}
+  Walker(const Reader& in, bool topology)
+      : in_(in), left_(static_cast<std::int64_t>(in.Size())), group_size_(topology ? kVtxStripGroupSizeTopology : kVtxStripGroupSize),
+        strip_size_(topology ? kVtxStripSizeTopology : kVtxStripSize) {}
 
   // The array of `count` records of `size` at `base + relative`, checked and budgeted.
   [[nodiscard]] std::optional<std::size_t> Array(const std::string& what, std::size_t base, std::int32_t relative,
@@ -30,11 +32,11 @@ class Walker {
   }
 
   bool Strips(std::size_t group_at, VtxStripGroup& group, const std::string& where) {
-    const auto at = Array(where + " strips (StripHeader_t)", group_at, in_.I32(group_at + 20), in_.I32(group_at + 16), kVtxStripSize);
+    const auto at = Array(where + " strips (StripHeader_t)", group_at, in_.I32(group_at + 20), in_.I32(group_at + 16), strip_size_);
     if (!at) return false;
     const std::int32_t count = in_.I32(group_at + 16);
     for (std::int32_t s = 0; s < count; ++s) {
-      const std::size_t p = *at + static_cast<std::size_t>(s) * kVtxStripSize;
+      const std::size_t p = *at + static_cast<std::size_t>(s) * strip_size_;
       const std::string what = where + " strip " + std::to_string(s);
       VtxStrip strip{in_.I32(p), in_.I32(p + 4), in_.I32(p + 8), in_.I32(p + 12), in_.I16(p + 16), in_.U8(p + 18)};
       const auto inside = [](std::int32_t offset, std::int32_t n, std::size_t size) {
@@ -90,12 +92,12 @@ class Walker {
 
   bool Mesh(std::size_t at, VtxMesh& mesh, const std::string& where) {
     const std::int32_t count = in_.I32(at);
-    const auto groups = Array(where + " strip groups (StripGroupHeader_t)", at, in_.I32(at + 4), count, kVtxStripGroupSize);
+    const auto groups = Array(where + " strip groups (StripGroupHeader_t)", at, in_.I32(at + 4), count, group_size_);
     if (!groups) return false;
     mesh.flags = in_.U8(at + 8);
     for (std::int32_t g = 0; g < count; ++g) {
       VtxStripGroup group;
-      if (!StripGroup(*groups + static_cast<std::size_t>(g) * kVtxStripGroupSize, group, where + " stripgroup " + std::to_string(g)))
+      if (!StripGroup(*groups + static_cast<std::size_t>(g) * group_size_, group, where + " stripgroup " + std::to_string(g)))
         return false;
       mesh.strip_groups.push_back(std::move(group));
     }
@@ -148,6 +150,7 @@ class Walker {
  private:
   const Reader& in_;
   std::int64_t left_;
+  std::size_t group_size_, strip_size_;
 };
 
 }  // namespace
@@ -174,9 +177,18 @@ std::optional<VtxFile> ReadVtx(std::span<const std::byte> bytes, const std::stri
   vtx.max_bones_per_vert = in.I32(12);
   vtx.checksum = in.I32(16);
   vtx.num_lods = in.I32(20);
-  Walker walk(in);
-  if (!walk.BodyParts(vtx)) return std::nullopt;
-  return vtx;
+  // Source SDK 2013's layout first; the later branches' (numTopologyIndices) when it does not hold
+  // (the version number is the same). Only the first layout's problems are reported.
+  Diagnostics first, second;
+  const Reader sdk(bytes, file, first), later(bytes, file, second);
+  if (Walker(sdk, false).BodyParts(vtx)) return vtx;
+  vtx.bodyparts.clear();
+  if (Walker(later, true).BodyParts(vtx)) {
+    vtx.topology_extension = true;
+    return vtx;
+  }
+  for (const Diagnostic& problem : first.All()) d.Report(problem.severity, problem.where, problem.message);
+  return std::nullopt;
 }
 
 }  // namespace p9

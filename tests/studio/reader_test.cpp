@@ -153,5 +153,27 @@ TEST(StudioReader, VtxHierarchyReadsBack) {
   EXPECT_EQ(g.strips[0].flags, kVtxStripIsTriList);
 }
 
+TEST(StudioReader, VtxOfTheLaterBranchesWithTopologyFieldsReadsToo) {
+  test::StudioFixtureDesc desc = test::CubeModelDesc();
+  desc.strips_per_group = 2;
+  Diagnostics d;
+  const auto sdk = ReadVtx(test::WriteStudioModel(desc).vtx, "cube.dx90.vtx", d);
+  ASSERT_TRUE(sdk) << d.ToString();
+  EXPECT_FALSE(sdk->topology_extension);
+  desc.vtx_topology = true;
+  const auto later = ReadVtx(test::WriteStudioModel(desc).vtx, "cube.vtx", d);
+  ASSERT_TRUE(later) << d.ToString();
+  EXPECT_TRUE(d.Empty()) << d.ToString();
+  EXPECT_TRUE(later->topology_extension);
+  for (const auto* vtx : {&*sdk, &*later}) {
+    const VtxStripGroup& g = vtx->bodyparts.at(0).models.at(0).lods.at(0).meshes.at(0).strip_groups.at(0);
+    ASSERT_EQ(g.strips.size(), 2u);
+    EXPECT_EQ(g.strips[0].num_indices, 18);
+    EXPECT_EQ(g.strips[1].index_offset, 18);
+    EXPECT_EQ(g.strips[1].num_indices, 18);
+    EXPECT_EQ(g.strips[1].flags, kVtxStripIsTriList);
+  }
+}
+
 }  // namespace
 }  // namespace p9

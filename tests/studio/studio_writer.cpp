@@ -308,13 +308,19 @@ std::vector<std::byte> WriteVtx(const StudioFixtureDesc& desc, StudioFixtureLayo
     group_data.push_back(MakeGroup(*mesh_of[k]));
     groups.push_back(out.Size());
     out.I32(I(group_data.back().orig.size())), out.I32(0), out.I32(I(group_data.back().indices.size())), out.I32(0);
-    out.I32(1), out.I32(0), out.U8(0x02);  // one strip; STRIPGROUP_IS_HWSKINNED
+    out.I32(desc.strips_per_group), out.I32(0), out.U8(0x02);  // STRIPGROUP_IS_HWSKINNED
+    if (desc.vtx_topology) out.I32(0), out.I32(0);              // numTopologyIndices, topologyOffset
   }
   for (std::size_t g = 0; g < groups.size(); ++g) {
     out.PatchI32(groups[g] + 20, I(out.Size()) - I(groups[g]));
-    strips.push_back(out.Size());
-    out.I32(I(group_data[g].indices.size())), out.I32(0), out.I32(I(group_data[g].orig.size())), out.I32(0);
-    out.I16(static_cast<std::int16_t>(desc.bones.size())), out.U8(0x01), out.I32(0), out.I32(0);  // STRIP_IS_TRILIST
+    const int triangles = I(group_data[g].indices.size()) / 3;
+    for (int s = 0; s < desc.strips_per_group; ++s) {
+      const int first = triangles * s / desc.strips_per_group, last = triangles * (s + 1) / desc.strips_per_group;
+      if (s == 0) strips.push_back(out.Size());
+      out.I32(3 * (last - first)), out.I32(3 * first), out.I32(I(group_data[g].orig.size())), out.I32(0);
+      out.I16(static_cast<std::int16_t>(desc.bones.size())), out.U8(0x01), out.I32(0), out.I32(0);  // STRIP_IS_TRILIST
+      if (desc.vtx_topology) out.I32(0), out.I32(0);
+    }
   }
   for (std::size_t g = 0; g < groups.size(); ++g) {
     out.PatchI32(groups[g] + 4, I(out.Size()) - I(groups[g]));

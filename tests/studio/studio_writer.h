@@ -70,6 +70,11 @@ struct StudioFixtureDesc {
   // ({lod 0: the second run}, {lod 1: the first run}) that puts them back for LOD 0.
   bool lod_fixups = false;
   int num_lods = 1;  // the .vtx LODs (each a copy of LOD 0) and the .vvd's numLODs
+  // Each strip group's triangles split into this many triangle-list strips.
+  int strips_per_group = 1;
+  // The later branches' .vtx records: strip groups and strips with numTopologyIndices and
+  // topologyOffset appended (33 and 35 bytes), both zero.
+  bool vtx_topology = false;
 };
 
 // Where the tests' corruptions go (byte offsets into the files).

@@ -1,8 +1,8 @@
 // The .dx90.vtx file (Source: public/optimize.h, OptimizedModel::FileHeader_t version 7, packed
 // to 1 byte): body parts -> models -> LODs -> meshes -> strip groups -> strips, with each strip
 // group's vertices (origMeshVertID into the MDL mesh) and 16-bit indices into those vertices.
-// Only Source SDK 2013's layout (25-byte strip groups, 27-byte strips) is read: the later
-// branches' numTopologyIndices extension is not (docs/studio.md).
+// Source SDK 2013's layout (25-byte strip groups, 27-byte strips) is read, or, when the file does
+// not hold together that way, the later branches' (33 and 35 bytes: numTopologyIndices) (docs/studio.md).
 #pragma once
 
 #include <array>
@@ -25,6 +25,10 @@ inline constexpr std::size_t kVtxModelLodSize = 12;
 inline constexpr std::size_t kVtxMeshSize = 9;
 inline constexpr std::size_t kVtxStripGroupSize = 25;
 inline constexpr std::size_t kVtxStripSize = 27;
+// The later branches' records (Left 4 Dead 2, Portal 2, CS:GO: numTopologyIndices, topologyOffset
+// appended), same version number.
+inline constexpr std::size_t kVtxStripGroupSizeTopology = 33;
+inline constexpr std::size_t kVtxStripSizeTopology = 35;
 inline constexpr std::size_t kVtxVertexSize = 9;
 inline constexpr std::uint8_t kVtxStripIsTriList = 0x01;   // STRIP_IS_TRILIST
 inline constexpr std::uint8_t kVtxStripIsTriStrip = 0x02;  // STRIP_IS_TRISTRIP
@@ -74,6 +78,7 @@ struct VtxFile {
   int max_bones_per_strip = 0, max_bones_per_tri = 0, max_bones_per_vert = 0;
   std::int32_t checksum = 0;
   int num_lods = 0;
+  bool topology_extension = false;  // read with the 33/35-byte strip group and strip records
   std::vector<VtxBodyPart> bodyparts;
 };
 
