@@ -110,9 +110,9 @@ bool CheckHierarchy(const StudioModelData& m, const Names& n, Diagnostics& d) {
   return true;
 }
 
-std::optional<StudioModelData> Load(std::string mdl_path, const Names& n, std::span<const std::byte> mdl, std::span<const std::byte> vvd,
+// `m`: the .mdl already read (an error reported when it could not be).
+std::optional<StudioModelData> Load(std::string mdl_path, const Names& n, std::optional<MdlFile> m, std::span<const std::byte> vvd,
                                     std::span<const std::byte> vtx, Diagnostics& d) {
-  auto m = ReadMdl(mdl, n.mdl, d);
   auto v = ReadVvd(vvd, n.vvd, d);
   auto x = ReadVtx(vtx, n.vtx, d);
   if (!m || !v || !x) return std::nullopt;
@@ -127,7 +127,8 @@ std::optional<StudioModelData> LoadStudioModelFromBytes(std::string mdl_path, st
                                                         std::span<const std::byte> vtx, Diagnostics& d) {
   const std::string base = StripMdl(mdl_path);
   const Names names{mdl_path, base + ".vvd", base + ".dx90.vtx"};
-  return Load(std::move(mdl_path), names, mdl, vvd, vtx, d);
+  auto model = ReadMdl(mdl, names.mdl, d);
+  return Load(std::move(mdl_path), names, std::move(model), vvd, vtx, d);
 }
 
 std::optional<StudioModelData> LoadStudioModel(const FileSystem& fs, std::string_view mdl_path, Diagnostics& d) {
@@ -142,6 +143,9 @@ std::optional<StudioModelData> LoadStudioModel(const FileSystem& fs, std::string
   };
   auto mdl = read(names.mdl, true);
   if (!mdl) return std::nullopt;
+  // The .mdl first: a file that is no model says so before its siblings are looked for.
+  auto model = ReadMdl(*mdl, names.mdl, d);
+  if (!model) return std::nullopt;
   auto vvd = read(names.vvd, true);
   std::optional<std::vector<std::byte>> vtx;
   // Source SDK 2013 reads NAME.dx90.vtx at DX9 levels; later branches write NAME.vtx; studiomdl
@@ -154,12 +158,8 @@ std::optional<StudioModelData> LoadStudioModel(const FileSystem& fs, std::string
     }
   }
   if (!vtx) Error(d, names.vtx, "not found in the game's search paths (nor " + base + ".vtx, .dx80.vtx or .sw.vtx)");
-  if (!vvd || !vtx) {
-    // The .mdl's own problems still say more than a missing sibling (a file that is no model).
-    static_cast<void>(ReadMdl(*mdl, names.mdl, d));
-    return std::nullopt;
-  }
-  return Load(std::string(mdl_path), names, *mdl, *vvd, *vtx, d);
+  if (!vvd || !vtx) return std::nullopt;
+  return Load(std::string(mdl_path), names, std::move(model), *vvd, *vtx, d);
 }
 
 std::vector<std::string> StudioMaterialCandidates(const MdlFile& mdl, int texture) {

@@ -60,6 +60,8 @@ void WriteFixtures(const std::filesystem::path& dir) {
   WriteFile(dir / "garbage.vmf", garbage);
   WriteFile(dir / "empty.bsp", "");
   WriteFile(dir / "garbage.bsp", garbage);
+  WriteFile(dir / "empty.mdl", "");
+  WriteFile(dir / "garbage.mdl", garbage);
   WriteFile(dir / "short.bsp", std::string("VBSP\x14\0\0\0", 8));  // version 20, the lump directory cut off
   WriteFile(dir / "truncated.vmf", room.substr(0, room.find(first_plane) + 10));
   WriteFile(dir / "nan.vmf", with_first_plane("(-128 nan 96) (128 64 96)"));
@@ -88,6 +90,10 @@ const std::vector<Case>& Cases() {
       {"inspect_empty_bsp", {"inspect", "{dir}/empty.bsp"}, 1, F, "{dir}/empty.bsp", "", "not a Source BSP"},
       {"inspect_garbage_bsp", {"inspect", "{dir}/garbage.bsp"}, 1, F, "{dir}/garbage.bsp", "", "not a Source BSP"},
       {"inspect_short_bsp", {"inspect", "{dir}/short.bsp"}, 1, F, "{dir}/short.bsp", ""},
+      {"inspect_empty_mdl", {"inspect", "{dir}/empty.mdl"}, 1, F, "{dir}/empty.mdl", "", "not a Source model"},
+      {"inspect_garbage_mdl", {"inspect", "{dir}/garbage.mdl"}, 1, F, "{dir}/garbage.mdl", "", "not a Source model"},
+      {"inspect_missing_mdl", {"inspect", "{dir}/missing.mdl"}, 1, F, "{dir}/missing.mdl", "", "cannot read"},
+      {"inspect_mdl_windings", {"inspect", "{dir}/empty.mdl", "--windings"}, 2, C, "parallax9 inspect", "{dir}/empty.mdl", "is a studio model"},
       {"render_garbage_bsp", {"render", "{dir}/garbage.bsp", "-o", "{dir}/r/x.png"}, 1, F, "{dir}/garbage.bsp", "", "not a Source BSP"},
       {"compare_garbage_bsp", {"compare", "{data}/obb_room.vmf", "{dir}/garbage.bsp"}, 1, F, "{dir}/garbage.bsp", "", "not a Source BSP"},
       {"inspect_binary_garbage", {"inspect", "{dir}/garbage.vmf"}, 1, F, "{dir}/garbage.vmf", ""},

@@ -149,7 +149,12 @@ int RunInspectMdl(const std::string& path, bool json, const std::vector<std::str
                                                         std::to_string(model->mdl.cdmaterials.size()) + " $cdmaterials folders");
     }
   }
-  for (const Diagnostic& d : diagnostics.All()) std::fprintf(stderr, "%s\n", d.ToString().c_str());
+  // Messages name the files as found (the loose path, or the game's archive entry), not the
+  // names the filesystem was asked for.
+  for (Diagnostic d : diagnostics.All()) {
+    if (const auto found = files.Find(d.where.file)) d.where.file = found->origin;
+    std::fprintf(stderr, "%s\n", d.ToString().c_str());
+  }
   if (!model) return kExitFailed;
   if (json)
     std::printf("%s\n", Json(*model, view).dump(2).c_str());
