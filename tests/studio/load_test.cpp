@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "scratch_dir.h"
+#include "filesystem/zip.h"
 #include "studio/studiomodel.h"
 #include "studio_writer.h"
 
@@ -28,10 +29,7 @@ FileSystem Mount(const std::filesystem::path& dir) {
 
 TEST(StudioLoad, ReadsTheSiblingsThroughTheFileSystem) {
   const auto dir = test::ScratchDir("studio", "load");
-  const auto f = test::WriteCubeModel();
-  Write(dir / "models/test/cube.mdl", f.mdl);
-  Write(dir / "models/test/cube.vvd", f.vvd);
-  Write(dir / "models/test/cube.dx90.vtx", f.vtx);
+  ASSERT_TRUE(test::WriteStudioFixtureFiles(dir, "models/test/cube.mdl", test::WriteCubeModel()));
   const FileSystem fs = Mount(dir);
   Diagnostics d;
   const auto m = LoadStudioModel(fs, "Models\\Test\\CUBE.mdl", d);
@@ -39,6 +37,20 @@ TEST(StudioLoad, ReadsTheSiblingsThroughTheFileSystem) {
   EXPECT_EQ(m->mdl_path, "Models\\Test\\CUBE.mdl");
   EXPECT_EQ(m->vvd.vertices.size(), 24u);
   EXPECT_EQ(m->vtx.bodyparts.size(), 1u);
+}
+
+TEST(StudioLoad, ReadsAModelFromAPakfile) {
+  const auto f = test::WriteStudioModel(test::TwoBoneDesc());
+  std::vector<ZipInput> inputs;
+  for (const auto& file : test::StudioFixtureFiles("models/props/arm.mdl", f)) inputs.push_back({file.name, *file.bytes});
+  std::vector<std::byte> zip;
+  ASSERT_EQ(BuildZip(inputs, ZipCompression::kDeflate, zip), "");
+  FileSystem fs;
+  ASSERT_EQ(fs.AddPakfile(std::move(zip), "maps/x.bsp"), "");
+  Diagnostics d;
+  const auto m = LoadStudioModel(fs, "models/props/arm.mdl", d);
+  ASSERT_TRUE(m) << d.ToString();
+  EXPECT_EQ(m->mdl.bones.size(), 2u);
 }
 
 TEST(StudioLoad, FallsBackToTheOtherVtxNames) {

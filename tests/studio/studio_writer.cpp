@@ -2,6 +2,7 @@
 
 #include <bit>
 #include <cstring>
+#include <fstream>
 #include <map>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -354,6 +355,23 @@ StudioFixture WriteStudioModel(const StudioFixtureDesc& desc) {
   f.vvd = WriteVvd(desc, all, f.layout);
   f.vtx = WriteVtx(desc, f.layout);
   return f;
+}
+
+std::vector<StudioFixtureFile> StudioFixtureFiles(const std::string& mdl_path, const StudioFixture& fixture) {
+  const std::string base = mdl_path.size() >= 4 ? mdl_path.substr(0, mdl_path.size() - 4) : mdl_path;
+  return {{mdl_path, &fixture.mdl}, {base + ".vvd", &fixture.vvd}, {base + ".dx90.vtx", &fixture.vtx}};
+}
+
+bool WriteStudioFixtureFiles(const std::filesystem::path& folder, const std::string& mdl_path, const StudioFixture& fixture) {
+  for (const StudioFixtureFile& f : StudioFixtureFiles(mdl_path, fixture)) {
+    const std::filesystem::path path = folder / f.name;
+    std::error_code ec;
+    std::filesystem::create_directories(path.parent_path(), ec);
+    std::ofstream out(path, std::ios::binary | std::ios::trunc);
+    out.write(reinterpret_cast<const char*>(f.bytes->data()), static_cast<std::streamsize>(f.bytes->size()));
+    if (!out) return false;
+  }
+  return true;
 }
 
 StudioFixtureMesh CubeMesh(float half, int material, glm::vec3 center) {

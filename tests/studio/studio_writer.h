@@ -9,6 +9,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
@@ -92,6 +93,17 @@ struct StudioFixture {
 };
 
 StudioFixture WriteStudioModel(const StudioFixtureDesc& desc);
+
+// The three files' names for a model at `mdl_path` ("models/x.mdl" -> models/x.mdl, models/x.vvd,
+// models/x.dx90.vtx) with their bytes, for a pakfile (filesystem's ZipInput takes name + bytes) or
+// a game folder.
+struct StudioFixtureFile {
+  std::string name;
+  const std::vector<std::byte>* bytes = nullptr;
+};
+std::vector<StudioFixtureFile> StudioFixtureFiles(const std::string& mdl_path, const StudioFixture& fixture);
+// Writes them under `folder` (creating folders); false when a file cannot be written.
+[[nodiscard]] bool WriteStudioFixtureFiles(const std::filesystem::path& folder, const std::string& mdl_path, const StudioFixture& fixture);
 
 // A cube of half-size `half` about the origin: 6 faces of 4 vertices (outward normals, uvs 0..1)
 // and 2 triangles each, one mesh, one body part "body", one root bone.
