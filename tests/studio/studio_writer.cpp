@@ -113,28 +113,11 @@ void WriteBones(const StudioFixtureDesc& desc, Bytes& out, Strings& strings) {
   }
 }
 
-std::vector<std::byte> WriteMdl(const StudioFixtureDesc& desc, const std::vector<std::vector<std::size_t>>& model_first,
-                                StudioFixtureLayout& layout) {
-  Bytes out;
-  Strings strings;
-  out.Zeros(408);
+// Body parts, then each part's models, then each model's meshes (studiomdl's order), with the
+// offsets patched as each level lands.
+void WriteBodyParts(const StudioFixtureDesc& desc, const std::vector<std::vector<std::size_t>>& model_first, Bytes& out, Strings& strings,
+                    StudioFixtureLayout& layout) {
   const auto header = [&](std::size_t at, std::int32_t v) { out.PatchI32(at, v); };
-  std::memcpy(out.out.data(), "IDST", 4);
-  header(4, desc.version);
-  header(8, desc.checksum);
-  for (std::size_t i = 0; i < desc.name.size() && i < 63; ++i) out.out[12 + i] = static_cast<std::byte>(desc.name[i]);
-  const glm::vec3 vecs[6] = {desc.eye_position, desc.illum_position, desc.hull_min, desc.hull_max, desc.view_min, desc.view_max};
-  for (std::size_t v = 0; v < 6; ++v)
-    for (std::size_t k = 0; k < 3; ++k) header(80 + 12 * v + 4 * k, std::bit_cast<std::int32_t>(vecs[v][static_cast<int>(k)]));
-  header(152, desc.flags);
-  header(332, 1);  // contents: CONTENTS_SOLID
-  header(328, std::bit_cast<std::int32_t>(1.0f));  // mass
-  strings.Add(308, 0, "default");  // surfacepropindex (from the header)
-
-  layout.mdl_bones = out.Size();
-  header(156, I(desc.bones.size())), header(160, I(out.Size()));
-  WriteBones(desc, out, strings);
-
   layout.mdl_bodyparts = out.Size();
   header(232, I(desc.bodyparts.size())), header(236, I(out.Size()));
   std::vector<std::size_t> part_at;
@@ -182,6 +165,11 @@ std::vector<std::byte> WriteMdl(const StudioFixtureDesc& desc, const std::vector
     }
   }
 
+}
+
+// Textures, $cdmaterials offsets and the skin table.
+void WriteTextures(const StudioFixtureDesc& desc, Bytes& out, Strings& strings, StudioFixtureLayout& layout) {
+  const auto header = [&](std::size_t at, std::int32_t v) { out.PatchI32(at, v); };
   layout.mdl_textures = out.Size();
   header(204, I(desc.textures.size())), header(208, I(out.Size()));
   for (const std::string& t : desc.textures) {
@@ -207,6 +195,32 @@ std::vector<std::byte> WriteMdl(const StudioFixtureDesc& desc, const std::vector
   header(220, I(skins.front().size())), header(224, I(skins.size())), header(228, I(out.Size()));
   for (const auto& family : skins)
     for (const int t : family) out.I16(static_cast<std::int16_t>(t));
+}
+
+std::vector<std::byte> WriteMdl(const StudioFixtureDesc& desc, const std::vector<std::vector<std::size_t>>& model_first,
+                                StudioFixtureLayout& layout) {
+  Bytes out;
+  Strings strings;
+  out.Zeros(408);
+  const auto header = [&](std::size_t at, std::int32_t v) { out.PatchI32(at, v); };
+  std::memcpy(out.out.data(), "IDST", 4);
+  header(4, desc.version);
+  header(8, desc.checksum);
+  for (std::size_t i = 0; i < desc.name.size() && i < 63; ++i) out.out[12 + i] = static_cast<std::byte>(desc.name[i]);
+  const glm::vec3 vecs[6] = {desc.eye_position, desc.illum_position, desc.hull_min, desc.hull_max, desc.view_min, desc.view_max};
+  for (std::size_t v = 0; v < 6; ++v)
+    for (std::size_t k = 0; k < 3; ++k) header(80 + 12 * v + 4 * k, std::bit_cast<std::int32_t>(vecs[v][static_cast<int>(k)]));
+  header(152, desc.flags);
+  header(332, 1);  // contents: CONTENTS_SOLID
+  header(328, std::bit_cast<std::int32_t>(1.0f));  // mass
+  strings.Add(308, 0, "default");  // surfacepropindex (from the header)
+
+  layout.mdl_bones = out.Size();
+  header(156, I(desc.bones.size())), header(160, I(out.Size()));
+  WriteBones(desc, out, strings);
+
+  WriteBodyParts(desc, model_first, out, strings, layout);
+  WriteTextures(desc, out, strings, layout);
   out.Align(4);
   layout.mdl_strings = out.Size();
   strings.Write(out);
