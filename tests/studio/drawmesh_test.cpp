@@ -144,6 +144,23 @@ TEST(StudioDrawMesh, TwoBoneSkinningMatchesHandComputedPositions) {
   ExpectNear(mesh.bounds_max, {0, 13.75f, 1.25f}, "bounds max");
 }
 
+TEST(StudioDrawMesh, PoseToBoneOfTheRestPoseLeavesTheVerticesWhereTheyAre) {
+  // As studiomdl writes a static prop: poseToBone is the inverse of the (here turned and moved)
+  // rest pose, so the skinning reduces to the identity.
+  test::StudioFixtureDesc desc = test::CubeModelDesc(16.0f);
+  desc.bones[0].pos = {5, -7, 3};
+  desc.bones[0].quat = glm::angleAxis(glm::radians(30.0f), glm::normalize(glm::vec3(1, 2, 3)));
+  const auto m = Load(test::WriteStudioModel(desc));
+  Diagnostics d;
+  const auto mesh = Build(m, 0, d);
+  const auto& written = desc.bodyparts[0].models[0].meshes[0].vertices;
+  ASSERT_EQ(mesh.vertices.size(), 24u);
+  for (const StudioDrawVertex& v : mesh.vertices) {
+    ExpectNear(v.pos, written.at(static_cast<std::size_t>(v.vvd_index)).pos, "position");
+    ExpectNear(v.normal, written.at(static_cast<std::size_t>(v.vvd_index)).normal, "normal");
+  }
+}
+
 TEST(StudioDrawMesh, FixupTableGivesTheSameMesh) {
   test::StudioFixtureDesc desc = test::CubeModelDesc(8.0f);
   const auto plain = Load(test::WriteStudioModel(desc));

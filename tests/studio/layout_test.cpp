@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <bit>
+#include <cmath>
 #include <cstring>
 
 #include "studio_writer.h"
@@ -31,6 +32,11 @@ TEST(StudioLayout, MdlOffsetsMatchNoclip) {
   EXPECT_EQ(I32(m, bones + 0xD8 + 0x04), 0);                                                     // parent
   EXPECT_EQ(F32(m, bones + 0xD8 + 0x20), 10.0f);                                                 // pos.x
   EXPECT_EQ(F32(m, bones + 0xD8 + 0x6C), -10.0f);                                                // poseToBone[0][3]
+  // quat x y z w at 0x2C: 90 degrees about Y.
+  EXPECT_EQ(F32(m, bones + 0xD8 + 0x2C), 0.0f);
+  EXPECT_NEAR(F32(m, bones + 0xD8 + 0x30), std::sqrt(0.5f), 1e-6f);
+  EXPECT_EQ(F32(m, bones + 0xD8 + 0x34), 0.0f);
+  EXPECT_NEAR(F32(m, bones + 0xD8 + 0x38), std::sqrt(0.5f), 1e-6f);
   EXPECT_EQ(I32(m, 0xCC), 1);                                                                    // numtextures
   const auto texture = static_cast<std::size_t>(I32(m, 0xD0));
   EXPECT_EQ(CString(m, texture + static_cast<std::size_t>(I32(m, texture))), "cube");
