@@ -61,8 +61,13 @@ foreach(part mdl vvd vtx)
   target_include_directories(fuzz_${part} PRIVATE ${CMAKE_SOURCE_DIR}/tests/studio)
 endforeach()
 
+# VRAD's static prop lighting, matched to the tests' block model (tests/bsp/bsp_studio_fixture.h).
+p9_fuzzer(vhv LIBS p9::engine p9::studio)
+target_sources(fuzz_vhv PRIVATE ${CMAKE_SOURCE_DIR}/tests/studio/studio_writer.cpp)
+target_include_directories(fuzz_vhv PRIVATE ${CMAKE_SOURCE_DIR}/tests/studio ${CMAKE_SOURCE_DIR}/tests/bsp)
+
 # The studio seeds, written with the fixture writer (`build-fuzz/bin/p9_fuzz_make_studio_seeds fuzz/corpus`).
 add_executable(p9_fuzz_make_studio_seeds ${CMAKE_CURRENT_SOURCE_DIR}/make_studio_seeds.cpp ${CMAKE_SOURCE_DIR}/tests/studio/studio_writer.cpp)
 target_link_libraries(p9_fuzz_make_studio_seeds PRIVATE glm::glm)
-target_include_directories(p9_fuzz_make_studio_seeds PRIVATE ${CMAKE_SOURCE_DIR}/tests/studio)
+target_include_directories(p9_fuzz_make_studio_seeds PRIVATE ${CMAKE_SOURCE_DIR}/tests/studio ${CMAKE_SOURCE_DIR}/tests/bsp)
 p9_warnings(p9_fuzz_make_studio_seeds)

@@ -1,11 +1,13 @@
 // Writes the studio model seeds of the fuzz corpus with the tests' fixture writer
 // (tests/studio/studio_writer.h): the cube, two body parts with two skins, two bones, a LOD fixup
 // table, a model without tangents, the later branches' VTX records; each file into its target's folder.
-// Usage: p9_fuzz_make_studio_seeds CORPUS_DIR (writes mdl/, vvd/, vtx/).
+// and the block model's static prop lighting (tests/bsp/bsp_studio_fixture.h) for fuzz_vhv.
+// Usage: p9_fuzz_make_studio_seeds CORPUS_DIR (writes mdl/, vvd/, vtx/, vhv/).
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 
+#include "bsp_studio_fixture.h"
 #include "studio_writer.h"
 
 namespace {
@@ -45,6 +47,7 @@ int main(int argc, char** argv) {
     ok &= Save(dir / "vvd" / (std::string(name) + ".vvd"), f.vvd);
     ok &= Save(dir / "vtx" / (std::string(name) + ".dx90.vtx"), f.vtx);
   }
+  ok &= Save(dir / "vhv" / "block.vhv", p9::test::BlockVhv());
   if (!ok) std::fprintf(stderr, "make_studio_seeds: cannot write into %s\n", dir.string().c_str());
   return ok ? 0 : 1;
 }

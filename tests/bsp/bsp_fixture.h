@@ -254,14 +254,14 @@ inline BspFixture WriteBspFixture(const std::filesystem::path& dir, const BspFix
   const std::vector<std::byte> ldr = CubemapVtf(false, o.placeholder), hdr = CubemapVtf(true, o.placeholder), vmt = ToBytes(patch);
   std::vector<ZipInput> pak = {{"materials/maps/" + o.name + "/c0_0_64.vtf", ldr}, {"materials/" + out.floor_material + ".vmt", vmt}};
   if (o.hdr) pak.push_back({"materials/maps/" + o.name + "/c0_0_64.hdr.vtf", hdr});
-  const auto block = BlockFiles();
+  const StudioFixture block = BlockFixture();
   const std::vector<std::byte> vhv = BlockVhv(), black_vhv = [&] {
     std::vector<std::byte> b = vhv;
     for (std::size_t i = 512; i + 3 < b.size(); i += 4) b[i] = b[i + 1] = b[i + 2] = std::byte{0};
     return b;
   }();
   if (o.studio) {
-    for (const auto& [name, bytes] : block) pak.push_back({name, bytes});
+    for (const StudioFixtureFile& file : StudioFixtureFiles(kBlockModel, block)) pak.push_back({file.name, *file.bytes});
     pak.push_back({"sp_hdr_0.vhv", vhv});
     pak.push_back({"sp_0.vhv", black_vhv});
   }

@@ -4,7 +4,9 @@
 // one colour per face of the block. The tests know every vertex, face and byte.
 #pragma once
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -37,11 +39,8 @@ inline StudioFixtureDesc BlockDesc() {
   return desc;
 }
 
-// The model's three files under their game names.
-inline std::vector<std::pair<std::string, std::vector<std::byte>>> BlockFiles() {
-  const StudioFixture f = WriteStudioModel(BlockDesc());
-  return {{"models/p9/block.mdl", f.mdl}, {"models/p9/block.vvd", f.vvd}, {"models/p9/block.dx90.vtx", f.vtx}};
-}
+// The model's three files (StudioFixtureFiles names them under kBlockModel).
+inline StudioFixture BlockFixture() { return WriteStudioModel(BlockDesc()); }
 
 // The materials the skins find (white block, chrome block), as VMT text.
 inline std::vector<std::pair<std::string, std::string>> BlockMaterials() {

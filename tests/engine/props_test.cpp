@@ -357,7 +357,7 @@ namespace {
 
 // The block's three files under `dir` (loose, as a game folder holds them); `materials` adds its VMTs.
 FileSystem BlockGame(const TempDir& dir, bool materials) {
-  for (const auto& [name, bytes] : test::BlockFiles()) dir.Write(name, std::string(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+  EXPECT_TRUE(test::WriteStudioFixtureFiles(dir.path(), test::kBlockModel, test::BlockFixture()));
   if (materials)
     for (const auto& [name, vmt] : test::BlockMaterials()) dir.Write(name, vmt);
   return Files({dir.path()});

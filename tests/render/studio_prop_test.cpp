@@ -17,11 +17,6 @@
 namespace p9 {
 namespace {
 
-void WriteFile(const std::filesystem::path& path, std::span<const std::byte> bytes) {
-  std::filesystem::create_directories(path.parent_path());
-  std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-}
-
 std::unique_ptr<Renderer> OpenWithBlock(const std::filesystem::path& dir) {
   std::ifstream in(test::SourceDir() / "scenes" / "props_room.vmf");
   std::stringstream text;
@@ -35,7 +30,7 @@ std::unique_ptr<Renderer> OpenWithBlock(const std::filesystem::path& dir) {
   vmf.replace(skin, 10, "\"skin\" \"1\"");
   std::ofstream(dir / "props_room_mdl.vmf") << vmf;
   const auto game = dir / "game";
-  for (const auto& [name, bytes] : test::BlockFiles()) WriteFile(game / name, bytes);
+  EXPECT_TRUE(test::WriteStudioFixtureFiles(game, test::kBlockModel, test::BlockFixture()));
   for (const auto& [name, vmt] : test::BlockMaterials()) {
     std::string text_ = vmt;  // the bundled game's prop texture instead of the BSP fixture's
     text_.replace(text_.find("dev/p9_white"), 12, "parallax9/prop_box");
