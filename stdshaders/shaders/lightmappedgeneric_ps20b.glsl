@@ -3,9 +3,20 @@
 // STATIC: "ENVMAP" "0..1"
 // STATIC: "MODE" "0..3"
 // SKIP: $ENVMAP == 0 && $MODE != 0
+// The envmap masks (Source SDK 2013 lightmappedgeneric_ps2_3_x.h / vertexlit_and_unlit_generic_ps2x.fxc,
+// their SKIPs): at most one, and none without a cubemap.
+// STATIC: "ENVMAPMASK" "0..1"
+// STATIC: "BASEALPHAENVMAPMASK" "0..1"
+// STATIC: "NORMALMAPALPHAENVMAPMASK" "0..1"
+// SKIP: $NORMALMAPALPHAENVMAPMASK && $BASEALPHAENVMAPMASK
+// SKIP: $NORMALMAPALPHAENVMAPMASK && $ENVMAPMASK
+// SKIP: $BASEALPHAENVMAPMASK && $ENVMAPMASK
+// SKIP: $ENVMAP == 0 && ($ENVMAPMASK || $BASEALPHAENVMAPMASK || $NORMALMAPALPHAENVMAPMASK)
 // LIGHTMAP 1: the world's baked lighting at s1 (engine/lightmap.h), 0: per pixel from the lights.
 // DYNAMIC: "LIGHTMAP" "0..1"
 #version 450
+#define P9_ENVMAPMASK_TRANSFORM 1  // the mask's uv from the vertex shader ($envmapmasktransform)
+#define P9_FRESNEL 1  // $fresnelreflection
 #include "common/ps_constants.inc"
 #include "common/lighting.inc"
 #include "common/parallax_correct.inc"

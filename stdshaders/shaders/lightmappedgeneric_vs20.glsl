@@ -2,4 +2,5 @@
 // lightmap coordinate (Source: lightmappedgeneric_vs20 passes the lightmap texcoord).
 #version 450
 #define LIGHTMAP
+#define P9_ENVMAPMASK_TRANSFORM  // the $envmapmask uv: c52-c53 applied to texcoord 0
 #include "common/vs_body.inc"

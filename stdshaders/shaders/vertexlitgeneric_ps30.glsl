@@ -4,6 +4,15 @@
 // STATIC: "ENVMAP" "0..1"
 // DYNAMIC: "MODE" "0..5"
 // SKIP: $ENVMAP == 0 && $MODE != 0
+// The envmap masks (Source SDK 2013 lightmappedgeneric_ps2_3_x.h / vertexlit_and_unlit_generic_ps2x.fxc,
+// their SKIPs): at most one, and none without a cubemap.
+// STATIC: "ENVMAPMASK" "0..1"
+// STATIC: "BASEALPHAENVMAPMASK" "0..1"
+// STATIC: "NORMALMAPALPHAENVMAPMASK" "0..1"
+// SKIP: $NORMALMAPALPHAENVMAPMASK && $BASEALPHAENVMAPMASK
+// SKIP: $NORMALMAPALPHAENVMAPMASK && $ENVMAPMASK
+// SKIP: $BASEALPHAENVMAPMASK && $ENVMAPMASK
+// SKIP: $ENVMAP == 0 && ($ENVMAPMASK || $BASEALPHAENVMAPMASK || $NORMALMAPALPHAENVMAPMASK)
 #version 450
 // Loop bounds, specialised at run time to the scene's widest geometry row; the defaults are the
 // largest values allowed (validated at build time: 255 planes is one ps_3_0 loop, 768 triangles

@@ -30,6 +30,15 @@ const ShaderParamInfo kParams[kEnvmapParamCount] = {
     {"$p9_blendps30", "parallax9: a blended draw of this material needs ps_3_0", SHADER_PARAM_TYPE_INTEGER, "0"},
     {"$p9_blendplanes", "parallax9: blended convex/concave hull loop bound", SHADER_PARAM_TYPE_INTEGER, "0"},
     {"$p9_blendtriangles", "parallax9: blended concave loop bound", SHADER_PARAM_TYPE_INTEGER, "0"},
+    {"$envmapmask", "envmap mask: the reflection times its rgb", SHADER_PARAM_TYPE_TEXTURE, ""},
+    {"$envmapmasktransform", "$envmapmask texcoord transform (LightmappedGeneric)", SHADER_PARAM_TYPE_MATRIX,
+     "center .5 .5 scale 1 1 rotate 0 translate 0 0"},
+    {"$basealphaenvmapmask", "the reflection times 1 - the base texture's alpha", SHADER_PARAM_TYPE_BOOL, "0"},
+    {"$normalmapalphaenvmapmask", "the reflection times the $bumpmap's alpha", SHADER_PARAM_TYPE_BOOL, "0"},
+    {"$bumpmap", "normal map (its alpha for $normalmapalphaenvmapmask)", SHADER_PARAM_TYPE_TEXTURE, ""},
+    {"$envmapcontrast", "0 normal, 1 the reflection squared", SHADER_PARAM_TYPE_FLOAT, "0"},
+    {"$envmapsaturation", "1 normal, 0 the reflection's luminance", SHADER_PARAM_TYPE_FLOAT, "1"},
+    {"$fresnelreflection", "LightmappedGeneric: reflection at normal incidence (1: none)", SHADER_PARAM_TYPE_FLOAT, "1"},
 };
 
 // A var's VMT text when the material defines it (the shader's view of ReadEnvmapParallaxKeys' keys).

@@ -23,6 +23,16 @@ enum EnvmapParam {
   kBlendPs30,      // parallax9: 1 when a blended draw of the material needs ps_3_0
   kBlendPlanes,    // parallax9: blended ps_3_0 loop bounds (the material's draws' largest counts)
   kBlendTriangles,
+  // The reflection's shaping terms (docs/stdshaders.md "Envmap masks"; Source SDK 2013's
+  // lightmappedgeneric_dx9_helper.cpp and vertexlitgeneric_dx9_helper.cpp).
+  kEnvmapMask,
+  kEnvmapMaskTransform,  // LightmappedGeneric only: VertexLitGeneric reads the mask at the base uv
+  kBaseAlphaEnvmapMask,
+  kNormalMapAlphaEnvmapMask,
+  kBumpmap,
+  kEnvmapContrast,
+  kEnvmapSaturation,
+  kFresnelReflection,  // LightmappedGeneric only
   kEnvmapParamCount
 };
 const ShaderParamInfo& EnvmapParamInfo(int index);
@@ -30,6 +40,17 @@ const ShaderParamInfo& EnvmapParamInfo(int index);
 inline constexpr VertexFormat_t kStdVertexFormat = VERTEX_POSITION | VERTEX_NORMAL | VERTEX_TEXCOORD_SIZE(0, 2);
 inline constexpr Sampler_t kEnvmapSampler = SHADER_SAMPLER2;
 inline constexpr Sampler_t kGeometrySampler = SHADER_SAMPLER5;
+// Source binds $bumpmap at s4 (both shaders) and $envmapmask at s5 (LightmappedGeneric) or s4
+// (VertexLitGeneric); s5 is the geometry texture here, so the mask has s9 in both.
+inline constexpr Sampler_t kBumpmapSampler = SHADER_SAMPLER4;
+inline constexpr Sampler_t kEnvmapMaskSampler = SHADER_SAMPLER9;
+// Pixel registers of the reflection terms (shaders/common/ps_constants.inc): c4 fresnel as the
+// SDK's (0, 0, 1 - F, F), c19 $envmapcontrast, c20 $envmapsaturation; vertex c52-c53 the
+// $envmapmasktransform rows (Source's VERTEX_SHADER_SHADER_SPECIFIC_CONST_4).
+inline constexpr int kFresnelPixelRegister = 4;
+inline constexpr int kEnvmapContrastPixelRegister = 19;
+inline constexpr int kEnvmapSaturationPixelRegister = 20;
+inline constexpr int kEnvmapMaskTransformVertexRegister = 52;
 
 // A brush material's cubemap data: from the cubemap texture's ICubemapTexture when map load gave
 // it data (the compile step's VPD, a BSP's patched keys), else the material's VDC or Mapbase keys as ReadEnvmapParallaxKeys
@@ -65,6 +86,25 @@ inline constexpr int kLights20bPixelRegister = 11;
 inline constexpr int kLights30PixelRegister = 48;
 enum class InstanceCommands { kLighting, kLighting30, kModel, kModelEnvmap, kBlend20b, kBlend30 };
 const CommandBuffer& InstanceCommandBuffer(InstanceCommands which);
+
+// Which envmap mask a material draws with, by the SDK helpers' rules (envmapmask.cpp): the three
+// static combos (at most one set: the SDK's SKIPs make them exclusive) and whether the reflection
+// survives them (VertexLitGeneric drops $envmap for a mask it cannot use with a normal map).
+struct EnvmapMaskCombos {
+  bool envmap = false;
+  bool envmap_mask = false;
+  bool base_alpha = false;
+  bool normal_alpha = false;
+};
+enum class MaskRules { kLightmappedGeneric, kVertexLitGeneric };
+EnvmapMaskCombos ResolveEnvmapMask(IMaterialVar** params, bool envmap, MaskRules rules);
+// Loads $envmapmask and $bumpmap (for its alpha) when the material defines them.
+void LoadEnvmapMaskTextures(IMaterialVar** params, IShaderInit& init, const char* group);
+// Shadow: the mask and bumpmap samplers the combos read.
+void EnableMaskSamplers(IShaderShadow& shadow, const EnvmapMaskCombos& combos);
+// Dynamic: c4, c19, c20 (LightmappedGeneric's fast-path rule for contrast, saturation and
+// fresnel when `rules` says so), the mask transform at vertex c52-c53, the mask textures.
+void SetEnvmapTermConstants(IMaterialVar** params, IShaderDynamicAPI& api, const EnvmapMaskCombos& combos, MaskRules rules);
 
 // c0 tint, c1 eye, c2 lighting control; lighting from the instance (the world passes one too).
 void SetCommonPixelConstants(IMaterialVar** params, IShaderDynamicAPI& api, const ShaderDrawContext& context);

@@ -30,6 +30,7 @@ class LightmappedGenericShader final : public IShader {
   void InitShaderInstance(IMaterialVar** params, IShaderInit* init, const char* /*material*/, const char* group) override {
     init->LoadTexture(params[kBaseTexture], group);
     init->LoadCubeMap(params[kEnvmap], static_cast<int>(TEXTUREFLAGS_PARALLAX_CUBEMAP));
+    LoadEnvmapMaskTextures(params, *init, group);
   }
   void DrawElements(IMaterialVar** params, IShaderShadow* shadow, IShaderDynamicAPI* dynamic, const ShaderDrawContext& context) override {
     if (shadow != nullptr)
@@ -45,8 +46,10 @@ class LightmappedGenericShader final : public IShader {
     if (IsBlended(params, envmap)) return BlendShadow(params, shadow, params[kBlendPs30]->GetIntValue() != 0);
     const EnvmapParallaxData data = envmap ? BrushEnvmapParallax(params) : EnvmapParallaxData{};
     const bool ps30 = UsesPs30(data.mode);
+    const EnvmapMaskCombos masks = ResolveEnvmapMask(params, envmap, MaskRules::kLightmappedGeneric);
     EnableSamplers(shadow, envmap, ps30);
     EnableLightmapSampler(shadow);
+    EnableMaskSamplers(shadow, masks);
     // The lightmap coordinate (texcoord 1) is not required: a mesh without one is drawn lit per
     // pixel, since only the world's meshes, which carry it, come with a lightmap page.
     shadow.VertexShaderVertexFormat(kStdVertexFormat);
@@ -55,6 +58,9 @@ class LightmappedGenericShader final : public IShader {
       lightmappedgeneric_ps30_Static_Index index;
       index.SetENVMAP(envmap ? 1 : 0);
       index.SetMODE(data.mode);
+      index.SetENVMAPMASK(masks.envmap_mask ? 1 : 0);
+      index.SetBASEALPHAENVMAPMASK(masks.base_alpha ? 1 : 0);
+      index.SetNORMALMAPALPHAENVMAPMASK(masks.normal_alpha ? 1 : 0);
       shadow.SetPixelShader("lightmappedgeneric_ps30", index.GetIndex());
       const ITexture* geometry = GetCubemapInterface(params[kEnvmap]->GetTextureValue())->GetGeometryTexture();
       const CubemapParallaxParams& sample = GetCubemapInterface(params[kEnvmap]->GetTextureValue())->GetParallaxParams();
@@ -64,6 +70,9 @@ class LightmappedGenericShader final : public IShader {
       lightmappedgeneric_ps20b_Static_Index index;
       index.SetENVMAP(envmap ? 1 : 0);
       index.SetMODE(data.mode);
+      index.SetENVMAPMASK(masks.envmap_mask ? 1 : 0);
+      index.SetBASEALPHAENVMAPMASK(masks.base_alpha ? 1 : 0);
+      index.SetNORMALMAPALPHAENVMAPMASK(masks.normal_alpha ? 1 : 0);
       shadow.SetPixelShader("lightmappedgeneric_ps20b", index.GetIndex());
     }
   }
@@ -102,6 +111,8 @@ class LightmappedGenericShader final : public IShader {
     // which the shader still issues so the skip lands on it. Nothing is left for the shader to do.
     static_cast<void>(api.ExecuteCommandBuffer(data.static_commands.Buffer()));
     SetCommonPixelConstants(params, api, context);
+    SetEnvmapTermConstants(params, api, ResolveEnvmapMask(params, params[kEnvmap]->IsTexture(), MaskRules::kLightmappedGeneric),
+                           MaskRules::kLightmappedGeneric);
     api.SetVertexShaderIndex(0);
     const bool baked = context.instance != nullptr && context.instance->lightmap != INVALID_SHADERAPI_TEXTURE_HANDLE;
     api.SetPixelShaderIndex(PixelIndex(data.ps30, baked));

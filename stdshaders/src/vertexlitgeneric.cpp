@@ -19,29 +19,38 @@ class VertexLitGenericShader final : public IShader {
   void InitShaderInstance(IMaterialVar** params, IShaderInit* init, const char* /*material*/, const char* group) override {
     init->LoadTexture(params[kBaseTexture], group);
     init->LoadCubeMap(params[kEnvmap]);  // "env_cubemap" stays a name: the instance's cubemap is used
+    LoadEnvmapMaskTextures(params, *init, group);
   }
   void DrawElements(IMaterialVar** params, IShaderShadow* shadow, IShaderDynamicAPI* dynamic, const ShaderDrawContext& context) override {
-    const bool envmap = params[kEnvmap]->IsDefined() && *params[kEnvmap]->GetStringValue() != '\0';
+    const bool named = params[kEnvmap]->IsDefined() && *params[kEnvmap]->GetStringValue() != '\0';
+    const EnvmapMaskCombos masks = ResolveEnvmapMask(params, named, MaskRules::kVertexLitGeneric);
+    const bool envmap = masks.envmap;  // the helper drops $envmap for a mask a normal map excludes
     if (IsBlended(params, envmap)) {  // models are ps_3_0 already
       if (shadow != nullptr) BlendShadow(params, *shadow, true);
       else BlendDynamic(params, *dynamic, context, true);
     } else if (shadow != nullptr) {
       EnableSamplers(*shadow, envmap, envmap);
+      EnableMaskSamplers(*shadow, masks);
       shadow->VertexShaderVertexFormat(kStdVertexFormat);
       shadow->SetVertexShader("stdshaders_vs30", 0);
       vertexlitgeneric_ps30_Static_Index index;
       index.SetENVMAP(envmap ? 1 : 0);
+      index.SetENVMAPMASK(masks.envmap_mask ? 1 : 0);
+      index.SetBASEALPHAENVMAPMASK(masks.base_alpha ? 1 : 0);
+      index.SetNORMALMAPALPHAENVMAPMASK(masks.normal_alpha ? 1 : 0);
       shadow->SetPixelShader("vertexlitgeneric_ps30", index.GetIndex());
       shadow->SetPixelShaderSpecialization(LoopBoundConstants(params[kGeometryWidth]->GetIntValue()));
     } else {
-      Dynamic(params, *dynamic, context, envmap);
+      Dynamic(params, *dynamic, context, masks);
     }
     context.draw();
   }
 
  private:
-  static void Dynamic(IMaterialVar** params, IShaderDynamicAPI& api, const ShaderDrawContext& context, bool envmap) {
+  static void Dynamic(IMaterialVar** params, IShaderDynamicAPI& api, const ShaderDrawContext& context, const EnvmapMaskCombos& masks) {
+    const bool envmap = masks.envmap;
     SetCommonPixelConstants(params, api, context);
+    SetEnvmapTermConstants(params, api, masks, MaskRules::kVertexLitGeneric);
     api.SetVertexShaderIndex(0);
     api.SetPixelShaderIndex(0);
     if (context.instance == nullptr) {  // drawn without an instance: a fixed cubemap at most, uncorrected

@@ -13,15 +13,11 @@
 #include "engine/sky.h"
 #include "../materialsystem/vtf_writer.h"
 #include "render_fixture.h"
+#include "vmf_text.h"
 #include "scratch_dir.h"
 
 namespace p9 {
 namespace {
-
-void WriteText(const std::filesystem::path& path, const std::string& text) {
-  std::filesystem::create_directories(path.parent_path());
-  std::ofstream(path) << text;
-}
 
 // An 8x8 texture of `rgb` bytes whose top-left 4x4 quarter is white: the mark.
 void WriteMarkedFace(const std::filesystem::path& path, const std::array<int, 3>& rgb) {
@@ -31,37 +27,6 @@ void WriteMarkedFace(const std::filesystem::path& path, const std::array<int, 3>
       for (int c = 0; c < 3; ++c) image.At(x, y)[c] = x < 4 && y < 4 ? 1.0f : static_cast<float>(rgb[static_cast<std::size_t>(c)]) / 255.0f;
   for (int i = 0; i < 64; ++i) image.pixels[static_cast<std::size_t>(i) * 4 + 3] = 1.0f;
   ASSERT_EQ(WriteImageFile(path.string(), image), "");
-}
-
-// One axis-aligned box as VMF text (Hammer's plane point order, clockwise from outside).
-std::string BoxSolid(int id, glm::ivec3 lo, glm::ivec3 hi, const std::string& material) {
-  auto p = [](int x, int y, int z) { return "(" + std::to_string(x) + " " + std::to_string(y) + " " + std::to_string(z) + ")"; };
-  const std::string planes[6] = {p(lo.x, hi.y, hi.z) + " " + p(hi.x, hi.y, hi.z) + " " + p(hi.x, lo.y, hi.z),
-                                 p(lo.x, lo.y, lo.z) + " " + p(hi.x, lo.y, lo.z) + " " + p(hi.x, hi.y, lo.z),
-                                 p(lo.x, hi.y, hi.z) + " " + p(lo.x, lo.y, hi.z) + " " + p(lo.x, lo.y, lo.z),
-                                 p(hi.x, hi.y, lo.z) + " " + p(hi.x, lo.y, lo.z) + " " + p(hi.x, lo.y, hi.z),
-                                 p(hi.x, hi.y, hi.z) + " " + p(lo.x, hi.y, hi.z) + " " + p(lo.x, hi.y, lo.z),
-                                 p(hi.x, lo.y, lo.z) + " " + p(lo.x, lo.y, lo.z) + " " + p(lo.x, lo.y, hi.z)};
-  std::string out = "\tsolid\n\t{\n\t\t\"id\" \"" + std::to_string(id) + "\"\n";
-  for (int s = 0; s < 6; ++s)
-    out += "\t\tside\n\t\t{\n\t\t\t\"id\" \"" + std::to_string(id * 10 + s) + "\"\n\t\t\t\"plane\" \"" + planes[s] + "\"\n\t\t\t\"material\" \"" +
-           material + "\"\n\t\t\t\"uaxis\" \"[0 1 0 0] 0.25\"\n\t\t\t\"vaxis\" \"[0 0 -1 0] 0.25\"\n\t\t\t\"rotation\" \"0\"\n" +
-           "\t\t\t\"lightmapscale\" \"16\"\n\t\t\t\"smoothing_groups\" \"0\"\n\t\t}\n";
-  return out + "\t}\n";
-}
-
-std::string Vmf(const std::string& world_keys, const std::string& solids, const std::string& entities = "") {
-  return "world\n{\n\t\"id\" \"1\"\n\t\"classname\" \"worldspawn\"\n" + world_keys + solids + "}\n" + entities;
-}
-
-std::unique_ptr<Renderer> Open(const std::filesystem::path& dir, const std::string& vmf_text, Diagnostics& d) {
-  WriteText(dir / "map.vmf", vmf_text);
-  RenderSetup setup;
-  setup.input = dir / "map.vmf";
-  setup.games = {dir / "game"};
-  setup.cache = dir / "cache";
-  setup.cubemap_size = 16;
-  return Renderer::Open(setup, d);
 }
 
 Camera View(double pitch, double yaw) {

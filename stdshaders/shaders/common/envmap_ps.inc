@@ -1,7 +1,16 @@
 // The pixel shader of LightmappedGeneric and VertexLitGeneric: base texture x lighting (per pixel,
 // or LightmappedGeneric's LIGHTMAP combo: the baked page), plus the
-// cubemap reflection corrected by MODE (common/parallax_correct.inc) times $envmaptint.
+// cubemap reflection corrected by MODE (common/parallax_correct.inc), masked (ENVMAPMASK,
+// BASEALPHAENVMAPMASK, NORMALMAPALPHAENVMAPMASK), times $envmaptint, with $envmapcontrast,
+// $envmapsaturation and (LightmappedGeneric, P9_FRESNEL) $fresnelreflection, in the order of
+// Source SDK 2013's lightmappedgeneric_ps2_3_x.h and vertexlit_and_unlit_generic_ps2x.fxc.
 layout(binding = 0) uniform sampler2D BaseTexture;
+#if ENVMAPMASK
+layout(binding = 9) uniform sampler2D EnvmapMaskSampler;  // Source: s5 (LightmappedGeneric), s4 (VertexLitGeneric)
+#endif
+#if NORMALMAPALPHAENVMAPMASK
+layout(binding = 4) uniform sampler2D BumpmapSampler;
+#endif
 #if ENVMAP
 layout(binding = 2) uniform samplerCube EnvmapSampler;
 #endif
@@ -18,6 +27,12 @@ layout(binding = 1) uniform sampler2D LightmapSampler;
 layout(location = 3) in vec2 v_lightmapCoord;
 #define P9_BAKED_LIGHTING 1
 #endif
+#endif
+#ifdef P9_ENVMAPMASK_TRANSFORM
+layout(location = 4) in vec2 v_envmapMaskCoord;  // LightmappedGeneric: $envmapmasktransform applied
+#define P9_ENVMAPMASK_COORD v_envmapMaskCoord
+#else
+#define P9_ENVMAPMASK_COORD v_texcoord  // VertexLitGeneric reads the mask at the base uv
 #endif
 layout(location = 0) out vec4 out_color;
 
@@ -41,9 +56,30 @@ void main() {
   reflection = texture(EnvmapSampler, lookup.xyz).rgb * lookup.w;
   reflective = 1.0;
 #endif
+  vec3 specularFactor = vec3(1.0);
+  float alpha = base.a;
+#if NORMALMAPALPHAENVMAPMASK
+  // LightmappedGeneric samples the normal map at the base uv (GetBaseTextureAndNormal).
+  specularFactor *= texture(BumpmapSampler, v_texcoord).a;
+#endif
+#if ENVMAPMASK
+  specularFactor *= texture(EnvmapMaskSampler, P9_ENVMAPMASK_COORD).rgb;
+#endif
+#if BASEALPHAENVMAPMASK
+  specularFactor *= 1.0 - base.a;  // both SDK shaders invert the base alpha ("Reversing alpha blows!")
+  alpha = 1.0;                     // and no longer draw it as opacity
+#endif
+  vec3 specular = reflection * specularFactor * g_EnvmapTint.rgb;
+  specular = mix(specular, specular * specular, g_EnvmapContrast.xyz);
+  specular = mix(vec3(dot(specular, vec3(0.299, 0.587, 0.114))), specular, g_EnvmapSaturation.xyz);
+#ifdef P9_FRESNEL
+  // (1 - N.V)^5 x (1 - F) + F, c4 = (0, 0, 1 - F, F) (lightmappedgeneric_ps2_3_x.h).
+  float fresnel = pow(1.0 - dot(n, normalize(g_EyePos.xyz - v_worldPos)), 5.0);
+  specular *= fresnel * g_FresnelReflection.z + g_FresnelReflection.w;
+#endif
   // The analysis outputs (uniform selects: ps_2_b has no dynamic branches).
   float mode = g_OutputMode.x;
-  vec4 result = vec4(colour + reflection * g_EnvmapTint.rgb, base.a);
+  vec4 result = vec4(colour + specular, alpha);
   result = mode > 0.5 ? vec4(reflection, reflective) : result;
   result = mode > 1.5 ? vec4(v_worldPos, reflective) : result;
   result = mode > 2.5 ? vec4(n, reflective) : result;

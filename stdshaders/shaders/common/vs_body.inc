@@ -20,8 +20,14 @@ layout(std140, binding = 0) uniform VSConstants {
 #ifdef BLEND
   layout(offset = 256) vec4 cInfluence[3 * BLEND];
 #endif
+#ifdef P9_ENVMAPMASK_TRANSFORM
+  layout(offset = 832) vec4 cEnvmapMaskTransform[2];  // c52-c53: $envmapmasktransform rows u', v' (VERTEX_SHADER_SHADER_SPECIFIC_CONST_4)
+#endif
   layout(offset = 928) vec4 cModel[3];
 };
+#ifdef P9_ENVMAPMASK_TRANSFORM
+layout(location = 4) out vec2 v_envmapMaskCoord;
+#endif
 layout(location = 0) out vec3 v_worldPos;
 layout(location = 1) out vec3 v_worldNormal;
 #if defined(BLEND) && defined(LIGHTMAP)
@@ -55,6 +61,10 @@ void main() {
 #ifdef LIGHTMAP
   v_lightmapCoord = in_texcoord1;
 #endif
+#endif
+#ifdef P9_ENVMAPMASK_TRANSFORM
+  vec4 uv = vec4(in_texcoord0, 0.0, 1.0);  // Source's texture transforms act on (u, v, 0, 1)
+  v_envmapMaskCoord = vec2(dot(cEnvmapMaskTransform[0], uv), dot(cEnvmapMaskTransform[1], uv));
 #endif
 #ifdef BLEND
   vec4 w = vec4(v_worldPos, 1.0);

@@ -1,0 +1,200 @@
+// The reflection's shaping terms through LightmappedGeneric on the device, against values computed
+// here from the bytes the test writes: a wall at x = 64 facing the camera at the origin, a black
+// base texture (so the colour is the reflection alone, the map being fullbright without lights)
+// and a cube of one colour (so the reflection does not depend on its direction):
+// $envmapmask (a checker) and its transform, $basealphaenvmapmask (inverted, and dropped for a
+// base without alpha), $normalmapalphaenvmapmask, $envmapcontrast/$envmapsaturation under the
+// SDK's fast-path rule, and $fresnelreflection against (1 - N.V)^5 (1 - F) + F.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+
+#include <glm/geometric.hpp>
+#include <glm/trigonometric.hpp>
+
+#include "../materialsystem/vtf_writer.h"
+#include "materialsystem/textureflags.h"
+#include "render_fixture.h"
+#include "scratch_dir.h"
+#include "vmf_text.h"
+
+namespace p9 {
+namespace {
+
+constexpr int kSize = 64;
+// The cube's one colour: bytes 204, 102, 51, read as stored (environment maps are not decoded).
+constexpr double kCube[3] = {0.8, 0.4, 0.2};
+
+class MaterialsTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = test::ScratchDir("render_tests", std::string("materials_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::filesystem::create_directories(Materials());
+    test::VtfSpec cube;
+    cube.width = cube.height = 1;
+    cube.flags = TEXTUREFLAGS_ENVMAP;
+    test::Bytes faces;
+    for (int f = 0; f < 6; ++f) faces.U8(204), faces.U8(102), faces.U8(51), faces.U8(255);
+    test::SaveBytes((Materials() / "cube.vtf").string(), test::WriteVtf(cube, faces.data));
+    Texture("black", 0, 0, 0, 255, 0);
+  }
+  std::filesystem::path Materials() const { return dir_ / "game" / "materials" / "test"; }
+
+  // A 2x2 texture of one RGBA value (bytes), with `flags`.
+  void Texture(const std::string& name, std::uint32_t r, std::uint32_t g, std::uint32_t b, std::uint32_t a, std::uint32_t flags) {
+    test::VtfSpec spec;
+    spec.width = spec.height = 2;
+    spec.flags = flags;
+    test::Bytes texels;
+    for (int i = 0; i < 4; ++i) texels.U8(r), texels.U8(g), texels.U8(b), texels.U8(a);
+    test::SaveBytes((Materials() / (name + ".vtf")).string(), test::WriteVtf(spec, texels.data));
+  }
+
+  // An 8x8 mask of 4x4-texel cells, white where (cell u + cell v) is even, black elsewhere.
+  void CheckerMask() {
+    test::VtfSpec spec;
+    spec.width = spec.height = 8;
+    test::Bytes texels;
+    for (int y = 0; y < 8; ++y)
+      for (int x = 0; x < 8; ++x) {
+        const std::uint32_t v = (x / 4 + y / 4) % 2 == 0 ? 255 : 0;
+        texels.U8(v), texels.U8(v), texels.U8(v), texels.U8(255);
+      }
+    test::SaveBytes((Materials() / "checker.vtf").string(), test::WriteVtf(spec, texels.data));
+  }
+
+  // Renders the wall drawn with LightmappedGeneric and `keys` seen at `yaw`.
+  Image Render(const std::string& keys, double yaw = 0, const std::string& base = "test/black") {
+    WriteText(Materials() / "wall.vmt", "\"LightmappedGeneric\"\n{\n\t\"$basetexture\" \"" + base + "\"\n\t\"$envmap\" \"test/cube\"\n" + keys + "}\n");
+    Diagnostics d;
+    auto renderer = Open(dir_, Vmf("", BoxSolid(2, {64, -8192, -512}, {80, 8192, 512}, "test/wall", "32")), d);
+    EXPECT_NE(renderer, nullptr) << d.ToString();
+    EXPECT_EQ(d.ToString(), "") << "a clean load";
+    if (renderer == nullptr) return Image(1, 1);
+    Camera c;
+    c.angles = {0, yaw, 0};
+    c.width = c.height = kSize;
+    return renderer->Render(c, std::nullopt, false).image;
+  }
+
+  // The world point pixel (x, y) shows and the direction to it (fov 90, square, docs/camera.h).
+  static glm::dvec3 Direction(int x, int y, double yaw) {
+    const double r = glm::radians(yaw), ndc_x = (x + 0.5) / (kSize / 2.0) - 1, ndc_y = 1 - (y + 0.5) / (kSize / 2.0);
+    const glm::dvec3 forward(std::cos(r), std::sin(r), 0), right(std::sin(r), -std::cos(r), 0), up(0, 0, 1);
+    return forward + ndc_x * right + ndc_y * up;
+  }
+  static glm::dvec3 WallPoint(int x, int y, double yaw) {
+    const glm::dvec3 d = Direction(x, y, yaw);
+    return d * (64.0 / d.x);
+  }
+
+  void ExpectReflection(const Image& image, int x, int y, const std::function<double(double)>& expected, double tolerance, const char* what) {
+    for (int c = 0; c < 3; ++c)
+      EXPECT_NEAR(image.At(x, y)[c], expected(kCube[c]), tolerance) << what << " at pixel " << x << "," << y << " channel " << c;
+  }
+
+  std::filesystem::path dir_;
+};
+
+// The mask's cell at a wall point, or -1 within
+// one texel of a cell edge (where bilinear filtering blends the neighbour).
+// u = y / 64, v = -z / 64: Hammer's 32 units per texel over the size of the base texture (2x2),
+// which VBSP's texdata takes; the mask's 8x8 texels repeat over one unit of uv, 4-texel cells.
+int CheckerCell(const glm::dvec3& p, double u_shift = 0) {
+  const double u = p.y / 64 + u_shift, v = -p.z / 64;
+  const double cu = u * 2 - std::floor(u * 2), cv = v * 2 - std::floor(v * 2);  // position within a cell, 0..1
+  if (cu < 0.25 || cu > 0.75 || cv < 0.25 || cv > 0.75) return -1;
+  return (static_cast<int>(std::floor(u * 2)) + static_cast<int>(std::floor(v * 2))) % 2 == 0 ? 1 : 0;
+}
+
+TEST_F(MaterialsTest, NoMaskReflectsTheCubeEverywhere) {
+  const Image image = Render("");
+  for (int y = 4; y < kSize; y += 12)
+    for (int x = 4; x < kSize; x += 12) ExpectReflection(image, x, y, [](double s) { return s; }, 2e-3, "unmasked");
+}
+
+TEST_F(MaterialsTest, CheckerEnvmapMaskLeavesTheReflectionOnlyOnWhiteCells) {
+  CheckerMask();
+  const Image image = Render("\t\"$envmapmask\" \"test/checker\"\n");
+  int white = 0, black = 0;
+  for (int y = 0; y < kSize; ++y)
+    for (int x = 0; x < kSize; ++x) {
+      const int cell = CheckerCell(WallPoint(x, y, 0));
+      if (cell < 0) continue;
+      (cell == 1 ? white : black)++;
+      ExpectReflection(image, x, y, [cell](double s) { return cell * s; }, 2e-3, cell == 1 ? "white cell" : "black cell");
+    }
+  if (const char* dump = std::getenv("P9_DUMP_MASK"); dump != nullptr)
+    for (int y = 0; y < kSize; y += 2) {
+      std::string row, want;
+      for (int x = 0; x < kSize; x += 2) row += image.At(x, y)[0] > 0.4f ? '#' : '.', want += "x.#"[CheckerCell(WallPoint(x, y, 0)) + 1];
+      std::printf("%s   %s\n", row.c_str(), want.c_str());
+    }
+  EXPECT_GT(white, 100);
+  EXPECT_GT(black, 100);
+}
+
+// $envmapmasktransform moves the mask alone: half a tile along u swaps the cells.
+TEST_F(MaterialsTest, EnvmapMaskTransformMovesTheMask) {
+  CheckerMask();
+  const Image image = Render("\t\"$envmapmask\" \"test/checker\"\n\t\"$envmapmasktransform\" \"center 0 0 scale 1 1 rotate 0 translate .5 0\"\n");
+  for (int y = 0; y < kSize; ++y)
+    for (int x = 0; x < kSize; ++x)
+      if (const int cell = CheckerCell(WallPoint(x, y, 0), 0.5); cell >= 0)
+        ExpectReflection(image, x, y, [cell](double s) { return cell * s; }, 2e-3, "shifted cell");
+  const int unshifted = CheckerCell(WallPoint(8, 8, 0));
+  ASSERT_GE(unshifted, 0);
+  EXPECT_EQ(CheckerCell(WallPoint(8, 8, 0), 0.5), 1 - unshifted) << "the half-tile shift swaps the cell";
+}
+
+// LightmappedGeneric multiplies by 1 - base alpha (lightmappedgeneric_ps2_3_x.h: "Reversing alpha
+// blows!"), so alpha 64 leaves 191/255 of the reflection.
+TEST_F(MaterialsTest, BaseAlphaEnvmapMaskIsInverted) {
+  Texture("black_alpha", 0, 0, 0, 64, TEXTUREFLAGS_EIGHTBITALPHA);
+  const Image image = Render("\t\"$basealphaenvmapmask\" \"1\"\n", 0, "test/black_alpha");
+  ExpectReflection(image, 32, 32, [](double s) { return s * (1 - 64.0 / 255); }, 2e-3, "1 - base alpha");
+  EXPECT_FLOAT_EQ(image.At(32, 32)[3], 1.0f) << "the base alpha is no longer opacity";
+}
+
+// Both helpers clear the flag for a base texture without an alpha channel: the same texels,
+// without EIGHTBITALPHA, reflect fully.
+TEST_F(MaterialsTest, BaseAlphaEnvmapMaskNeedsABaseWithAlpha) {
+  Texture("black_opaque", 0, 0, 0, 64, 0);
+  const Image image = Render("\t\"$basealphaenvmapmask\" \"1\"\n", 0, "test/black_opaque");
+  ExpectReflection(image, 32, 32, [](double s) { return s; }, 2e-3, "flag cleared");
+}
+
+TEST_F(MaterialsTest, NormalMapAlphaEnvmapMask) {
+  Texture("normal_alpha", 128, 128, 255, 64, TEXTUREFLAGS_NORMAL | TEXTUREFLAGS_EIGHTBITALPHA);
+  const Image image = Render("\t\"$bumpmap\" \"test/normal_alpha\"\n\t\"$normalmapalphaenvmapmask\" \"1\"\n");
+  ExpectReflection(image, 32, 32, [](double s) { return s * 64.0 / 255; }, 2e-3, "normal map alpha");
+}
+
+// Contrast lerps towards the square, saturation from the luminance (0.299, 0.587, 0.114); under
+// LightmappedGeneric's fast path a contrast other than 0 or 1 with saturation 1 has no effect.
+TEST_F(MaterialsTest, ContrastAndSaturationFollowTheFastPathRule) {
+  ExpectReflection(Render("\t\"$envmapcontrast\" \".5\"\n"), 32, 32, [](double s) { return s; }, 2e-3, "fast path: contrast .5 ignored");
+  ExpectReflection(Render("\t\"$envmapcontrast\" \"1\"\n"), 32, 32, [](double s) { return s * s; }, 2e-3, "contrast 1: squared");
+  const Image both = Render("\t\"$envmapcontrast\" \".5\"\n\t\"$envmapsaturation\" \".5\"\n");
+  double contrasted[3], grey = 0;
+  for (int c = 0; c < 3; ++c) contrasted[c] = 0.5 * (kCube[c] + kCube[c] * kCube[c]);
+  grey = 0.299 * contrasted[0] + 0.587 * contrasted[1] + 0.114 * contrasted[2];
+  for (int c = 0; c < 3; ++c) EXPECT_NEAR(both.At(32, 32)[c], 0.5 * (grey + contrasted[c]), 2e-3) << "channel " << c;
+}
+
+// (1 - N.V)^5 (1 - F) + F, N.V from the pixel's own view direction: F at normal incidence, more
+// towards grazing.
+TEST_F(MaterialsTest, FresnelReflectionAtNormalAndGrazingIncidence) {
+  for (const double yaw : {0.0, 75.0}) {
+    const Image image = Render("\t\"$fresnelreflection\" \".5\"\n", yaw);
+    for (const int x : {24, 32, 56}) {  // at yaw 75, x = 24 looks along the wall: N.V = 0.03
+      const glm::dvec3 d = glm::normalize(Direction(x, 32, yaw));
+      const double fresnel = std::pow(1 - d.x, 5) * 0.5 + 0.5;  // N = (-1, 0, 0), V = -d
+      ExpectReflection(image, x, 32, [fresnel](double s) { return s * fresnel; }, 2e-3, yaw == 0 ? "near normal" : "grazing");
+    }
+  }
+}
+
+}  // namespace
+}  // namespace p9
