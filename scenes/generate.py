@@ -252,6 +252,10 @@ TRIGGER = "TOOLS/TOOLSTRIGGER"
 SKIP = "TOOLS/TOOLSSKIP"
 FLOOR = "PARALLAX9/FLOOR_MIRROR"
 CEILING = "Parallax9/Ceiling"
+FLOOR_TILES = "PARALLAX9/FLOOR_TILES"
+FLOOR_PAINTED = "PARALLAX9/FLOOR_PAINTED"
+FLOOR_FRESNEL = "PARALLAX9/FLOOR_FRESNEL"
+FLOOR_GREY = "PARALLAX9/FLOOR_GREY"
 
 
 def wall_material(label):
@@ -648,7 +652,32 @@ def two_rooms():
     return m, [(sample_name(samples[0]), "aabb"), (sample_name(samples[1]), "aabb")]
 
 
-SCENES = [box_room, rotated_room, hex_room, l_room, curved_corridor, props_room, two_rooms]
+def materials_room():
+    m = Map("materials_room", "the box room with its floor in four reflective materials, one per quadrant (issue 26): "
+                              "$envmapmask tiles whose grout does not shine (south-west), $basealphaenvmapmask painted "
+                              "metal (south-east), $fresnelreflection (north-east), $envmapcontrast and $envmapsaturation "
+                              "(north-west); a sphere whose VertexLitGeneric $envmapmask reflects in stripes")
+    h = 256
+    plan = rect(-256, -192, 256, 192)
+    m.world_solids += walls(plan, h, ["S", "E", "N", "W"])
+    axes = floor_axes(0, origin=plan[0])
+    for piece, material in ((rect(-256, -192, 0, 0), FLOOR_TILES), (rect(0, -192, 256, 0), FLOOR_PAINTED),
+                            (rect(0, 0, 256, 192), FLOOR_FRESNEL), (rect(-256, 0, 0, 192), FLOOR_GREY)):
+        m.world_solids.append(prism(piece, -WALL, 0, {"default": Face(NODRAW), "top": Face(material, *axes)}))
+    m.world_solids.append(ceiling_slab(plan, h, axes))
+    m.entities.append(volume_entity("room_volume", [volume_solid(plan, h)]))
+    sample = (-64, 64, 64)
+    m.entities.append(cubemap(sample, "room_volume", size=8))
+    m.entities.append(Entity("prop_static", [("model", "models/parallax9/sphere_striped.obj"), ("angles", "0 0 0"), ("skin", "0"),
+                                             ("solid", "6"), ("modelscale", "1"), ("origin", "0 0 0")]))
+    m.entities += [light((0, 0, 224)), light((-160, 96, 200), "255 255 255 120")]
+    m.entities.append(player_start((0, -160, 64), (0, 192, 0)))
+    m.entities.append(camera("point_camera", "view_main", (0, -184, 176), (0, 48, 0)))
+    m.entities.append(camera("info_target", "view_grazing", (-240, -176, 40), (200, 160, 0)))
+    return m, [(sample_name(sample), "aabb")]
+
+
+SCENES = [box_room, rotated_room, hex_room, l_room, curved_corridor, props_room, two_rooms, materials_room]
 
 # --------------------------------------------------------------------------------------------
 # Textures: PNG (zlib + struct) drawn with a tiny built-in 5x7 bitmap font.
@@ -719,13 +748,18 @@ class Image:
                         self.fill_rect(x0 + c * cell - grow, y0 + r * cell - grow, x0 + (c + 1) * cell + grow,
                                        y0 + (r + 1) * cell + grow, pass_colour)
 
-    def png(self, path):
-        raw = b"".join(b"\x00" + bytes(row) for row in self.px)
+    def png(self, path, alpha=None):
+        """RGB, or RGBA with `alpha` rows of 0..255 values."""
+        if alpha is None:
+            raw = b"".join(b"\x00" + bytes(row) for row in self.px)
+        else:
+            raw = b"".join(b"\x00" + bytes(v for x in range(self.w) for v in row[3 * x:3 * x + 3] + [a[x]])
+                           for row, a in zip(self.px, alpha))
 
         def chunk(tag, data):
             return struct.pack(">I", len(data)) + tag + data + struct.pack(">I", zlib.crc32(tag + data) & 0xFFFFFFFF)
 
-        data = (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", self.w, self.h, 8, 2, 0, 0, 0)) +
+        data = (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", self.w, self.h, 8, 2 if alpha is None else 6, 0, 0, 0)) +
                 chunk(b"IDAT", zlib.compress(raw, 9)) + chunk(b"IEND", b""))
         os.makedirs(os.path.dirname(path), exist_ok=True)
         with open(path, "wb") as f:
@@ -788,6 +822,37 @@ def floor_texture():
     # A small arrow in the first cell pointing to +u, and one pointing to -v (north in top view).
     arrow_right(img, 40, 44, 20, 12, major)
     arrow_up(img, 12, 36, 12, 20, major)
+    return img
+
+
+def tiles_mask_texture():
+    """White tiles, black grout on the floor texture's 32-texel grid: only the tiles reflect."""
+    img = Image(256, 256, (255, 255, 255))
+    for k in range(0, 256, 32):
+        img.fill_rect(k, 0, k + 4, 256, (0, 0, 0))
+        img.fill_rect(0, k, 256, k + 4, (0, 0, 0))
+    return img
+
+
+def painted_metal_texture():
+    """Painted patches (alpha 255: no reflection under $basealphaenvmapmask, which inverts the
+    alpha) on bare metal (alpha 0: a full reflection; its colour is black once the loader
+    associates the alpha)."""
+    img = Image(256, 256, (90, 92, 98))
+    alpha = [[0] * 256 for _ in range(256)]
+    for x0, y0, x1, y1, c in ((16, 16, 112, 80, (200, 90, 40)), (144, 40, 240, 120, (60, 140, 70)),
+                              (40, 144, 136, 232, (55, 85, 165)), (168, 168, 232, 240, (190, 160, 50))):
+        img.fill_rect(x0, y0, x1, y1, c)
+        for y in range(y0, y1):
+            alpha[y][x0:x1] = [255] * (x1 - x0)
+    return img, alpha
+
+
+def stripes_mask_texture():
+    """Horizontal stripes for the sphere's VertexLitGeneric $envmapmask (read at the base uv)."""
+    img = Image(64, 64, (0, 0, 0))
+    for k in range(0, 64, 16):
+        img.fill_rect(0, k, 64, k + 8, (255, 255, 255))
     return img
 
 
@@ -895,6 +960,21 @@ def write_materials():
     write_text(os.path.join(mat, "parallax9", "floor_mirror.vmt"),
                vmt("LightmappedGeneric", [("$basetexture", "parallax9/floor_mirror"), ("$envmap", "env_cubemap"),
                                           ("$envmaptint", "[.6 .6 .6]"), ("$surfaceprop", "tile")]))
+    tiles_mask_texture().png(os.path.join(mat, "parallax9", "tiles_mask.png"))
+    painted, painted_alpha = painted_metal_texture()
+    painted.png(os.path.join(mat, "parallax9", "painted_metal.png"), painted_alpha)
+    stripes_mask_texture().png(os.path.join(mat, "parallax9", "stripes_mask.png"))
+    floor = [("$basetexture", "parallax9/floor_mirror"), ("$envmap", "env_cubemap")]
+    for name, keys in (("floor_tiles", floor + [("$envmapmask", "parallax9/tiles_mask"), ("$envmaptint", "[.8 .8 .8]")]),
+                       ("floor_painted", [("$basetexture", "parallax9/painted_metal"), ("$envmap", "env_cubemap"),
+                                          ("$basealphaenvmapmask", "1"), ("$envmaptint", "[.8 .8 .8]")]),
+                       ("floor_fresnel", floor + [("$fresnelreflection", ".1")]),
+                       ("floor_grey", floor + [("$envmaptint", "[.8 .8 .8]"), ("$envmapcontrast", ".5"), ("$envmapsaturation", "0")])):
+        write_text(os.path.join(mat, "parallax9", name + ".vmt"), vmt("LightmappedGeneric", keys + [("$surfaceprop", "metal")]))
+    write_text(os.path.join(mat, "parallax9", "prop_striped.vmt"),
+               vmt("VertexLitGeneric", [("$basetexture", "parallax9/prop_sphere"), ("$envmap", "env_cubemap"),
+                                        ("$envmapmask", "parallax9/stripes_mask"), ("$envmaptint", "[.8 .8 .8]"),
+                                        ("$surfaceprop", "metal")]))
     ceiling_texture().png(os.path.join(mat, "parallax9", "ceiling.png"))
     write_text(os.path.join(mat, "parallax9", "ceiling.vmt"),
                vmt("LightmappedGeneric", [("$basetexture", "parallax9/ceiling"), ("$surfaceprop", "plaster")]))
@@ -1010,9 +1090,11 @@ def write_models():
                                                       *box_model()))
     write_text(os.path.join(out, "torus.obj"), obj_text("torus", "torus about Z, radii 32 and 12, centred on the origin",
                                                         "parallax9/prop_torus", *torus_model()))
+    write_text(os.path.join(out, "sphere_striped.obj"), obj_text("sphere_striped", "the sphere with the striped-mask material",
+                                                                  "parallax9/prop_striped", *sphere_model()))
     mtl = ["# parallax9.mtl: names only; the engine reads materials/NAME.vmt for `usemtl NAME`.",
            "# Generated by %s." % GENERATOR]
-    for name in ("parallax9/prop_sphere", "parallax9/prop_box", "parallax9/prop_torus"):
+    for name in ("parallax9/prop_sphere", "parallax9/prop_box", "parallax9/prop_torus", "parallax9/prop_striped"):
         mtl += ["newmtl %s" % name, "Kd 1 1 1"]
     write_text(os.path.join(out, "parallax9.mtl"), "\n".join(mtl) + "\n")
 

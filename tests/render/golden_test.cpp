@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cctype>
 
+#include "bitmap/contactsheet.h"
 #include "bitmap/imageio.h"
 #include "render_fixture.h"
 
@@ -62,8 +63,46 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(SceneCase{"box_room", "view_main", {kAuto, kNone, ParallaxMode::kSphere, ParallaxMode::kObb}},
                       SceneCase{"rotated_room", "view_main", {kAuto, kNone}}, SceneCase{"hex_room", "view_main", {kAuto, kNone}},
                       SceneCase{"l_room", "view_main", {kAuto, kNone}}, SceneCase{"curved_corridor", "view_main", {kAuto, kNone}},
-                      SceneCase{"props_room", "view_main", {kAuto, kNone}}),
+                      SceneCase{"props_room", "view_main", {kAuto, kNone}}, SceneCase{"materials_room", "view_main", {kAuto, kNone}}),
     [](const auto& param_info) { return std::string(param_info.param.scene); });
+
+// materials_room's labelled sheet (docs/stdshaders.md "Envmap masks" shows it): its two views
+// with correction and the main view without, compared as an 8-bit PNG like the goldens above.
+TEST(MaterialsRoomSheet, MatchesTheGoldenSheet) {
+  auto renderer = test::OpenScene("materials_room");
+  ASSERT_NE(renderer, nullptr);
+  auto view = [&](const char* camera, std::optional<ParallaxMode> mode) {
+    return DisplayEncode(renderer->Render(test::SceneCamera(*renderer, camera), mode, false).image);
+  };
+  ContactSheetLayout layout;
+  layout.title = "materials_room: reflections shaped by the material (LightmappedGeneric floor quadrants, VertexLitGeneric sphere)";
+  layout.columns = 3;
+  layout.text_px = 12;
+  layout.panels = {{view("view_main", std::nullopt), {"view_main, aabb correction"}},
+                   {view("view_main", ParallaxMode::kNone), {"view_main, no correction"}},
+                   {view("view_grazing", std::nullopt), {"view_grazing: fresnel (NE, far right) rises towards grazing"}}};
+  layout.key.title = "Floor quadrants (view_main: south at the bottom)";
+  layout.key.lines = {"SW (front left): $envmapmask, black grout does not reflect",
+                      "SE (front right): $basealphaenvmapmask, painted patches (alpha 255) do not reflect, bare metal does",
+                      "NE (back right): $fresnelreflection .1: weak at normal incidence, strong at grazing",
+                      "NW (back left): $envmapcontrast .5, $envmapsaturation 0: a grey, darker reflection",
+                      "sphere: VertexLitGeneric $envmapmask at the base uv: stripes"};
+  const ContactSheet sheet = RenderContactSheet(layout);
+  ASSERT_EQ(sheet.error, "");
+  const auto golden = test::SourceDir() / "tests" / "golden" / "sheets" / "materials_room.png";
+  if (std::getenv("P9_UPDATE_GOLDEN") != nullptr) {
+    ASSERT_EQ(WriteImageFile(golden.string(), sheet.image), "");
+    return;
+  }
+  Image expected, stored;
+  ASSERT_EQ(ReadImageFile(golden.string(), expected), "") << "missing golden " << golden << "; run scripts/rebaseline";
+  const auto out = test::BinaryDir() / "test-output" / "golden" / "sheets";
+  ASSERT_EQ(WriteImageFile((out / "materials_room.actual.png").string(), sheet.image), "");
+  ASSERT_EQ(ReadImageFile((out / "materials_room.actual.png").string(), stored), "");
+  const ImageDifference diff = CompareImages(stored, expected, kTolerance);
+  EXPECT_FALSE(diff.size_mismatch);
+  EXPECT_LE(diff.failing_pixels, kFailingFraction * stored.width * stored.height) << "max " << diff.max_error << "; actual in " << out;
+}
 
 TEST(SceneRender, CorrectionChangesTheReflectionAndOnlyTheReflection) {
   auto renderer = test::OpenScene("box_room");

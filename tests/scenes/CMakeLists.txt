@@ -49,9 +49,14 @@ p9_scene(props_room "16 entities, 15 solids (15 compiled), 90 sides, 2 cubemap s
 p9_scene(two_rooms "12 entities, 14 solids (14 compiled), 84 sides, 2 cubemap samples"
   "14 brushes, 2 cubemap samples, 0 geometry rows, 1 patched materials"
   "c256_256_128: aabb" "c848_256_96: aabb")
+# Issue 26's materials: four masked / fresnel floor materials (patched once each) and a striped prop.
+p9_scene(materials_room "8 entities, 10 solids (10 compiled), 60 sides, 1 cubemap samples"
+  "10 brushes, 1 cubemap samples, 0 geometry rows, 4 patched materials"
+  "c-64_64_64: aabb")
 
 # The props' models: every `usemtl` names an installed material with its texture.
 p9_cli_test(NAME scenes.materials.models WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_scene_files.sh $<TARGET_FILE:parallax9> scenes/game
     scenes/game/models/parallax9/sphere.obj scenes/game/models/parallax9/box.obj scenes/game/models/parallax9/torus.obj
-  OUTPUT "^ok: 3 materials" NOT_OUTPUT "error|missing|resolve")
+    scenes/game/models/parallax9/sphere_striped.obj
+  OUTPUT "^ok: 4 materials" NOT_OUTPUT "error|missing|resolve")
