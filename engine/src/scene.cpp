@@ -22,7 +22,8 @@ namespace p9 {
 namespace {
 
 constexpr VertexFormat_t kModelFormat = VERTEX_POSITION | VERTEX_NORMAL | VERTEX_TEXCOORD_SIZE(0, 2);
-constexpr VertexFormat_t kWorldFormat = kModelFormat | VERTEX_TEXCOORD_SIZE(1, 2);  // + the lightmap coordinate
+// + the lightmap coordinate, and the tangent frame $bumpmap is read in (WorldVertex::tangent)
+constexpr VertexFormat_t kWorldFormat = kModelFormat | VERTEX_TANGENT | VERTEX_TEXCOORD_SIZE(1, 2);
 
 struct Batch {
   std::vector<std::array<glm::vec3, 3>> triangles;  // world space, kept for ray tracing
@@ -97,8 +98,8 @@ MeshHandle UploadWorldBatch(IShaderAPI& api, const WorldMesh& mesh, const MeshBa
       auto [it, added] = remap.emplace(std::make_tuple(index, lightmap.x, lightmap.y), static_cast<std::uint32_t>(remap.size()));
       if (added) {
         const WorldVertex& v = mesh.vertices[index];
-        desc.vertices.insert(desc.vertices.end(), {v.position.x, v.position.y, v.position.z, v.normal.x, v.normal.y, v.normal.z, v.uv.x, v.uv.y,
-                                                   lightmap.x, lightmap.y});
+        desc.vertices.insert(desc.vertices.end(), {v.position.x, v.position.y, v.position.z, v.normal.x, v.normal.y, v.normal.z, v.tangent.x,
+                                                   v.tangent.y, v.tangent.z, v.tangent.w, v.uv.x, v.uv.y, lightmap.x, lightmap.y});
       }
       desc.indices.push_back(it->second);
     }

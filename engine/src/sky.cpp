@@ -15,7 +15,7 @@ namespace p9 {
 namespace {
 
 constexpr VertexFormat_t kSkyFormat = VERTEX_POSITION | VERTEX_NORMAL | VERTEX_TEXCOORD_SIZE(0, 2);
-constexpr VertexFormat_t kRoomFormat = kSkyFormat | VERTEX_TEXCOORD_SIZE(1, 2);  // + the lightmap coordinate, as the world's
+constexpr VertexFormat_t kRoomFormat = kSkyFormat | VERTEX_TANGENT | VERTEX_TEXCOORD_SIZE(1, 2);  // + the tangent and lightmap coordinate, as the world's
 constexpr std::int32_t kContentsSolid = 1;  // CONTENTS_SOLID (public/bspflags.h)
 
 // The six materials of `name`, or the first that is missing.
@@ -251,7 +251,7 @@ void SkyBox::UploadFaces() {
   }
 }
 
-// One mesh per material batch in the world's vertex layout (position, normal, uv, lightmap uv).
+// One mesh per material batch in the world's vertex layout (position, normal, tangent, uv, lightmap uv).
 void SkyBox::UploadRoom(std::shared_ptr<const Skybox3D> room) {
   const WorldMesh& mesh = room->mesh;
   for (const MeshBatch& batch : mesh.batches) {
@@ -260,7 +260,8 @@ void SkyBox::UploadRoom(std::shared_ptr<const Skybox3D> room) {
     for (std::uint32_t i = batch.first_index; i < batch.first_index + batch.index_count; ++i) {
       const WorldVertex& v = mesh.vertices[mesh.indices[i]];
       const glm::vec2 lm = room->lightmap_uvs.empty() ? glm::vec2(0.0f) : room->lightmap_uvs[i / 3][i % 3];
-      desc.vertices.insert(desc.vertices.end(), {v.position.x, v.position.y, v.position.z, v.normal.x, v.normal.y, v.normal.z, v.uv.x, v.uv.y, lm.x, lm.y});
+      desc.vertices.insert(desc.vertices.end(), {v.position.x, v.position.y, v.position.z, v.normal.x, v.normal.y, v.normal.z, v.tangent.x, v.tangent.y,
+                                                 v.tangent.z, v.tangent.w, v.uv.x, v.uv.y, lm.x, lm.y});
       desc.indices.push_back(i - batch.first_index);
     }
     IMaterial* material = materials_.FindMaterial(batch.material, TEXTURE_GROUP_WORLD);

@@ -12,6 +12,12 @@
 // SKIP: $NORMALMAPALPHAENVMAPMASK && $ENVMAPMASK
 // SKIP: $BASEALPHAENVMAPMASK && $ENVMAPMASK
 // SKIP: $ENVMAP == 0 && ($ENVMAPMASK || $BASEALPHAENVMAPMASK || $NORMALMAPALPHAENVMAPMASK)
+// $bumpmap bends the reflection (and the fresnel) through the face's tangent frame; the SDK's
+// SKIPs keep the texture and base-alpha masks off a bumped material.
+// STATIC: "BUMPMAP" "0..1"
+// SKIP: $BUMPMAP && !$ENVMAP
+// SKIP: $ENVMAPMASK && $BUMPMAP
+// SKIP: $BASEALPHAENVMAPMASK && $BUMPMAP
 // LIGHTMAP 1: the world's baked lighting at s1 (engine/lightmap.h), 0: per pixel from the lights.
 // DYNAMIC: "LIGHTMAP" "0..1"
 #version 450

@@ -95,10 +95,11 @@ struct EnvmapMaskCombos {
   bool envmap_mask = false;
   bool base_alpha = false;
   bool normal_alpha = false;
+  bool bump = false;  // LightmappedGeneric: $bumpmap bends the reflection (BUMPMAP combo)
 };
 enum class MaskRules { kLightmappedGeneric, kVertexLitGeneric };
 EnvmapMaskCombos ResolveEnvmapMask(IMaterialVar** params, bool envmap, MaskRules rules);
-// Loads $envmapmask and $bumpmap (for its alpha) when the material defines them.
+// Loads $envmapmask and $bumpmap when the material defines them.
 void LoadEnvmapMaskTextures(IMaterialVar** params, IShaderInit& init, const char* group);
 // Shadow: the mask and bumpmap samplers the combos read.
 void EnableMaskSamplers(IShaderShadow& shadow, const EnvmapMaskCombos& combos);

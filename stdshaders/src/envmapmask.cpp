@@ -34,6 +34,7 @@ EnvmapMaskCombos ResolveEnvmapMask(IMaterialVar** params, bool envmap, MaskRules
     c.envmap_mask = mask && !bump;
     c.base_alpha = base_alpha && !bump;
     c.normal_alpha = normal_alpha;
+    c.bump = bump;  // models have no tangents yet: VertexLitGeneric keeps its vertex normal
   } else {
     // A normal map's alpha replaces the other masks; a normal map with $basealphaenvmapmask or
     // $envmapmask and without $normalmapalphaenvmapmask loses its $envmap ("Must use
@@ -47,7 +48,7 @@ EnvmapMaskCombos ResolveEnvmapMask(IMaterialVar** params, bool envmap, MaskRules
   // precedence for a material with both (no such combo exists); here the texture mask wins.
   if (c.envmap_mask || c.normal_alpha) c.base_alpha = false;
   if (c.normal_alpha) c.envmap_mask = false;
-  if (!c.envmap) c.envmap_mask = c.base_alpha = c.normal_alpha = false;
+  if (!c.envmap) c.envmap_mask = c.base_alpha = c.normal_alpha = c.bump = false;
   return c;
 }
 
@@ -62,7 +63,7 @@ void EnableMaskSamplers(IShaderShadow& shadow, const EnvmapMaskCombos& combos) {
     shadow.EnableTexture(kEnvmapMaskSampler, true);
     shadow.SetSamplerState(kEnvmapMaskSampler, linear);
   }
-  if (combos.normal_alpha) {
+  if (combos.normal_alpha || combos.bump) {
     shadow.EnableTexture(kBumpmapSampler, true);
     shadow.SetSamplerState(kBumpmapSampler, linear);
   }
@@ -96,7 +97,7 @@ void SetEnvmapTermConstants(IMaterialVar** params, IShaderDynamicAPI& api, const
   const float rows[8] = {m[0], m[1], m[2], m[3], m[4], m[5], m[6], m[7]};
   api.SetVertexShaderConstant(kEnvmapMaskTransformVertexRegister, rows, 2);
   if (combos.envmap_mask) api.BindTexture(kEnvmapMaskSampler, params[kEnvmapMask]->GetTextureValue()->GetTextureHandle());
-  if (combos.normal_alpha) api.BindTexture(kBumpmapSampler, params[kBumpmap]->GetTextureValue()->GetTextureHandle());
+  if (combos.normal_alpha || combos.bump) api.BindTexture(kBumpmapSampler, params[kBumpmap]->GetTextureValue()->GetTextureHandle());
 }
 
 }  // namespace p9::stdshaders

@@ -51,7 +51,8 @@ class LightmappedGenericShader final : public IShader {
     EnableLightmapSampler(shadow);
     EnableMaskSamplers(shadow, masks);
     // The lightmap coordinate (texcoord 1) is not required: a mesh without one is drawn lit per
-    // pixel, since only the world's meshes, which carry it, come with a lightmap page.
+    // pixel, since only the world's meshes, which carry it, come with a lightmap page. Nor is the
+    // tangent: only a bumped material reads it, and every world mesh carries one.
     shadow.VertexShaderVertexFormat(kStdVertexFormat);
     shadow.SetVertexShader(ps30 ? "lightmappedgeneric_vs30" : "lightmappedgeneric_vs20", 0);
     if (ps30) {
@@ -61,6 +62,7 @@ class LightmappedGenericShader final : public IShader {
       index.SetENVMAPMASK(masks.envmap_mask ? 1 : 0);
       index.SetBASEALPHAENVMAPMASK(masks.base_alpha ? 1 : 0);
       index.SetNORMALMAPALPHAENVMAPMASK(masks.normal_alpha ? 1 : 0);
+      index.SetBUMPMAP(masks.bump ? 1 : 0);
       shadow.SetPixelShader("lightmappedgeneric_ps30", index.GetIndex());
       const ITexture* geometry = GetCubemapInterface(params[kEnvmap]->GetTextureValue())->GetGeometryTexture();
       const CubemapParallaxParams& sample = GetCubemapInterface(params[kEnvmap]->GetTextureValue())->GetParallaxParams();
@@ -73,6 +75,7 @@ class LightmappedGenericShader final : public IShader {
       index.SetENVMAPMASK(masks.envmap_mask ? 1 : 0);
       index.SetBASEALPHAENVMAPMASK(masks.base_alpha ? 1 : 0);
       index.SetNORMALMAPALPHAENVMAPMASK(masks.normal_alpha ? 1 : 0);
+      index.SetBUMPMAP(masks.bump ? 1 : 0);
       shadow.SetPixelShader("lightmappedgeneric_ps20b", index.GetIndex());
     }
   }

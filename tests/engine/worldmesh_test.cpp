@@ -75,6 +75,32 @@ TEST(WorldMesh, TextureCoordinatesFollowSourcesAxesScaleShiftAndTextureSize) {
   EXPECT_TRUE(checked_floor);
 }
 
+// The tangent frame of mathlib/bumpvects.cpp's GetBumpNormals, by hand: the top (u +x, v -y,
+// normal +z: s x t = -z, left-handed) gets tangent +x and sign -1; the +x side (u +y, v -z, normal
+// +x: s x t = -x, left-handed too) tangent +y, sign -1; the -x side of the same axes is right-handed.
+TEST(WorldMesh, TangentsAreTheTextureSAxisWithSourcesHandedness) {
+  EXPECT_EQ(SideTangent({1, 0, 0}, {0, -1, 0}, {0, 0, 1}), glm::vec4(1, 0, 0, -1));
+  EXPECT_EQ(SideTangent({0, 1, 0}, {0, 0, -1}, {1, 0, 0}), glm::vec4(0, 1, 0, -1));
+  EXPECT_EQ(SideTangent({0, 1, 0}, {0, 0, -1}, {-1, 0, 0}), glm::vec4(0, 1, 0, 1));
+  // An s axis not in the face's plane is projected onto it and normalised: (1, 0, 1) on the top -> +x.
+  const glm::vec4 projected = SideTangent({1, 0, 1}, {0, -1, 0}, {0, 0, 1});
+  EXPECT_NEAR(projected.x, 1.0f, 1e-6f);
+  EXPECT_NEAR(projected.z, 0.0f, 1e-6f);
+  // An s axis along the normal still gives a unit tangent in the plane, never zero.
+  const glm::vec4 degenerate = SideTangent({0, 0, 1}, {0, -1, 0}, {0, 0, 1});
+  EXPECT_NEAR(glm::length(glm::vec3(degenerate)), 1.0f, 1e-6f);
+  EXPECT_NEAR(degenerate.z, 0.0f, 1e-6f);
+  // Every vertex of a built face carries its side's tangent: the box's top is +x, -1.
+  const WorldMesh mesh = Build(BoxVmf("worldspawn", "dev/top"));
+  bool found_top = false;
+  for (const WorldVertex& v : mesh.vertices)
+    if (v.normal == glm::vec3(0, 0, 1)) {
+      found_top = true;
+      EXPECT_EQ(v.tangent, glm::vec4(1, 0, 0, -1));
+    }
+  EXPECT_TRUE(found_top);
+}
+
 TEST(WorldMesh, DetailAndFuncBrushesDrawButTriggersAndParallaxVolumesDoNot) {
   EXPECT_FALSE(Build(BoxVmf("func_detail", "dev/top")).indices.empty());
   EXPECT_FALSE(Build(BoxVmf("FUNC_BRUSH", "dev/top")).indices.empty());

@@ -65,17 +65,20 @@ class MaterialsTest : public ::testing::Test {
   }
 
   // Renders the wall drawn with LightmappedGeneric and `keys` seen at `yaw`.
-  Image Render(const std::string& keys, double yaw = 0, const std::string& base = "test/black") {
-    WriteText(Materials() / "wall.vmt", "\"LightmappedGeneric\"\n{\n\t\"$basetexture\" \"" + base + "\"\n\t\"$envmap\" \"test/cube\"\n" + keys + "}\n");
+  Image Render(const std::string& keys, double yaw = 0, const std::string& base = "test/black", const std::string& envmap = "test/cube",
+               RenderOutput output = RenderOutput::kColor, const glm::dvec3& eye = glm::dvec3(0)) {
+    WriteText(Materials() / "wall.vmt",
+              "\"LightmappedGeneric\"\n{\n\t\"$basetexture\" \"" + base + "\"\n\t\"$envmap\" \"" + envmap + "\"\n" + keys + "}\n");
     Diagnostics d;
     auto renderer = Open(dir_, Vmf("", BoxSolid(2, {64, -8192, -512}, {80, 8192, 512}, "test/wall", "32")), d);
     EXPECT_NE(renderer, nullptr) << d.ToString();
     EXPECT_EQ(d.ToString(), "") << "a clean load";
     if (renderer == nullptr) return Image(1, 1);
     Camera c;
+    c.origin = eye;
     c.angles = {0, yaw, 0};
     c.width = c.height = kSize;
-    return renderer->Render(c, std::nullopt, false).image;
+    return renderer->Render(c, std::nullopt, false, nullptr, output).image;
   }
 
   // The world point pixel (x, y) shows and the direction to it (fov 90, square, docs/camera.h).
@@ -93,6 +96,20 @@ class MaterialsTest : public ::testing::Test {
     for (int c = 0; c < 3; ++c)
       EXPECT_NEAR(image.At(x, y)[c], expected(kCube[c]), tolerance) << what << " at pixel " << x << "," << y << " channel " << c;
   }
+
+  // A cube whose 16x16 faces have the colours of kFaceColours, in D3D's face order (a face's
+  // colour is exact but within half a texel of its edges, where seamless filtering blends).
+  void FacesCube() {
+    test::VtfSpec cube;
+    cube.width = cube.height = 16;
+    cube.flags = TEXTUREFLAGS_ENVMAP;
+    test::Bytes faces;
+    for (const auto& c : kFaceColours)
+      for (int i = 0; i < 256; ++i) faces.U8(c[0]), faces.U8(c[1]), faces.U8(c[2]), faces.U8(255);
+    test::SaveBytes((Materials() / "faces.vtf").string(), test::WriteVtf(cube, faces.data));
+  }
+  // +X red, -X green, +Y blue, -Y yellow, +Z cyan, -Z magenta.
+  static constexpr std::uint32_t kFaceColours[6][3] = {{255, 0, 0}, {0, 255, 0}, {0, 0, 255}, {255, 255, 0}, {0, 255, 255}, {255, 0, 255}};
 
   std::filesystem::path dir_;
 };
@@ -193,6 +210,56 @@ TEST_F(MaterialsTest, FresnelReflectionAtNormalAndGrazingIncidence) {
       const double fresnel = std::pow(1 - d.x, 5) * 0.5 + 0.5;  // N = (-1, 0, 0), V = -d
       ExpectReflection(image, x, 32, [fresnel](double s) { return s * fresnel; }, 2e-3, yaw == 0 ? "near normal" : "grazing");
     }
+  }
+}
+
+// Source's flat normal (128, 128, 255) leaves the picture as it is without $bumpmap, within 1/255,
+// away from the cube's face edges (where the texel's 0.2 degree tilt could cross a seam).
+TEST_F(MaterialsTest, FlatNormalMapEqualsNoBumpmap) {
+  FacesCube();
+  Texture("bump_flat", 128, 128, 255, 255, TEXTUREFLAGS_NORMAL);
+  const Image plain = Render("", 0, "test/black", "test/faces");
+  const Image flat = Render("\t\"$bumpmap\" \"test/bump_flat\"\n", 0, "test/black", "test/faces");
+  for (int y = kSize / 4; y < 3 * kSize / 4; ++y)
+    for (int x = kSize / 4; x < 3 * kSize / 4; ++x)
+      for (int c = 0; c < 3; ++c) ASSERT_NEAR(flat.At(x, y)[c], plain.At(x, y)[c], 1.0 / 255) << x << "," << y << " channel " << c;
+}
+
+// A constant normal map tilted along u and v (about 37 degrees), seen on both big sides of the
+// wall: the front (x = 64, normal -x: s x t along the normal, bitangent sign +1) and the back
+// (x = 80, normal +x: left-handed, sign -1). The world normal (analysis output 3) is the texel's
+// normal in the face's frame (tangent (0, 1, 0) = s, bitangent (0, 0, -1) = t on both sides,
+// mathlib/bumpvects.cpp), and the colour is the cube face the reflection about it reaches (its
+// major axis), computed here per pixel.
+TEST_F(MaterialsTest, TiltedNormalMapTurnsTheReflectionByTheTilt) {
+  FacesCube();
+  Texture("bump_tilted", 191, 90, 230, 255, TEXTUREFLAGS_NORMAL);
+  const glm::dvec3 ts = glm::normalize(glm::dvec3(191, 90, 230) / 255.0 * 2.0 - 1.0);
+  const std::string keys = "\t\"$bumpmap\" \"test/bump_tilted\"\n";
+  for (const double side : {-1.0, 1.0}) {
+    SCOPED_TRACE(side < 0 ? "front (right-handed)" : "back (left-handed)");
+    const glm::dvec3 face_normal(side, 0, 0), eye = side < 0 ? glm::dvec3(0) : glm::dvec3(144, 0, 0);
+    const double yaw = side < 0 ? 0 : 180;
+    const glm::dvec3 n = glm::normalize(glm::dvec3(0, 1, 0) * ts.x + glm::dvec3(0, 0, -1) * ts.y + face_normal * ts.z);
+    EXPECT_GT(std::acos(glm::dot(n, face_normal)), glm::radians(30.0)) << "the fixture's tilt";
+    EXPECT_GT(n.z, 0.2) << "green below 128 tilts the normal against t (down the wall): up";
+    const Image normals = Render(keys, yaw, "test/black", "test/faces", RenderOutput::kWorldNormal, eye);
+    const Image colour = Render(keys, yaw, "test/black", "test/faces", RenderOutput::kColor, eye);
+    int checked = 0;
+    for (int y = 4; y < kSize; y += 8)
+      for (int x = 4; x < kSize; x += 8) {
+        for (int c = 0; c < 3; ++c) ASSERT_NEAR(normals.At(x, y)[c], n[c], 2e-3) << "normal at " << x << "," << y;
+        const glm::dvec3 d = glm::normalize(Direction(x, y, yaw)), r = d - 2 * glm::dot(d, n) * n;
+        const glm::dvec3 a = glm::abs(r);
+        const int axis = a.x >= a.y && a.x >= a.z ? 0 : (a.y >= a.z ? 1 : 2);
+        const double second = axis == 0 ? std::max(a.y, a.z) : axis == 1 ? std::max(a.x, a.z) : std::max(a.x, a.y);
+        if (a[axis] - second < 0.1 * a[axis]) continue;  // within a texel or so of a seam
+        const int face = 2 * axis + (r[axis] < 0 ? 1 : 0);
+        for (int c = 0; c < 3; ++c)
+          EXPECT_NEAR(colour.At(x, y)[c], kFaceColours[face][c] / 255.0, 2e-3) << "face " << face << " at " << x << "," << y;
+        ++checked;
+      }
+    EXPECT_GT(checked, 20);
   }
 }
 

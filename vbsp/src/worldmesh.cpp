@@ -1,6 +1,7 @@
 #include "vbsp/worldmesh.h"
 
 #include <cctype>
+#include <cmath>
 #include <unordered_map>
 
 #include <glm/geometric.hpp>
@@ -32,6 +33,7 @@ void AddDisplacement(const BrushSide& side, std::vector<std::uint32_t>& indices,
     v.position = glm::vec3(surface->positions[i]);
     v.normal = glm::vec3(surface->normals[i]);
     v.uv = SideTexCoord(side.uaxis, side.vaxis, surface->flat_positions[i], size);
+    v.tangent = SideTangent(side.uaxis.axis, side.vaxis.axis, surface->normals[i]);
     mesh.vertices.push_back(v);
   }
   for (const std::uint32_t index : surface->indices) indices.push_back(base + index);
@@ -55,6 +57,15 @@ glm::vec2 SideTexCoord(const VmfTextureAxis& u, const VmfTextureAxis& v, const g
   const double us = u.scale != 0 ? u.scale : 1.0, vs = v.scale != 0 ? v.scale : 1.0;
   return {static_cast<float>((glm::dot(position, u.axis) / us + u.shift) / width),
           static_cast<float>((glm::dot(position, v.axis) / vs + v.shift) / height)};
+}
+
+glm::vec4 SideTangent(const glm::dvec3& s, const glm::dvec3& t, const glm::dvec3& normal) {
+  glm::dvec3 bitangent = glm::cross(normal, s);  // GetBumpNormals: smoothBasis[1] = N x s
+  if (glm::dot(bitangent, bitangent) < 1e-20)  // no usable s axis: any frame around the normal, never a zero one
+    bitangent = glm::cross(normal, std::abs(normal.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0));
+  const glm::dvec3 tangent = glm::normalize(glm::cross(bitangent, normal));  // smoothBasis[0]
+  const bool left_handed = glm::dot(normal, glm::cross(s, t)) < 0;
+  return {glm::vec3(tangent), left_handed ? -1.0f : 1.0f};
 }
 
 WorldMesh BuildWorldMesh(const std::vector<CompiledBrush>& brushes, const MaterialSizeFn& material_size) {
@@ -89,6 +100,7 @@ WorldMesh BuildWorldMesh(const std::vector<CompiledBrush>& brushes, const Materi
         v.position = glm::vec3(p);
         v.normal = glm::vec3(side.plane.normal);
         v.uv = SideTexCoord(side.uaxis, side.vaxis, p, sizes[side.material]);
+        v.tangent = SideTangent(side.uaxis.axis, side.vaxis.axis, side.plane.normal);
         mesh.vertices.push_back(v);
       }
       // A fan keeps the winding's clockwise order.

@@ -8,8 +8,14 @@ layout(binding = 0) uniform sampler2D BaseTexture;
 #if ENVMAPMASK
 layout(binding = 9) uniform sampler2D EnvmapMaskSampler;  // Source: s5 (LightmappedGeneric), s4 (VertexLitGeneric)
 #endif
-#if NORMALMAPALPHAENVMAPMASK
+#ifndef BUMPMAP
+#define BUMPMAP 0  // VertexLitGeneric: no model tangents yet
+#endif
+#if NORMALMAPALPHAENVMAPMASK || BUMPMAP
 layout(binding = 4) uniform sampler2D BumpmapSampler;
+#endif
+#if BUMPMAP
+layout(location = 5) in vec4 v_tangent;  // world s axis, bitangent sign (vs_body.inc, P9_TANGENT_FRAME)
 #endif
 #if ENVMAP
 layout(binding = 2) uniform samplerCube EnvmapSampler;
@@ -43,10 +49,18 @@ layout(location = 0) out vec4 out_color;
 void main() {
   vec3 n = normalize(v_worldNormal);
   vec4 base = texture(BaseTexture, v_texcoord);
+  vec3 lightingNormal = n;  // the diffuse keeps the face's normal: no bump-basis lightmaps yet
+#if BUMPMAP
+  // The normal map in the face's frame (Source: tangentSpaceTranspose; mathlib/bumpvects.cpp's
+  // basis), read at the base uv as LightmappedGeneric's GetBaseTextureAndNormal does.
+  vec3 bump = texture(BumpmapSampler, v_texcoord).xyz * 2.0 - 1.0;
+  vec3 tangent = normalize(v_tangent.xyz);
+  n = normalize(tangent * bump.x + cross(n, tangent) * v_tangent.w * bump.y + n * bump.z);
+#endif
 #ifdef P9_BAKED_LIGHTING
   vec3 colour = base.rgb * texture(LightmapSampler, v_lightmapCoord).rgb;
 #else
-  vec3 colour = base.rgb * p9DiffuseLight(v_worldPos, n);
+  vec3 colour = base.rgb * p9DiffuseLight(v_worldPos, lightingNormal);
 #endif
   vec3 reflection = vec3(0.0);  // the cubemap lookup x edge fade, before $envmaptint
   float reflective = 0.0;

@@ -6,6 +6,11 @@
 layout(location = 0) in vec3 in_position;
 layout(location = 1) in vec3 in_normal;
 layout(location = 4) in vec2 in_texcoord0;
+#ifdef P9_TANGENT_FRAME
+// LightmappedGeneric: the brush face's tangent frame (WorldVertex::tangent: s axis, bitangent sign).
+layout(location = 2) in vec4 in_tangent;
+layout(location = 5) out vec4 v_tangent;
+#endif
 #ifdef LIGHTMAP
 // LightmappedGeneric's and the blended vertex shaders: the lightmap coordinate (texcoord 1), after
 // the influences in the blended ones. Meshes without one read GL's default attribute (0, 0), which
@@ -61,6 +66,9 @@ void main() {
 #ifdef LIGHTMAP
   v_lightmapCoord = in_texcoord1;
 #endif
+#endif
+#ifdef P9_TANGENT_FRAME
+  v_tangent = vec4(dot(cModel[0].xyz, in_tangent.xyz), dot(cModel[1].xyz, in_tangent.xyz), dot(cModel[2].xyz, in_tangent.xyz), in_tangent.w);
 #endif
 #ifdef P9_ENVMAPMASK_TRANSFORM
   vec4 uv = vec4(in_texcoord0, 0.0, 1.0);  // Source's texture transforms act on (u, v, 0, 1)

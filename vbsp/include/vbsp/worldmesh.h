@@ -10,6 +10,7 @@
 #include <glm/vec2.hpp>
 #include <glm/ext/vector_int2.hpp>
 #include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
 
 #include "vbsp/brush.h"
 
@@ -19,6 +20,7 @@ struct WorldVertex {
   glm::vec3 position{0.0f};
   glm::vec3 normal{0.0f};
   glm::vec2 uv{0.0f};  // base texture coordinates (u right, v down, in texture widths/heights)
+  glm::vec4 tangent{0.0f};  // SideTangent: the tangent frame $bumpmap is read in
 };
 
 struct MeshBatch {
@@ -44,6 +46,13 @@ using MaterialSizeFn = std::function<glm::ivec2(std::string_view material)>;
 // Source's texture coordinates of `position` on a side: u = (dot(p, uaxis) / uscale + ushift) /
 // width, v likewise.
 glm::vec2 SideTexCoord(const VmfTextureAxis& u, const VmfTextureAxis& v, const glm::dvec3& position, glm::ivec2 size);
+
+// Source's tangent frame of a brush face (mathlib/bumpvects.cpp GetBumpNormals, the basis VRAD's
+// bump lightmaps and the normal map share): xyz = the texture's s axis made perpendicular to
+// `normal`, w = the bitangent's sign: bitangent = w * normalize(normal x s), w = -1 when s x t
+// points against the normal (a floor's usual mapping, u east and v south, is one). A zero s
+// (or one along the normal) gives (0, 0, 0, 1).
+glm::vec4 SideTangent(const glm::dvec3& s, const glm::dvec3& t, const glm::dvec3& normal);
 
 // Triangulates every drawn face of every drawn brush. A brush with a displacement side draws only
 // its displacements, as vbsp removes such brushes from the world: each becomes its grid of
