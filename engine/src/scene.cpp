@@ -12,6 +12,7 @@
 #include "engine/cubemapselect.h"
 #include "engine/lightmap.h"
 #include "engine/sky.h"
+#include "engine/tangents.h"
 #include "vbsp/worldmesh.h"
 #include "scenelights.h"
 #include "shaderapi/commandbuffer.h"
@@ -21,9 +22,10 @@
 namespace p9 {
 namespace {
 
-constexpr VertexFormat_t kModelFormat = VERTEX_POSITION | VERTEX_NORMAL | VERTEX_TEXCOORD_SIZE(0, 2);
-// + the lightmap coordinate, and the tangent frame $bumpmap is read in (WorldVertex::tangent)
-constexpr VertexFormat_t kWorldFormat = kModelFormat | VERTEX_TANGENT | VERTEX_TEXCOORD_SIZE(1, 2);
+// Both carry the tangent frame $bumpmap is read in (ModelVertex::tangent, WorldVertex::tangent);
+// the world adds the lightmap coordinate.
+constexpr VertexFormat_t kModelFormat = VERTEX_POSITION | VERTEX_NORMAL | VERTEX_TANGENT | VERTEX_TEXCOORD_SIZE(0, 2);
+constexpr VertexFormat_t kWorldFormat = kModelFormat | VERTEX_TEXCOORD_SIZE(1, 2);
 
 struct Batch {
   std::vector<std::array<glm::vec3, 3>> triangles;  // world space, kept for ray tracing
@@ -132,7 +134,7 @@ std::vector<int> BatchFaces(const WorldMesh& mesh, const MeshBatch& batch, int& 
 }
 
 void EmitModelVertex(const ModelVertex& v, std::vector<float>& out) {
-  out.insert(out.end(), {v.pos.x, v.pos.y, v.pos.z, v.normal.x, v.normal.y, v.normal.z, v.uv.x, v.uv.y});
+  out.insert(out.end(), {v.pos.x, v.pos.y, v.pos.z, v.normal.x, v.normal.y, v.normal.z, v.tangent.x, v.tangent.y, v.tangent.z, v.tangent.w, v.uv.x, v.uv.y});
 }
 
 // Whether any of the box lo..hi can be inside the view volume of `view_projection` (rows, world ->
@@ -258,7 +260,10 @@ void Scene::Impl::BuildProps(const std::vector<std::filesystem::path>& games, Di
   std::map<std::filesystem::path, std::optional<ModelMesh>> models;
   for (PropInstance& prop : CollectProps(map, games, diagnostics)) {
     auto [it, added] = models.try_emplace(prop.model_path);
-    if (added) it->second = LoadObjModel(prop.model_path, diagnostics);
+    if (added) {
+      it->second = LoadObjModel(prop.model_path, diagnostics);
+      if (it->second) ComputeMissingTangents(*it->second);  // the vertex-stream hook: a loader's own tangents (w != 0) stay
+    }
     if (!it->second) continue;
     const ModelMesh& mesh = *it->second;
     PropDraw draw;

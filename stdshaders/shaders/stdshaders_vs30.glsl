@@ -1,3 +1,4 @@
 // The standard vertex shader for ps_3_0 pixel shaders (D3D9 requires vs_3_0 with them).
 #version 450
+#define P9_TANGENT_FRAME  // VertexLitGeneric's $bumpmap frame (location 2 in, 5 out)
 #include "common/vs_body.inc"

@@ -2,6 +2,13 @@
 // (CBICMD_BIND_ENV_CUBEMAP_TEXTURE and stdshaders' SET_ENV_CUBEMAP_PARALLAX), so MODE is a dynamic
 // combo the per-instance command selects.
 // STATIC: "ENVMAP" "0..1"
+// $bumpmap bends the reflection through the model's tangent frame (the SDK's
+// vertexlit_and_unlit_generic_bump shader); the helper has already dropped the texture and
+// base-alpha masks of a bumped material.
+// STATIC: "BUMPMAP" "0..1"
+// SKIP: $BUMPMAP && !$ENVMAP
+// SKIP: $ENVMAPMASK && $BUMPMAP
+// SKIP: $BASEALPHAENVMAPMASK && $BUMPMAP
 // DYNAMIC: "MODE" "0..5"
 // SKIP: $ENVMAP == 0 && $MODE != 0
 // The envmap masks (Source SDK 2013 lightmappedgeneric_ps2_3_x.h / vertexlit_and_unlit_generic_ps2x.fxc,

@@ -34,7 +34,7 @@ EnvmapMaskCombos ResolveEnvmapMask(IMaterialVar** params, bool envmap, MaskRules
     c.envmap_mask = mask && !bump;
     c.base_alpha = base_alpha && !bump;
     c.normal_alpha = normal_alpha;
-    c.bump = bump;  // models have no tangents yet: VertexLitGeneric keeps its vertex normal
+    c.bump = bump;
   } else {
     // A normal map's alpha replaces the other masks; a normal map with $basealphaenvmapmask or
     // $envmapmask and without $normalmapalphaenvmapmask loses its $envmap ("Must use
@@ -43,6 +43,7 @@ EnvmapMaskCombos ResolveEnvmapMask(IMaterialVar** params, bool envmap, MaskRules
     c.normal_alpha = normal_alpha;
     c.envmap_mask = mask && !bump;
     c.base_alpha = base_alpha && !normal_alpha && !bump;
+    c.bump = bump;  // vertexlit_and_unlit_generic_bump: the reflection along the normal map's normal
   }
   // SKIP: $BASEALPHAENVMAPMASK && $ENVMAPMASK, the others as the SDK's combos: the SDK has no
   // precedence for a material with both (no such combo exists); here the texture mask wins.

@@ -38,6 +38,7 @@ class VertexLitGenericShader final : public IShader {
       index.SetENVMAPMASK(masks.envmap_mask ? 1 : 0);
       index.SetBASEALPHAENVMAPMASK(masks.base_alpha ? 1 : 0);
       index.SetNORMALMAPALPHAENVMAPMASK(masks.normal_alpha ? 1 : 0);
+      index.SetBUMPMAP(masks.bump ? 1 : 0);
       shadow->SetPixelShader("vertexlitgeneric_ps30", index.GetIndex());
       shadow->SetPixelShaderSpecialization(LoopBoundConstants(params[kGeometryWidth]->GetIntValue()));
     } else {

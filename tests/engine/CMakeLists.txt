@@ -1,5 +1,6 @@
 p9_test(engine_tests
   SOURCES winding_test.cpp vmf_test.cpp brush_test.cpp worldmesh_test.cpp cubemaps_test.cpp vpd_test.cpp mapcompile_test.cpp displacement_test.cpp camera_test.cpp props_test.cpp cubemapselect_test.cpp cubemapblend_test.cpp convexhull_test.cpp lightmap_test.cpp sky_test.cpp
+          tangents_test.cpp
   LIBS p9::engine)
 target_link_libraries(engine_tests PRIVATE p9::stdshaders_headers)
 target_include_directories(engine_tests PRIVATE ${CMAKE_SOURCE_DIR}/engine/src)  # scenelights.h

@@ -263,5 +263,33 @@ TEST_F(MaterialsTest, TiltedNormalMapTurnsTheReflectionByTheTilt) {
   }
 }
 
+// VertexLitGeneric on an OBJ quad (a prop at x = 32 facing the camera, u along +y, v down): the
+// scene's tangents (engine/tangents.h: tangent +y, bitangent -z here, the frame of the brush
+// front face above), so the same tilted texel gives the same world normal in analysis output 3.
+TEST_F(MaterialsTest, ModelNormalMapTurnsTheNormalThroughTheComputedTangents) {
+  Texture("bump_tilted", 191, 90, 230, 255, TEXTUREFLAGS_NORMAL);
+  WriteText(Materials() / "prop.vmt", "\"VertexLitGeneric\"\n{\n\t\"$basetexture\" \"test/black\"\n\t\"$envmap\" \"env_cubemap\"\n"
+                                      "\t\"$bumpmap\" \"test/bump_tilted\"\n}\n");
+  // OBJ: counter-clockwise seen from the front (-x), vt with v = 0 at the image bottom.
+  WriteText(dir_ / "game" / "models" / "quad.obj", "v 0 -16 -16\nv 0 16 -16\nv 0 16 16\nv 0 -16 16\n"
+                                                   "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nvn -1 0 0\nusemtl test/prop\n"
+                                                   "f 1/1/1 4/4/1 3/3/1 2/2/1\n");
+  const std::string prop = "entity\n{\n\t\"id\" \"9\"\n\t\"classname\" \"prop_static\"\n\t\"model\" \"models/quad.obj\"\n"
+                           "\t\"origin\" \"32 0 0\"\n\t\"angles\" \"0 0 0\"\n}\n";
+  WriteText(Materials() / "wall.vmt", "\"LightmappedGeneric\"\n{\n\t\"$basetexture\" \"test/black\"\n}\n");
+  Diagnostics d;
+  auto renderer = Open(dir_, Vmf("", BoxSolid(2, {64, -8192, -512}, {80, 8192, 512}, "test/wall", "32"), prop), d);
+  ASSERT_NE(renderer, nullptr) << d.ToString();
+  Camera c;
+  c.width = c.height = kSize;
+  const Image normals = renderer->Render(c, std::nullopt, false, nullptr, RenderOutput::kWorldNormal).image;
+  const glm::dvec3 ts = glm::normalize(glm::dvec3(191, 90, 230) / 255.0 * 2.0 - 1.0);
+  const glm::dvec3 n = glm::normalize(glm::dvec3(0, 1, 0) * ts.x + glm::dvec3(0, 0, -1) * ts.y + glm::dvec3(-1, 0, 0) * ts.z);
+  // The quad covers y, z in [-16, 16] at x = 32: pixels 24..39 (2 units per pixel at that depth / 2).
+  for (const int x : {26, 32, 37})
+    for (const int y : {26, 32, 37})
+      for (int k = 0; k < 3; ++k) EXPECT_NEAR(normals.At(x, y)[k], n[k], 2e-3) << "normal at " << x << "," << y << " component " << k;
+}
+
 }  // namespace
 }  // namespace p9

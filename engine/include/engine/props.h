@@ -20,6 +20,7 @@
 
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
 
 #include "vmf/vmf.h"
 #include "tier1/diagnostic.h"
@@ -49,6 +50,10 @@ struct ModelVertex {
   glm::vec3 pos{0.0f};     // model space
   glm::vec3 normal{0.0f};  // model space, unit length
   glm::vec2 uv{0.0f};      // D3D convention: v = 0 is the top of the texture
+  // The tangent frame $bumpmap is read in: xyz the tangent (along +u), w the bitangent's sign
+  // (bitangent = w * normal x tangent). w = 0: none given; the scene computes it
+  // (engine/tangents.h). A loader with its own tangents (an MDL's VVD) sets them with w = +-1.
+  glm::vec4 tangent{0.0f};
 };
 
 struct ModelBatch {

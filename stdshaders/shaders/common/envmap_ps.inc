@@ -8,9 +8,6 @@ layout(binding = 0) uniform sampler2D BaseTexture;
 #if ENVMAPMASK
 layout(binding = 9) uniform sampler2D EnvmapMaskSampler;  // Source: s5 (LightmappedGeneric), s4 (VertexLitGeneric)
 #endif
-#ifndef BUMPMAP
-#define BUMPMAP 0  // VertexLitGeneric: no model tangents yet
-#endif
 #if NORMALMAPALPHAENVMAPMASK || BUMPMAP
 layout(binding = 4) uniform sampler2D BumpmapSampler;
 #endif
@@ -51,8 +48,9 @@ void main() {
   vec4 base = texture(BaseTexture, v_texcoord);
   vec3 lightingNormal = n;  // the diffuse keeps the face's normal: no bump-basis lightmaps yet
 #if BUMPMAP
-  // The normal map in the face's frame (Source: tangentSpaceTranspose; mathlib/bumpvects.cpp's
-  // basis), read at the base uv as LightmappedGeneric's GetBaseTextureAndNormal does.
+  // The normal map in the surface's frame (Source: tangentSpaceTranspose; a brush face's is
+  // mathlib/bumpvects.cpp's basis, a model's its vertices' tangents), read at the base uv as
+  // LightmappedGeneric's GetBaseTextureAndNormal does.
   vec3 bump = texture(BumpmapSampler, v_texcoord).xyz * 2.0 - 1.0;
   vec3 tangent = normalize(v_tangent.xyz);
   n = normalize(tangent * bump.x + cross(n, tangent) * v_tangent.w * bump.y + n * bump.z);
