@@ -29,7 +29,7 @@ std::optional<ModelMesh> LoadMdlModel(const FileSystem& files, const std::string
   if (!drawn) return std::nullopt;
   ModelMesh mesh;
   mesh.vertices.reserve(drawn->vertices.size());
-  for (const StudioDrawVertex& v : drawn->vertices) mesh.vertices.push_back({v.pos, v.normal, v.uv, v.vvd_index});
+  for (const StudioDrawVertex& v : drawn->vertices) mesh.vertices.push_back({v.pos, v.normal, v.uv, v.vvd_index, v.tangent});  // VVD tangents (w = 0 without: computed)
   mesh.indices = drawn->indices;
   mesh.bounds_min = drawn->bounds_min;
   mesh.bounds_max = drawn->bounds_max;

@@ -13,6 +13,7 @@
 #include "engine/lightmap.h"
 #include "engine/sky.h"
 #include "engine/staticproplight.h"
+#include "engine/tangents.h"
 #include "vbsp/worldmesh.h"
 #include "scenelights.h"
 #include "shaderapi/commandbuffer.h"
@@ -22,8 +23,10 @@
 namespace p9 {
 namespace {
 
-constexpr VertexFormat_t kModelFormat = VERTEX_POSITION | VERTEX_NORMAL | VERTEX_TEXCOORD_SIZE(0, 2);
-constexpr VertexFormat_t kWorldFormat = kModelFormat | VERTEX_TEXCOORD_SIZE(1, 2);  // + the lightmap coordinate
+// Both carry the tangent frame $bumpmap is read in (ModelVertex::tangent, WorldVertex::tangent);
+// the world adds the lightmap coordinate.
+constexpr VertexFormat_t kModelFormat = VERTEX_POSITION | VERTEX_NORMAL | VERTEX_TANGENT | VERTEX_TEXCOORD_SIZE(0, 2);
+constexpr VertexFormat_t kWorldFormat = kModelFormat | VERTEX_TEXCOORD_SIZE(1, 2);
 // + a static prop's baked light (the vertex shader passes it on; other meshes read GL's default
 // attribute, (0, 0, 0, 1), and add no light).
 constexpr VertexFormat_t kVertexLitModelFormat = kModelFormat | VERTEX_COLOR;
@@ -102,8 +105,8 @@ MeshHandle UploadWorldBatch(IShaderAPI& api, const WorldMesh& mesh, const MeshBa
       auto [it, added] = remap.emplace(std::make_tuple(index, lightmap.x, lightmap.y), static_cast<std::uint32_t>(remap.size()));
       if (added) {
         const WorldVertex& v = mesh.vertices[index];
-        desc.vertices.insert(desc.vertices.end(), {v.position.x, v.position.y, v.position.z, v.normal.x, v.normal.y, v.normal.z, v.uv.x, v.uv.y,
-                                                   lightmap.x, lightmap.y});
+        desc.vertices.insert(desc.vertices.end(), {v.position.x, v.position.y, v.position.z, v.normal.x, v.normal.y, v.normal.z, v.tangent.x,
+                                                   v.tangent.y, v.tangent.z, v.tangent.w, v.uv.x, v.uv.y, lightmap.x, lightmap.y});
       }
       desc.indices.push_back(it->second);
     }
@@ -136,7 +139,7 @@ std::vector<int> BatchFaces(const WorldMesh& mesh, const MeshBatch& batch, int& 
 }
 
 void EmitModelVertex(const ModelVertex& v, std::vector<float>& out) {
-  out.insert(out.end(), {v.pos.x, v.pos.y, v.pos.z, v.normal.x, v.normal.y, v.normal.z, v.uv.x, v.uv.y});
+  out.insert(out.end(), {v.pos.x, v.pos.y, v.pos.z, v.normal.x, v.normal.y, v.normal.z, v.tangent.x, v.tangent.y, v.tangent.z, v.tangent.w, v.uv.x, v.uv.y});
 }
 
 // A static prop's batch with VRAD's light per vertex in the colour stream (Source: the prop's colour
@@ -152,7 +155,8 @@ MeshHandle UploadVertexLitBatch(IShaderAPI& api, const ModelMesh& mesh, const st
       const ModelVertex& v = mesh.vertices[index];
       const auto source = static_cast<std::size_t>(v.source_vertex);
       const glm::vec3 c = v.source_vertex >= 0 && source < light.size() ? light[source] : glm::vec3(0.0f);
-      desc.vertices.insert(desc.vertices.end(), {v.pos.x, v.pos.y, v.pos.z, v.normal.x, v.normal.y, v.normal.z, c.r, c.g, c.b, 1.0f, v.uv.x, v.uv.y});
+      desc.vertices.insert(desc.vertices.end(), {v.pos.x, v.pos.y, v.pos.z, v.normal.x, v.normal.y, v.normal.z, v.tangent.x, v.tangent.y, v.tangent.z,
+                                                 v.tangent.w, c.r, c.g, c.b, 1.0f, v.uv.x, v.uv.y});
     }
     desc.indices.push_back(it->second);
   }
@@ -286,7 +290,10 @@ void Scene::Impl::BuildProps(std::vector<PropInstance> static_props, const std::
   std::map<std::pair<std::string, int>, std::optional<ModelMesh>> models;  // by (FileSystem key, skin)
   for (PropInstance& prop : all) {
     auto [it, added] = models.try_emplace(std::make_pair(NormalizeFileKey(prop.model_file), prop.skin));
-    if (added) it->second = LoadPropModel(files, prop, diagnostics);
+    if (added) {
+      it->second = LoadPropModel(files, prop, diagnostics);
+      if (it->second) ComputeMissingTangents(*it->second);  // the vertex-stream hook: a loader's own tangents (w != 0) stay
+    }
     if (!it->second) continue;
     const ModelMesh& mesh = *it->second;
     PropDraw draw;

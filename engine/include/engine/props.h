@@ -22,6 +22,7 @@
 
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
 
 #include "bspfile/bspfile.h"
 #include "filesystem/filesystem.h"
@@ -61,6 +62,10 @@ struct ModelVertex {
   glm::vec3 normal{0.0f};  // model space, unit length
   glm::vec2 uv{0.0f};      // D3D convention: v = 0 is the top of the texture
   int source_vertex = -1;  // an MDL's vertex: its index in the .vvd (LOD 0), for .vhv colours; -1 for OBJ
+  // The tangent frame $bumpmap is read in: xyz the tangent (along +u), w the bitangent's sign
+  // (bitangent = w * normal x tangent). w = 0: none given; the scene computes it
+  // (engine/tangents.h). A loader with its own tangents (an MDL's VVD) sets them with w = +-1.
+  glm::vec4 tangent{0.0f};
 };
 
 struct ModelBatch {

@@ -6,11 +6,16 @@
 layout(location = 0) in vec3 in_position;
 layout(location = 1) in vec3 in_normal;
 layout(location = 4) in vec2 in_texcoord0;
-#ifndef BLEND
-// A static prop's baked light (VRAD's .vhv colours, linear; Source: the colour mesh stream that
-// VertexLitGeneric's STATIC_LIGHT_VERTEX reads). Meshes without a colour read GL's default
-// attribute (0, 0, 0, 1), so they add no light and need no combo. The blended shaders have no
-// output left for it (vs_3_0's eleven with four slots): blended, such a prop takes the light cache.
+#ifdef P9_TANGENT_FRAME
+// LightmappedGeneric: the brush face's tangent frame (WorldVertex::tangent: s axis, bitangent sign).
+layout(location = 2) in vec4 in_tangent;
+layout(location = 5) out vec4 v_tangent;
+#endif
+#ifdef P9_VERTEX_LIGHT
+// VertexLitGeneric: a static prop's baked light (VRAD's .vhv colours, linear; Source: the colour
+// mesh stream that VertexLitGeneric's STATIC_LIGHT_VERTEX reads). Meshes without a colour read GL's
+// default attribute (0, 0, 0, 1), so they add no light and need no combo. The blended shaders have
+// no output left for it (vs_3_0's eleven with four slots): blended, such a prop takes the light cache.
 layout(location = 3) in vec4 in_color;
 layout(location = 7) out vec3 v_vertexLight;
 #endif
@@ -28,8 +33,14 @@ layout(std140, binding = 0) uniform VSConstants {
 #ifdef BLEND
   layout(offset = 256) vec4 cInfluence[3 * BLEND];
 #endif
+#ifdef P9_ENVMAPMASK_TRANSFORM
+  layout(offset = 832) vec4 cEnvmapMaskTransform[2];  // c52-c53: $envmapmasktransform rows u', v' (VERTEX_SHADER_SHADER_SPECIFIC_CONST_4)
+#endif
   layout(offset = 928) vec4 cModel[3];
 };
+#ifdef P9_ENVMAPMASK_TRANSFORM
+layout(location = 4) out vec2 v_envmapMaskCoord;
+#endif
 layout(location = 0) out vec3 v_worldPos;
 layout(location = 1) out vec3 v_worldNormal;
 #if defined(BLEND) && defined(LIGHTMAP)
@@ -54,7 +65,7 @@ void main() {
   vec4 p = vec4(in_position, 1.0);
   gl_Position = vec4(dot(cModelViewProj[0], p), dot(cModelViewProj[1], p), dot(cModelViewProj[2], p), dot(cModelViewProj[3], p));
   v_worldPos = vec3(dot(cModel[0], p), dot(cModel[1], p), dot(cModel[2], p));
-#ifndef BLEND
+#ifdef P9_VERTEX_LIGHT
   v_vertexLight = in_color.rgb;
 #endif
   // Normals by the model matrix's 3x3: props are rotated and uniformly scaled, never sheared.
@@ -66,6 +77,13 @@ void main() {
 #ifdef LIGHTMAP
   v_lightmapCoord = in_texcoord1;
 #endif
+#endif
+#ifdef P9_TANGENT_FRAME
+  v_tangent = vec4(dot(cModel[0].xyz, in_tangent.xyz), dot(cModel[1].xyz, in_tangent.xyz), dot(cModel[2].xyz, in_tangent.xyz), in_tangent.w);
+#endif
+#ifdef P9_ENVMAPMASK_TRANSFORM
+  vec4 uv = vec4(in_texcoord0, 0.0, 1.0);  // Source's texture transforms act on (u, v, 0, 1)
+  v_envmapMaskCoord = vec2(dot(cEnvmapMaskTransform[0], uv), dot(cEnvmapMaskTransform[1], uv));
 #endif
 #ifdef BLEND
   vec4 w = vec4(v_worldPos, 1.0);
