@@ -648,7 +648,66 @@ def two_rooms():
     return m, [(sample_name(samples[0]), "aabb"), (sample_name(samples[1]), "aabb")]
 
 
-SCENES = [box_room, rotated_room, hex_room, l_room, curved_corridor, props_room, two_rooms]
+def split_rooms():
+    m = Map("split_rooms", "Source's usual case for blending: a 512 x 512 x 256 square room and a 640 x 384 x 192 hall "
+                           "sharing a wall with a 256-wide doorway, each room on its own mirror floor, the floors meeting "
+                           "in the middle of the doorway; one env_cubemap and box volume per room (aabb), the influences "
+                           "the volumes grown by the default 32-unit blend distance, overlapping across the doorway; a "
+                           "dynamic chrome sphere to be moved through the doorway")
+    ha, hb = 256, 192
+    room_a, room_b = rect(0, 0, 512, 512), rect(528, 64, 1168, 448)  # rect() edges: 0 -y, 1 +x, 2 +y, 3 -x
+    # The walls as two_rooms' (the square room's ring without its east wall, the hall's three walls,
+    # the shared wall with its doorway y in [128, 384], z in [0, 160]).
+    m.world_solids += [w for i, w in enumerate(walls(room_a, ha, ["S", "E", "N", "W"])) if i != 1]
+    x0, y0, x1, y1 = room_b[0][0], room_b[0][1], room_b[2][0], room_b[2][1]
+    top_b = hb + WALL
+    m.world_solids.append(prism([(x0, y0 - WALL), (x1 + WALL, y0 - WALL), (x1, y0), (x0, y0)], 0, top_b,
+                                {"default": Face(NODRAW), 2: Face(wall_material("A"), *wall_axes((x0, y0), (x1, y0), hb))}))
+    m.world_solids.append(prism([(x1, y0), (x1 + WALL, y0 - WALL), (x1 + WALL, y1 + WALL), (x1, y1)], -WALL, top_b,
+                                {"default": Face(NODRAW), 3: Face(wall_material("B"), *wall_axes((x1, y0), (x1, y1), hb))}))
+    m.world_solids.append(prism([(x0, y1), (x1, y1), (x1 + WALL, y1 + WALL), (x0, y1 + WALL)], 0, top_b,
+                                {"default": Face(NODRAW), 0: Face(wall_material("C"), *wall_axes((x1, y1), (x0, y1), hb))}))
+    door_y0, door_y1, door_h = 128, 384, 160
+    top_a = ha + WALL
+    west_face = Face(wall_material("E"), *wall_axes((512, 0), (512, 512), ha))
+    east_face = Face(wall_material("D"), *wall_axes((x0, y1), (x0, y0), hb))
+    jamb = Face(CEILING, ((1, 0, 0), 0, 1), ((0, 0, -1), 0, 1))
+    m.world_solids.append(prism([(512, 0), (528, -WALL), (528, door_y0), (512, door_y0)], 0, top_a,
+                                {"default": Face(NODRAW), 1: east_face, 2: jamb, 3: west_face}))
+    m.world_solids.append(prism([(512, door_y1), (528, door_y1), (528, 512 + WALL), (512, 512)], 0, top_a,
+                                {"default": Face(NODRAW), 0: jamb, 1: east_face, 3: west_face}))
+    m.world_solids.append(prism(rect(512, door_y0, 528, door_y1), door_h, top_a,
+                                {"default": Face(NODRAW), 1: east_face, 3: west_face, "bottom": Face(CEILING, *floor_axes(0))}))
+    # Each room its own floor slab, meeting at x = 520 in the middle of the doorway: the square
+    # room's under it and the west half of the shared wall, the hall's under the east half and under
+    # its side walls, so the compiler gives each floor its own room's sample and the sample changes
+    # in the doorway. A ceiling slab per room.
+    axes = floor_axes(0, origin=(0, 0))
+    m.world_solids.append(floor_slab(rect(0, 0, 520, 512), axes))
+    m.world_solids.append(floor_slab(rect(520, y0 - WALL, x1, y1 + WALL), axes))
+    m.world_solids.append(ceiling_slab(room_a, ha, axes))
+    m.world_solids.append(ceiling_slab(room_b, hb, axes))
+    m.entities.append(volume_entity("room_a_volume", [volume_solid(room_a, ha)]))
+    m.entities.append(volume_entity("room_b_volume", [volume_solid(room_b, hb)], "Parallax_obb"))
+    samples = [(256, 256, 128), (848, 256, 96)]
+    # Influences: the volumes grown by the default blend distance (32), overlapping by 48 units
+    # across the 16-unit doorway; the hall's, the smaller, blends first.
+    m.entities.append(cubemap(samples[0], "room_a_volume"))
+    m.entities.append(cubemap(samples[1], "room_b_volume"))
+    # The chrome sphere moved from (160 256 64) to (1000 256 64), as in two_rooms.
+    m.entities.append(Entity("prop_dynamic", [("targetname", "mover"), ("model", "models/parallax9/sphere.obj"),
+                                              ("angles", "0 0 0"), ("DefaultAnim", ""), ("solid", "6"), ("skin", "0"),
+                                              ("modelscale", "1"), ("origin", "160 256 64")]))
+    m.entities += [even_light((256, 256, 224)), even_light((848, 256, 168), "255 244 224 200"), light_environment((128, 128, 128))]
+    m.entities.append(player_start((96, 128, 64), (848, 256, 64)))
+    # view_main: the doorway from the square room, both floors in view; view_hall: from the hall's
+    # far corner back through the doorway.
+    m.entities.append(camera("point_camera", "view_main", (192, 112, 176), (800, 280, 24)))
+    m.entities.append(camera("info_target", "view_hall", (1136, 416, 160), (384, 192, 40)))
+    return m, [(sample_name(samples[0]), "aabb"), (sample_name(samples[1]), "aabb")]
+
+
+SCENES = [box_room, rotated_room, hex_room, l_room, curved_corridor, props_room, two_rooms, split_rooms]
 
 # --------------------------------------------------------------------------------------------
 # Textures: PNG (zlib + struct) drawn with a tiny built-in 5x7 bitmap font.

@@ -8,10 +8,8 @@
 #include "reference/reference.h"
 
 namespace p9 {
-namespace {
 
-// Face and face coordinates s, t in [-1, 1] for `d` (the major axis picks the face).
-void FaceCoords(const glm::dvec3& d, int& face, double& s, double& t) {
+void CubeImage::FaceCoords(const glm::dvec3& d, int& face, double& s, double& t) {
   const glm::dvec3 a = glm::abs(d);
   double sc = 0, tc = 0, ma = 0;
   if (a.x >= a.y && a.x >= a.z) {
@@ -25,7 +23,20 @@ void FaceCoords(const glm::dvec3& d, int& face, double& s, double& t) {
   t = tc / ma;
 }
 
-}  // namespace
+CubeImage CubeImage::HalfSize() const {
+  const int n = std::max(1, size_ / 2);
+  Image strip(n, 6 * n);
+  for (int face = 0; face < 6; ++face)
+    for (int y = 0; y < n; ++y)
+      for (int x = 0; x < n; ++x) {
+        const int x0 = std::min(2 * x, size_ - 1), x1 = std::min(2 * x + 1, size_ - 1);
+        const int y0 = std::min(2 * y, size_ - 1), y1 = std::min(2 * y + 1, size_ - 1);
+        const glm::vec3 c = 0.25f * (Texel(face, x0, y0) + Texel(face, x1, y0) + Texel(face, x0, y1) + Texel(face, x1, y1));
+        float* p = strip.At(x, face * n + y);
+        p[0] = c.r, p[1] = c.g, p[2] = c.b, p[3] = 1.0f;
+      }
+  return CubeImage(std::move(strip), n);
+}
 
 std::optional<CubeImage> CubeImage::FromStrip(Image strip, std::string* error) {
   const int n = strip.width;

@@ -65,6 +65,10 @@ ReferenceView ReferenceTracer::Trace(const Camera& camera) {
   const glm::dvec3 eye = camera.origin;
   out.reflection = Image(camera.width, camera.height);
   out.mask = Image(camera.width, camera.height);
+  ReflectionHits& hits = out.hits;
+  hits.width = camera.width, hits.height = camera.height;
+  hits.state.assign(static_cast<std::size_t>(camera.width) * static_cast<std::size_t>(camera.height), ReflectionHits::kNone);
+  hits.point.assign(hits.state.size(), glm::dvec3(0.0));
   for (int y = 0; y < camera.height; ++y) {
     for (int x = 0; x < camera.width; ++x) {
       const float* p = position.At(x, y);
@@ -92,6 +96,9 @@ ReferenceView ReferenceTracer::Trace(const Camera& camera) {
       const glm::dvec3 start = P + N * 0.01;
       const std::optional<double> t = tracer_->Intersect(start, R, 0.01);
       glm::dvec3 direction = R;
+      const std::size_t at = static_cast<std::size_t>(y) * static_cast<std::size_t>(camera.width) + static_cast<std::size_t>(x);
+      hits.state[at] = t ? ReflectionHits::kHit : ReflectionHits::kEscaped;
+      hits.point[at] = t ? start + R * *t : R;
       if (t) {
         const glm::dvec3 hit = start + R * *t;
         best = SampleThatSees(best, hit, out);

@@ -13,6 +13,7 @@
 #include "engine/renderer.h"
 #include "shadercompile/validator.h"
 #include "textformat.h"
+#include "tradeofforacle.h"
 
 namespace p9 {
 namespace {
@@ -286,6 +287,14 @@ void MeasureScene(Renderer& renderer, const std::string& scene, const std::strin
     diagnostics.Error({scene, 0, 0}, tracer.Error());
     return;
   }
+  std::map<ParallaxMode, int> chosen;
+  for (const LoadedCubemap& c : renderer.GetScene().Compiled().cubemaps) ++chosen[c.vpd.mode];
+  if (!chosen.empty())
+    report.exact_modes[scene] = std::max_element(chosen.begin(), chosen.end(), [](const auto& a, const auto& b) { return a.second < b.second; })->first;
+  std::string cube_error;
+  const std::vector<std::optional<CubeMips>> cubes = ReadCubeMips(renderer, renderer.CompiledDir() / "cubemaps", cube_error);
+  const std::vector<std::optional<CubeMips>> reference_mips = ReadCubeMips(renderer, reference_cubes, cube_error);
+  if (!cube_error.empty()) diagnostics.Warning({scene, 0, 0}, "the oracle cannot read a cube: " + cube_error);
   const int previous_blend = renderer.GetScene().Blend();
   std::vector<Camera> cameras;
   std::vector<std::string> views;
@@ -300,11 +309,15 @@ void MeasureScene(Renderer& renderer, const std::string& scene, const std::strin
     renderer.GetScene().SetBlend(1);
     ReferenceView reference = tracer.Trace(*camera);
     const SeamBand band = FindSeamBand(SampleOrigins(renderer, *camera), reference.mask);
-    TradeoffView images{scene, view_name, size, reference.reflection, reference.mask, {}};
+    TradeoffView images{scene, view_name, size, reference.reflection, reference.mask, {}, {}};
+    const std::map<int, ViewOracle> oracles = MeasureOracles(renderer, *camera, reference, cubes, reference_mips, options.blends);
+    if (const auto it = oracles.find(report.sheet_blend); it != oracles.end()) images.oracle = it->second.reflection;
     for (ParallaxMode mode : modes) {
       TradeoffResult row;
       row.scene = scene, row.view = view_name, row.cubemaps = cubemaps, row.cubemap_size = size, row.notes = notes[mode];
+      const std::size_t first = report.results.size();
       MeasureMode(renderer, *camera, mode, reference, band, options, row, report, keep_images ? &images : nullptr, progress);
+      AttachOracle(report.results, first, oracles);
     }
     if (keep_images) report.views.push_back(std::move(images));
   }
@@ -441,6 +454,22 @@ nlohmann::json PropPathJson(const TradeoffReport& report) {
   return out;
 }
 
+// The gaps table: each row's PSNR against its oracle's, and the floor's two parts.
+void OracleGapsMarkdown(const TradeoffReport& report, std::ostringstream& md) {
+  md << "\n## Gap to the oracle\n\nThe oracle looks each reflective pixel's exact hit up in its own sample's cube at the row's size, "
+        "sampled as the shader samples it (mips, trilinear): the best any correction can do with that cube. Gap = oracle PSNR - "
+        "PSNR. The oracle at the reference size ("
+     << report.reference_size
+     << ") leaves only what the sample cannot see (visibility); resolution is the dB it loses at the row's size.\n\n"
+     << "| scene | view | cubemap | mode | blend | PSNR dB | oracle PSNR dB | gap dB | visibility floor dB | resolution dB |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|\n";
+  auto dB = [](const std::optional<double>& v) { return v ? Fixed(*v, 2) : std::string("-"); };
+  for (const TradeoffResult& r : report.results)
+    md << "| " << r.scene << " | " << r.view << " | " << r.cubemap_size << " | " << ParallaxModeName(r.mode) << " | " << r.blend << " | "
+       << Fixed(r.error.psnr_db, 2) << " | " << dB(r.oracle_psnr_db) << " | " << dB(r.oracle_gap_db) << " | "
+       << dB(r.oracle_reference_size_psnr_db) << " | " << dB(r.resolution_loss_db) << " |\n";
+}
+
 }  // namespace
 
 nlohmann::json TradeoffJson(const TradeoffReport& report) {
@@ -463,6 +492,10 @@ nlohmann::json TradeoffJson(const TradeoffReport& report) {
                        {"seam_pixels", r.seam ? r.seam->pixels : 0},
                        {"seam_pairs", r.seam ? r.seam->pairs : 0},
                        {"rerender_identical", same ? nlohmann::json(*same) : nlohmann::json(nullptr)},
+                       {"oracle_psnr_db", Optional(r.oracle_psnr_db)},
+                       {"oracle_gap_db", Optional(r.oracle_gap_db)},
+                       {"oracle_reference_size_psnr_db", Optional(r.oracle_reference_size_psnr_db)},
+                       {"resolution_loss_db", Optional(r.resolution_loss_db)},
                        {"slots", r.cost.slots},
                        {"profile", r.cost.profile},
                        {"notes", r.notes}});
@@ -504,6 +537,7 @@ std::string TradeoffMarkdown(const TradeoffReport& report, const std::string& co
        << (r.seam && r.seam->jump ? Fixed(*r.seam->jump, 2) : "-") << " | " << r.cost.slots << " | "
        << (r.cost.profile.empty() ? "—" : r.cost.profile) << " |\n";
   }
+  OracleGapsMarkdown(report, md);
   if (report.prop_path) {
     const PropPath& p = *report.prop_path;
     md << "\n## Prop path\n\n`" << p.prop << "` from (" << Fixed(p.from.x, 1) << ", " << Fixed(p.from.y, 1) << ", " << Fixed(p.from.z, 1)
@@ -592,10 +626,11 @@ ContactSheetLayout TradeoffSheetLayout(const TradeoffReport& report) {
     for (const auto& [mode, image] : v.reflections)
       if (std::find(modes.begin(), modes.end(), mode) == modes.end()) modes.push_back(mode);
   std::sort(modes.begin(), modes.end());
-  layout.columns = 1 + static_cast<int>(modes.size());
+  layout.columns = 2 + static_cast<int>(modes.size());
   layout.title = "parallax9 tradeoff: the reflection term of each correction mode against the ray-traced reference (shaded from " +
                  std::to_string(report.reference_size) + "-texel cubemaps at every size)";
   layout.column_headers.push_back("reference (ray traced)");
+  layout.column_headers.push_back("oracle (exact hits, this cube)");
   for (ParallaxMode m : modes) layout.column_headers.emplace_back(ParallaxModeName(m));
   for (const TradeoffView& v : report.views) {
     const std::string where = v.scene + "\n" + v.view + "\ncubemap " + std::to_string(v.cubemap_size) +
@@ -603,6 +638,14 @@ ContactSheetLayout TradeoffSheetLayout(const TradeoffReport& report) {
     layout.row_headers.push_back(where + "\n\nreflection");
     layout.row_headers.push_back(where + "\n\nerror");
     std::vector<SheetPanel> top{{v.reference, {"ray-traced reference"}}}, bottom{{v.mask, {"reflective pixels (white)"}}};
+    if (v.oracle.width > 0) {
+      const ReflectionError e = CompareReflection(v.oracle, v.reference, v.mask);
+      top.push_back({v.oracle, {"PSNR " + Fixed(e.psnr_db, 2) + " dB", "the capture floor"}});
+      bottom.push_back({ErrorHeatMap(v.oracle, v.reference, v.mask), {"RMSE " + Fixed(e.rmse, 4), "max error " + Fixed(e.max_error, 3)}});
+    } else {
+      top.push_back({Image(), {"oracle: not measured"}});
+      bottom.push_back({Image(), {"oracle: no error to show"}});
+    }
     for (ParallaxMode m : modes) {
       const std::string name(ParallaxModeName(m));
       const auto it = std::find_if(v.reflections.begin(), v.reflections.end(), [&](const auto& r) { return r.first == m; });

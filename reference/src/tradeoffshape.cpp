@@ -161,6 +161,31 @@ ShapeCheck SingleSampleUnchanged(const TradeoffReport& report) {
 
 }  // namespace
 
+namespace {
+
+// Issue 27's: at each view's largest size and the run's smallest K, the scene's exact mode (the
+// one its compile chose) is within 1 dB of the oracle.
+ShapeCheck ExactModeNearOracle(const TradeoffReport& report) {
+  ShapeCheck check;
+  check.claim = "the exact mode is within 1 dB of the oracle";
+  bool all = true, any = false;
+  for (const View& v : Views(report)) {
+    const auto mode = report.exact_modes.find(v.scene);
+    if (mode == report.exact_modes.end()) continue;
+    const TradeoffResult* r = FindResult(report, v.scene, v.view, mode->second, LargestSize(report, v), BaseBlend(report));
+    if (r == nullptr || !r->oracle_gap_db) continue;
+    any = true;
+    all = all && *r->oracle_gap_db <= 1.0;
+    if (!check.measured.empty()) check.measured += "; ";
+    check.measured += v.scene + " " + v.view + " " + std::string(ParallaxModeName(mode->second)) + " " + std::to_string(r->cubemap_size) +
+                      ": gap " + Db(*r->oracle_gap_db);
+  }
+  if (any) check.holds = all;
+  return check;
+}
+
+}  // namespace
+
 std::vector<ShapeCheck> CheckExpectedShape(const TradeoffReport& report) {
   std::vector<ShapeCheck> checks;
   Beats(report, "box_room", ParallaxMode::kObb, ParallaxMode::kNone, 3.0, checks);
@@ -171,6 +196,7 @@ std::vector<ShapeCheck> CheckExpectedShape(const TradeoffReport& report) {
   checks.push_back(ObbCost(report));
   checks.push_back(BlendingRaisesSeamPsnr(report));
   checks.push_back(SingleSampleUnchanged(report));
+  checks.push_back(ExactModeNearOracle(report));
   return checks;
 }
 

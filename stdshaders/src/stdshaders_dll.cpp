@@ -50,8 +50,9 @@ int BlendComboIndex(const std::array<int, kMaxBlendSamples>& modes, int count, b
 
 // SET_ENV_CUBEMAP_BLEND(ps30): the instance's EnvmapBlendData (slots in blending order) into the
 // blend registers (stdshaders/envmapblend.h): the slots sorted by mode, as the combos expect, with
-// each one's place in the blending order in c4; their cubes on s2, s6..s8, the geometry texture on
-// s5, the influence rows in vertex c16.., and the combo for their modes.
+// each one's place in the blending order in c4 (ps_3_0: also as one-hot rows in c44..c47); their
+// cubes on s2, s6..s8, the geometry texture on s5, the influence rows in vertex c16.., and the
+// combo for their modes.
 void SetEnvCubemapBlend(IShaderDynamicAPI& api, const InstanceContext& instance, const InstanceCommandOperands& ops) {
   EnvmapBlendData data;
   if (!UnpackEnvmapBlendData(instance.extension, data))
@@ -77,6 +78,11 @@ void SetEnvCubemapBlend(IShaderDynamicAPI& api, const InstanceContext& instance,
     if (k < data.count) api.BindTexture(BlendCubeSampler(k), slot.cubemap);
   }
   api.SetPixelShaderConstant(4, order, 1);
+  if (ps30) {  // c4 as one-hot rows: row i is 1 on the slot whose place is i
+    float places[4 * kMaxBlendSamples] = {};
+    for (int k = 0; k < kMaxBlendSamples; ++k) places[4 * static_cast<int>(order[k]) + k] = 1.0f;
+    api.SetPixelShaderConstant(kBlendPlacesPixelRegister, places, kMaxBlendSamples);
+  }
   if (data.geometry != INVALID_SHADERAPI_TEXTURE_HANDLE) api.BindTexture(SHADER_SAMPLER5, data.geometry);
   const bool baked = instance.lightmap != INVALID_SHADERAPI_TEXTURE_HANDLE;
   if (baked) api.BindTexture(SHADER_SAMPLER1, instance.lightmap);  // the world's page, as LightmappedGeneric binds it

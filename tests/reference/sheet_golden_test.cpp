@@ -57,9 +57,9 @@ TradeoffResult Result(const std::string& scene, ParallaxMode mode, double psnr, 
 TradeoffReport MadeUpReport() {
   TradeoffReport report;
   report.reference_size = 64;
-  TradeoffView box{"box_room", "view_main", 64, Checker(0), Mask(), {}};
+  TradeoffView box{"box_room", "view_main", 64, Checker(0), Mask(), {}, Checker(0, 0.01f)};
   box.reflections = {{ParallaxMode::kNone, Checker(9)}, {ParallaxMode::kAabb, Checker(1)}, {ParallaxMode::kObb, Checker(1, 0.02f)}};
-  TradeoffView hex{"hex_room", "view_main", 64, Checker(3), Mask(), {}};
+  TradeoffView hex{"hex_room", "view_main", 64, Checker(3), Mask(), {}, {}};
   hex.reflections = {{ParallaxMode::kNone, Checker(13)}, {ParallaxMode::kObb, Checker(6)}, {ParallaxMode::kConvex, Checker(3, 0.03f)}};
   report.views = {box, hex};
   report.results = {Result("box_room", ParallaxMode::kNone, 14.52, 0.1883, 0.702, 2.41),
@@ -97,25 +97,33 @@ TEST(TradeoffSheetGolden, MatchesTheGoldenImage) {
   }
 }
 
-// The sheet's own structure, independent of the golden: a column per mode measured anywhere, two
-// rows per view, and a "not applicable" cell (text only) where a view lacks a mode.
+// The sheet's own structure, independent of the golden: the oracle's column and a column per mode
+// measured anywhere, two rows per view, and a "not applicable" cell (text only) where a view lacks
+// a mode (or the oracle was not measured).
 TEST(TradeoffSheet, ColumnsPerModeRowsPerViewAndNotApplicableCells) {
   const ContactSheetLayout layout = TradeoffSheetLayout(MadeUpReport());
-  ASSERT_EQ(layout.columns, 5);  // reference, none, aabb, obb, convex
-  EXPECT_EQ(layout.column_headers, (std::vector<std::string>{"reference (ray traced)", "none", "aabb", "obb", "convex"}));
+  ASSERT_EQ(layout.columns, 6);  // reference, oracle, none, aabb, obb, convex
+  EXPECT_EQ(layout.column_headers,
+            (std::vector<std::string>{"reference (ray traced)", "oracle (exact hits, this cube)", "none", "aabb", "obb", "convex"}));
   ASSERT_EQ(layout.row_headers.size(), 4u);
   EXPECT_NE(layout.row_headers[0].find("box_room\nview_main\ncubemap 64"), std::string::npos) << layout.row_headers[0];
   EXPECT_NE(layout.row_headers[3].find("hex_room"), std::string::npos);
-  ASSERT_EQ(layout.panels.size(), 20u);
-  // box_room's convex cell (row 0, column 4) says why; hex_room's aabb cell (row 2, column 2) too.
-  const SheetPanel& box_convex = layout.panels[4];
+  ASSERT_EQ(layout.panels.size(), 24u);
+  // box_room's convex cell (row 0, column 5) says why; hex_room's aabb cell (row 2, column 3) too.
+  const SheetPanel& box_convex = layout.panels[5];
   EXPECT_EQ(box_convex.image.width, 0);
   ASSERT_EQ(box_convex.caption.size(), 2u);
   EXPECT_EQ(box_convex.caption[1], "c0_0_64: keeps aabb (the compile packed no planes for it)");
-  EXPECT_EQ(layout.panels[12].image.width, 0);
+  EXPECT_EQ(layout.panels[15].image.width, 0);
+  // The oracle's cells: box_room's with its PSNR against the reference (red 0.01 off: RMSE
+  // 0.01 / sqrt(3), 44.77 dB),
+  // hex_room's without an image.
+  EXPECT_EQ(layout.panels[1].caption, (std::vector<std::string>{"PSNR 44.77 dB", "the capture floor"}));
+  EXPECT_EQ(layout.panels[13].image.width, 0);
+  EXPECT_EQ(layout.panels[13].caption, (std::vector<std::string>{"oracle: not measured"}));
   // Figures under the images: PSNR and time on the reflection row, RMSE on the error row.
-  EXPECT_EQ(layout.panels[2].caption, (std::vector<std::string>{"PSNR 29.87 dB", "median 2.55 ms"}));
-  EXPECT_EQ(layout.panels[7].caption.front(), "RMSE 0.0321");
+  EXPECT_EQ(layout.panels[3].caption, (std::vector<std::string>{"PSNR 29.87 dB", "median 2.55 ms"}));
+  EXPECT_EQ(layout.panels[9].caption.front(), "RMSE 0.0321");
   EXPECT_FALSE(layout.key.ramp.empty());
   EXPECT_EQ(layout.key.ramp.back(), ErrorHeatColour(kErrorHeatFullScale));
 }

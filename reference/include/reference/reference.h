@@ -39,6 +39,10 @@ class CubeImage {
   glm::vec3 Sample(const glm::dvec3& dir) const;
   // Nearest-texel lookup (which face and texel `dir` falls in).
   static void FaceTexel(const glm::dvec3& dir, int size, int& face, int& x, int& y);
+  // The face (the major axis) and face coordinates s, t in [-1, 1] of `dir`, by the face table.
+  static void FaceCoords(const glm::dvec3& dir, int& face, double& s, double& t);
+  // The cube one mip level down: each texel the mean of a 2x2 block (sizes of 1 stay 1).
+  CubeImage HalfSize() const;
 
  private:
   CubeImage(Image strip, int size) : strip_(std::move(strip)), size_(size) {}
@@ -65,6 +69,15 @@ class RayTracer {
   std::unique_ptr<Impl> impl_;
 };
 
+// Each reflective pixel's exact reflected ray: its hit (or, when it escapes, the reflection
+// direction), per pixel y * width + x; what the oracle (reference/oracle.h) looks up.
+struct ReflectionHits {
+  enum State : unsigned char { kNone = 0, kHit = 1, kEscaped = 2 };
+  int width = 0, height = 0;
+  std::vector<unsigned char> state;
+  std::vector<glm::dvec3> point;  // kHit: the hit H; kEscaped: the reflection direction R
+};
+
 struct ReferenceView {
   Image reflection;       // the reference reflection (RGB, alpha 1) on reflective pixels, 0 elsewhere
   Image mask;             // 1 on reflective pixels (all channels), 0 elsewhere
@@ -74,6 +87,7 @@ struct ReferenceView {
   int reassigned = 0;     // hits the pixel's own sample cannot see, shaded from the nearest sample that can
   int unseen_hits = 0;    // hits no sample sees (shaded from the pixel's own, as if it did)
   std::string error;      // non-empty: the reference could not be made (a cubemap file unreadable)
+  ReflectionHits hits;    // the rays traced
 };
 
 // Renders `camera`'s world position, normal and sample-origin buffers (every sample in its own

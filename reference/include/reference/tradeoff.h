@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -120,6 +121,11 @@ struct TradeoffResult {
   std::optional<bool> rerender_identical;
   ShaderCost cost;
   std::vector<std::string> notes;  // samples that kept their own mode
+  // The oracle (reference/oracle.h) at this K: the exact hits looked up in this size's cubes, the
+  // best any correction can do with them (the capture floor), against the reference; the gap is
+  // oracle - psnr_db. The floor splits into resolution (the oracle at the reference size minus at
+  // this size) and visibility (the oracle at the reference size: what no sample origin sees).
+  std::optional<double> oracle_psnr_db, oracle_gap_db, oracle_reference_size_psnr_db, resolution_loss_db;
 };
 
 // The prop path at one K: the RMSE between the prop's reflection in consecutive frames, over the
@@ -141,6 +147,7 @@ struct TradeoffView {
   int cubemap_size = 0;
   Image reference, mask;
   std::vector<std::pair<ParallaxMode, Image>> reflections;  // per measured mode
+  Image oracle;  // at the sheet's K (empty: not measured)
 };
 
 struct TradeoffReport {
@@ -153,6 +160,8 @@ struct TradeoffReport {
   std::vector<std::string> skipped;  // "l_room: convex not applicable (...)"
   // BSP inputs: each sample's rebuilt cube against the engine's baked one (reference/capture.h).
   std::vector<CaptureComparison> captures;
+  // Per scene, the mode most of its samples' compile chose (their exact mode), for issue 27's claim.
+  std::map<std::string, ParallaxMode> exact_modes;
 };
 
 // The bundled scenes (scenes/*.vmf of the source tree, sorted) and their game directory.

@@ -11,7 +11,8 @@
 //          c21+6k            (world units per influence unit on each axis, 1 / blenddistance)
 //          c22+6k .. c25+6k  the slot's correction (see MakeEnvmapBlendSlot), c25+6k.w = 1 on the
 //                            draw's own (K = 1) sample, which takes the weight no influence covers
-//   pixel  c44 (ps_3_0)      each slot's parallax mode, -1 for an unused slot
+//   pixel  c4                each slot's place in the blending order (0 = first)
+//          c44..c47 (ps_3_0) the same as one-hot rows: row i is 1 on the slot whose place is i
 // Samplers: slot 0 on s2 (the single-sample shaders' cubemap sampler), slots 1..3 on s6..s8; the
 // map's geometry texture stays on s5.
 #pragma once
@@ -36,7 +37,7 @@ inline constexpr int kMaxBlendSamples = 4;       // ps_3_0
 inline constexpr int kMaxBlendSamplesPs20b = 2;  // ps_2_b: 32 constants hold two slots of six
 inline constexpr int kBlendFirstPixelRegister = 20;
 inline constexpr int kBlendSlotPixelRegisters = 6;
-inline constexpr int kBlendModesPixelRegister = kBlendFirstPixelRegister + kMaxBlendSamples * kBlendSlotPixelRegisters;  // c44
+inline constexpr int kBlendPlacesPixelRegister = kBlendFirstPixelRegister + kMaxBlendSamples * kBlendSlotPixelRegisters;  // c44..c47
 inline constexpr int kBlendFirstVertexRegister = 16;
 inline constexpr int kBlendSlotVertexRegisters = 3;
 // The convex/concave loop bounds blended ps_3_0 shaders are validated at: four slots of these stay

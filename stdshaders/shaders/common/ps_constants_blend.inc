@@ -11,6 +11,9 @@ layout(std140, binding = 1) uniform PSConstants {
   layout(offset = 80) vec4 g_AmbientCube[6];  // c5..c10
   vec4 g_Lights[8];              // c11..c18: lights 0 and 1 (common/lighting.inc)
   layout(offset = 320) vec4 g_Blend[6 * BLEND];  // c20 + 6k .. c25 + 6k: slot k
+#if BLEND > 2
+  vec4 g_BlendPlaces[4];         // c44..c47 (ps_3_0): row i is 1 on the slot whose place is i (c4 as one-hot rows)
+#endif
 #if P9_LIGHTS > 2
   layout(offset = 768) vec4 g_Lights30[16];  // c48..c63: ps_3_0's four lights (common/lighting.inc)
 #endif
