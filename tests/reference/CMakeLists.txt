@@ -2,7 +2,7 @@
 # speed/accuracy trade's expected shape on the bundled scenes, its labelled contact sheet against
 # tests/golden/sheets/, and the blending rows (seam metrics by hand, two_rooms' seam and prop path).
 p9_test(reference_tests
-  SOURCES reference_fixture.h sampler_test.cpp reference_test.cpp tradeoff_test.cpp sheet_golden_test.cpp tradeoff_blend_test.cpp
+  SOURCES reference_fixture.h sampler_test.cpp reference_test.cpp oracle_test.cpp tradeoff_test.cpp sheet_golden_test.cpp tradeoff_blend_test.cpp
   LIBS p9::tradeoff p9::reference p9::mathlib p9::bitmap)
 add_dependencies(reference_tests stdshaders)
 

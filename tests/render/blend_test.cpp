@@ -37,6 +37,10 @@ double Inside(const glm::dvec3& p, const glm::dvec3& lo, const glm::dvec3& hi) {
   return std::min({d.x, d.y, d.z});
 }
 
+// Distance from p to the box [lo, hi] (0 inside): how far outside a projection volume p lies, as
+// the aabb correction measures it for its fade.
+double Outside(const glm::dvec3& p, const glm::dvec3& lo, const glm::dvec3& hi) { return glm::length(p - glm::clamp(p, lo, hi)); }
+
 // The two rooms' volumes (scenes/README.md), each grown by the 96-unit blend distance.
 constexpr double kBlend = 96;
 const glm::dvec3 kRoomALo(0, 0, 0), kRoomAHi(512, 512, 256);
@@ -68,13 +72,20 @@ TEST(Blend, FloorWeightsFollowTheDocumentedFormulaAcrossTheDoorway) {
       const float* p = position.At(x, y);
       if (p[3] < 0.5f || std::abs(p[2]) > 0.05f) continue;  // the floor only (the walls do not reflect)
       const glm::dvec3 q(p[0], p[1], p[2]);
-      // The hall's grown box is the smaller, so it blends first; the rest goes to the floor's own
-      // sample (the hall's), faded over 8 units outside its box.
+      // The hall's grown box is the smaller, so it blends first, in the exact pass (influence times
+      // exactness, the edge fade: 1 inside the room's box, 0 at 8 units outside) and then in the influence pass;
+      // the rest goes to the floor's own sample (the hall's), faded over 8 units outside its box.
       const double f_hall = Clamp01(Inside(q, kHallLo - kBlend, kHallHi + kBlend) / kBlend);
       const double f_room = Clamp01(Inside(q, kRoomALo - kBlend, kRoomAHi + kBlend) / kBlend);
-      const double rest = (1 - f_hall) * (1 - f_room);
-      const double fade = Clamp01(1 + std::min(Inside(q, kHallLo, kHallHi), 0.0) / 8);
-      const double red = f_room * (1 - f_hall), green = f_hall + rest * fade;
+      const double e_hall = f_hall * Clamp01(1 - Outside(q, kHallLo, kHallHi) / 8);
+      const double e_room = f_room * Clamp01(1 - Outside(q, kRoomALo, kRoomAHi) / 8);
+      const double left = (1 - e_hall) * (1 - e_room);
+      const double w_hall = e_hall + left * f_hall, w_room = e_room * (1 - e_hall) + left * (1 - f_hall) * f_room;
+      const double rest = left * (1 - f_hall) * (1 - f_room);
+      const double fade = Clamp01(1 - Outside(q, kHallLo, kHallHi) / 8);
+      const double red = w_room, green = w_hall + rest * fade;
+      // Weights sum to 1 (by the formula; the device's share of each is checked below).
+      EXPECT_NEAR(w_hall + w_room + rest, 1.0, 1e-12);
       ++floor;
       ramp += red > 0.1 && red < 0.9;
       hall += q.x > kHallLo.x;
@@ -82,8 +93,61 @@ TEST(Blend, FloorWeightsFollowTheDocumentedFormulaAcrossTheDoorway) {
       ASSERT_NEAR(reflection.At(x, y)[1], green, 0.01) << "at (" << q.x << ", " << q.y << ")";
     }
   EXPECT_GT(floor, 2000);
-  EXPECT_GT(ramp, 300) << "the view covers the band where the hall's sample fades in";
+  // The exact pass keeps each room's box to its own sample: the ramp is the doorway (16 units).
+  EXPECT_GT(ramp, 30) << "the view covers the band where the hall's sample fades in";
   EXPECT_GT(hall, 100) << "the view sees the hall's floor through the doorway";
+}
+
+// split_rooms (each room its own floor): every floor pixel inside the square room's box, where its
+// own aabb correction is exact, shades at K = 2 bit for bit as at K = 1 (the picture; see below),
+// also in the 16 units by the doorway that the hall's grown influence reaches (the hall blends
+// first, so influence alone would give it half there); pixels in the doorway do blend.
+TEST(Blend, APixelDeepInsideOneExactVolumeIsBitIdenticalToK1) {
+  auto renderer = test::OpenScene("split_rooms");
+  ASSERT_NE(renderer, nullptr);
+  Scene& scene = renderer->GetScene();
+  Camera camera{{300, 256, 200}, {60, 0, 0}};  // looking down towards the doorway (x = 512..528)
+  camera.width = 160, camera.height = 120;
+  const Image position = renderer->Render(camera, std::nullopt, false, nullptr, RenderOutput::kWorldPosition).image;
+  const Image origin = renderer->Render(camera, std::nullopt, false, nullptr, RenderOutput::kSampleOrigin).image;
+  std::vector<Image> colour, reflection;
+  for (int k : {1, 2}) {
+    scene.SetBlend(k);
+    colour.push_back(renderer->Render(camera, std::nullopt, false).image);
+    reflection.push_back(renderer->Render(camera, std::nullopt, false, nullptr, RenderOutput::kReflection).image);
+  }
+  int deep = 0, near_door = 0, identical = 0, door = 0, door_blended = 0;
+  for (int y = 0; y < camera.height; ++y)
+    for (int x = 0; x < camera.width; ++x) {
+      const float* p = position.At(x, y);
+      if (p[3] < 0.5f || std::abs(p[2]) > 0.05f) continue;  // floor pixels only
+      const bool colour_same = std::equal(colour[0].At(x, y), colour[0].At(x, y) + 4, colour[1].At(x, y));
+      const bool changed = !colour_same || !std::equal(reflection[0].At(x, y), reflection[0].At(x, y) + 4, reflection[1].At(x, y));
+      float largest = 0;  // the reflection output's largest relative change
+      for (int c = 0; c < 3; ++c)
+        largest = std::max(largest, std::abs(reflection[1].At(x, y)[c] - reflection[0].At(x, y)[c]) / std::max(reflection[0].At(x, y)[c], 1e-6f));
+      // The hall's grown influence starts at x = 528 - 32 = 496. Only the faces the compile gave
+      // the square room's sample (256 256 128) at K = 1: others are not exact at K = 1.
+      const bool own = glm::length(glm::vec3(origin.At(x, y)[0], origin.At(x, y)[1], origin.At(x, y)[2]) - glm::vec3(256, 256, 128)) < 0.5f;
+      if (p[0] < 511.5f && own) {
+        ++deep;
+        near_door += p[0] > 496;
+        identical += !changed;
+        // The picture bit for bit. The float reflection output (the weights there are exactly 1
+        // and 0) differs in the last bit at a few pixels of the row beside the north jamb:
+        // llvmpipe's code for the blended shader's cube lookup rounds differently there.
+        EXPECT_TRUE(colour_same) << "K = 2 moved the pixel at (" << p[0] << ", " << p[1] << ")";
+        EXPECT_LT(largest, 1e-6f) << "K = 2 moved the reflection at (" << p[0] << ", " << p[1] << ")";
+      } else if (p[0] > 512 && p[0] < 528) {
+        ++door;
+        door_blended += changed;
+      }
+    }
+  EXPECT_GT(deep, 3000);
+  EXPECT_GT(identical, deep - deep / 50) << "pixels bit for bit in colour and reflection";
+  EXPECT_GT(near_door, 50) << "the view covers the square room's floor where the hall's influence reaches";
+  EXPECT_GT(door, 20);
+  EXPECT_GT(door_blended, door / 2) << "the doorway, outside both volumes, blends";
 }
 
 TEST(Blend, TheTraceListsEverySampleOfABlendedDraw) {

@@ -2,8 +2,8 @@
 // texture x lighting, plus up to BLEND cubemap samples, each corrected in its own mode and weighted
 // per pixel by its influence (docs/blending.md):
 //   f_k = clamp(inside distance of the influence / blenddistance, 0, 1)
-//   x_k = the slot's exactness: 1 inside its projection volume (where its correction is
-//         unclamped), falling linearly to 0 at 32 units outside; 0 for mode none (no volume)
+//   x_k = the slot's exactness, its edge fade: 1 inside its projection volume (where its
+//         correction is unclamped), 0 at 8 units outside; 0 for mode none (no volume)
 //   e_k = f_k * x_k
 //   exact pass:     a_k = e_k * (1 - e_0) * ... * (1 - e_{k-1}),     R = (1 - e_0) * ... * (1 - e_{K-1})
 //   influence pass: w_k = a_k + R * f_k * (1 - f_0) * ... * (1 - f_{k-1})   slots in blending order
@@ -40,21 +40,17 @@ layout(binding = 1) uniform sampler2D LightmapSampler;
 #endif
 layout(location = 0) out vec4 out_color;
 
-// How far outside its projection volume a slot's exactness x falls from 1 to 0: four times the
-// edge fade's P9_PARALLAX_FADE_DISTANCE, so that the edge fade is clamp(4 x - 3) (docs/blending.md).
-#define P9_BLEND_EXACT_DISTANCE (4.0 * P9_PARALLAX_FADE_DISTANCE)
-
 // The lookup of one slot in `mode`, from its registers a (origin), c..f (the correction).
 vec4 p9BlendLookup(int mode, vec3 worldPos, vec3 reflectWorld, vec4 a, vec4 c, vec4 d, vec4 e, vec4 f) {
   vec3 origin = a.xyz;
-  if (mode == 1) return p9ParallaxSphere(worldPos, reflectWorld, origin, c.x, P9_BLEND_EXACT_DISTANCE);
-  if (mode == 2) return p9ParallaxAabb(worldPos, reflectWorld, origin, c.xyz, d.xyz, P9_BLEND_EXACT_DISTANCE);
+  if (mode == 1) return p9ParallaxSphere(worldPos, reflectWorld, origin, c.x, P9_PARALLAX_FADE_DISTANCE);
+  if (mode == 2) return p9ParallaxAabb(worldPos, reflectWorld, origin, c.xyz, d.xyz, P9_PARALLAX_FADE_DISTANCE);
   if (mode == 3)
-    return p9ParallaxObbPrepared(worldPos, reflectWorld, origin, c.xyz, d.xyz, e.xyz, vec3(c.w, d.w, e.w), f.xyz, P9_BLEND_EXACT_DISTANCE);
+    return p9ParallaxObbPrepared(worldPos, reflectWorld, origin, c.xyz, d.xyz, e.xyz, vec3(c.w, d.w, e.w), f.xyz, P9_PARALLAX_FADE_DISTANCE);
 #ifdef P9_PARALLAX_GEOMETRY
-  if (mode == 4) return p9ParallaxConvex(worldPos, reflectWorld, origin, GeometrySampler, c.zw, int(c.x), P9_BLEND_EXACT_DISTANCE);
+  if (mode == 4) return p9ParallaxConvex(worldPos, reflectWorld, origin, GeometrySampler, c.zw, int(c.x), P9_PARALLAX_FADE_DISTANCE);
   if (mode == 5)
-    return p9ParallaxConcave(worldPos, reflectWorld, origin, GeometrySampler, c.zw, int(c.x), int(c.y), P9_BLEND_EXACT_DISTANCE);
+    return p9ParallaxConcave(worldPos, reflectWorld, origin, GeometrySampler, c.zw, int(c.x), int(c.y), P9_PARALLAX_FADE_DISTANCE);
 #endif
   return p9ParallaxNone(reflectWorld);
 }
@@ -140,7 +136,7 @@ void main() {
 #else
   vec4 own = vec4(g_Blend[5].w, g_Blend[11].w, 0.0, 0.0);
 #endif
-  vec4 share = w + rest * (own * clamp(4.0 * edge - 3.0, 0.0, 1.0));
+  vec4 share = w + rest * (own * edge);
   vec3 reflection = share.x * cube0 + share.y * cube1;
   // The strongest slot's origin (analysis output 4); selects, as ps_2_b has no branches.
   vec3 origin = g_Blend[0].xyz;
