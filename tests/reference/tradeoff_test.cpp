@@ -60,10 +60,12 @@ TEST(Tradeoff, ConcaveBeatsEveryApplicableModeInTheLRoom) {
     EXPECT_GT(concave, Psnr(r, "l_room", mode)) << ParallaxModeName(mode);
   // The report's own check says the same, and cannot judge what this run did not measure.
   const std::vector<ShapeCheck> shape = CheckExpectedShape(r);
-  ASSERT_EQ(shape.size(), 8u);
+  ASSERT_EQ(shape.size(), 9u);
   for (const ShapeCheck& c : shape) {
     if (c.claim == "concave beats convex in l_room") {
       EXPECT_EQ(c.holds, std::optional<bool>(true)) << c.measured;
+    } else if (c.claim == "the exact mode is within 1 dB of the oracle") {
+      EXPECT_TRUE(c.holds.has_value()) << c.measured;  // every row has its oracle (2.3 dB here: docs/accuracy.md)
     }
     else EXPECT_EQ(c.holds, std::nullopt) << c.claim << ": " << c.measured;
   }
