@@ -652,7 +652,7 @@ def split_rooms():
     m = Map("split_rooms", "Source's usual case for blending: a 512 x 512 x 256 square room and a 640 x 384 x 192 hall "
                            "sharing a wall with a 256-wide doorway, each room on its own mirror floor, the floors meeting "
                            "in the middle of the doorway; one env_cubemap and box volume per room (aabb), the influences "
-                           "the volumes grown by the default 32-unit blend distance, overlapping across the doorway; a "
+                           "the volumes grown by a 96-unit blend distance, overlapping across the doorway; a "
                            "dynamic chrome sphere to be moved through the doorway")
     ha, hb = 256, 192
     room_a, room_b = rect(0, 0, 512, 512), rect(528, 64, 1168, 448)  # rect() edges: 0 -y, 1 +x, 2 +y, 3 -x
@@ -690,10 +690,10 @@ def split_rooms():
     m.entities.append(volume_entity("room_a_volume", [volume_solid(room_a, ha)]))
     m.entities.append(volume_entity("room_b_volume", [volume_solid(room_b, hb)], "Parallax_obb"))
     samples = [(256, 256, 128), (848, 256, 96)]
-    # Influences: the volumes grown by the default blend distance (32), overlapping by 48 units
-    # across the 16-unit doorway; the hall's, the smaller, blends first.
-    m.entities.append(cubemap(samples[0], "room_a_volume"))
-    m.entities.append(cubemap(samples[1], "room_b_volume"))
+    # Influences: as two_rooms', the volumes grown by a 96-unit blend distance, overlapping by 176
+    # units across the 16-unit doorway; the hall's, the smaller, blends first.
+    m.entities.append(cubemap(samples[0], "room_a_volume", extra=[("influence", "none"), ("blenddistance", "96")]))
+    m.entities.append(cubemap(samples[1], "room_b_volume", extra=[("influence", "none"), ("blenddistance", "96")]))
     # The chrome sphere moved from (160 256 64) to (1000 256 64), as in two_rooms.
     m.entities.append(Entity("prop_dynamic", [("targetname", "mover"), ("model", "models/parallax9/sphere.obj"),
                                               ("angles", "0 0 0"), ("DefaultAnim", ""), ("solid", "6"), ("skin", "0"),

@@ -100,7 +100,7 @@ TEST(Blend, FloorWeightsFollowTheDocumentedFormulaAcrossTheDoorway) {
 
 // split_rooms (each room its own floor): every floor pixel inside the square room's box, where its
 // own aabb correction is exact, shades at K = 2 bit for bit as at K = 1 (the picture; see below),
-// also in the 16 units by the doorway that the hall's grown influence reaches (the hall blends
+// also in the 80 units by the doorway that the hall's grown influence reaches (the hall blends
 // first, so influence alone would give it half there); pixels in the doorway do blend.
 TEST(Blend, APixelDeepInsideOneExactVolumeIsBitIdenticalToK1) {
   auto renderer = test::OpenScene("split_rooms");
@@ -126,12 +126,12 @@ TEST(Blend, APixelDeepInsideOneExactVolumeIsBitIdenticalToK1) {
       float largest = 0;  // the reflection output's largest relative change
       for (int c = 0; c < 3; ++c)
         largest = std::max(largest, std::abs(reflection[1].At(x, y)[c] - reflection[0].At(x, y)[c]) / std::max(reflection[0].At(x, y)[c], 1e-6f));
-      // The hall's grown influence starts at x = 528 - 32 = 496. Only the faces the compile gave
+      // The hall's grown influence starts at x = 528 - 96 = 432. Only the faces the compile gave
       // the square room's sample (256 256 128) at K = 1: others are not exact at K = 1.
       const bool own = glm::length(glm::vec3(origin.At(x, y)[0], origin.At(x, y)[1], origin.At(x, y)[2]) - glm::vec3(256, 256, 128)) < 0.5f;
       if (p[0] < 511.5f && own) {
         ++deep;
-        near_door += p[0] > 496;
+        near_door += p[0] > 432;
         identical += !changed;
         // The picture bit for bit. The float reflection output (the weights there are exactly 1
         // and 0) differs in the last bit at a few pixels of the row beside the north jamb:

@@ -49,6 +49,10 @@ p9_scene(props_room "16 entities, 15 solids (15 compiled), 90 sides, 2 cubemap s
 p9_scene(two_rooms "12 entities, 14 solids (14 compiled), 84 sides, 2 cubemap samples"
   "14 brushes, 2 cubemap samples, 0 geometry rows, 1 patched materials"
   "c256_256_128: aabb" "c848_256_96: aabb")
+# Each room its own floor face, each patched with its own room's sample.
+p9_scene(split_rooms "11 entities, 15 solids (15 compiled), 90 sides, 2 cubemap samples"
+  "15 brushes, 2 cubemap samples, 0 geometry rows, 2 patched materials"
+  "c256_256_128: aabb" "c848_256_96: aabb")
 
 # The props' models: every `usemtl` names an installed material with its texture.
 p9_cli_test(NAME scenes.materials.models WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
