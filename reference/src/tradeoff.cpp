@@ -460,7 +460,8 @@ void OracleGapsMarkdown(const TradeoffReport& report, std::ostringstream& md) {
         "sampled as the shader samples it (mips, trilinear): the best any correction can do with that cube. Gap = oracle PSNR - "
         "PSNR. The oracle at the reference size ("
      << report.reference_size
-     << ") leaves only what the sample cannot see (visibility); resolution is the dB it loses at the row's size.\n\n"
+     << ") leaves what the sample cannot see (visibility) and the shader's filtering at that size; resolution is the dB the "
+        "oracle loses at the row's size. At K > 1 the oracle is the strongest slot's cube alone.\n\n"
      << "| scene | view | cubemap | mode | blend | PSNR dB | oracle PSNR dB | gap dB | visibility floor dB | resolution dB |\n"
      << "|---|---|---|---|---|---|---|---|---|---|\n";
   auto dB = [](const std::optional<double>& v) { return v ? Fixed(*v, 2) : std::string("-"); };
