@@ -294,7 +294,9 @@ void MeasureScene(Renderer& renderer, const std::string& scene, const std::strin
   std::string cube_error;
   const std::vector<std::optional<CubeMips>> cubes = ReadCubeMips(renderer, renderer.CompiledDir() / "cubemaps", cube_error);
   const std::vector<std::optional<CubeMips>> reference_mips = ReadCubeMips(renderer, reference_cubes, cube_error);
-  if (!cube_error.empty()) diagnostics.Warning({scene, 0, 0}, "the oracle cannot read a cube: " + cube_error);
+  // A BSP's baked cubes are VTFs in its pakfile, not EXRs: such a scene has no oracle columns.
+  const bool oracle = cube_error.empty();
+  if (!oracle) report.skipped.push_back(scene + ": no oracle (" + cube_error + ")");
   const int previous_blend = renderer.GetScene().Blend();
   std::vector<Camera> cameras;
   std::vector<std::string> views;
@@ -310,7 +312,8 @@ void MeasureScene(Renderer& renderer, const std::string& scene, const std::strin
     ReferenceView reference = tracer.Trace(*camera);
     const SeamBand band = FindSeamBand(SampleOrigins(renderer, *camera), reference.mask);
     TradeoffView images{scene, view_name, size, reference.reflection, reference.mask, {}, {}};
-    const std::map<int, ViewOracle> oracles = MeasureOracles(renderer, *camera, reference, cubes, reference_mips, options.blends);
+    const std::map<int, ViewOracle> oracles =
+        oracle ? MeasureOracles(renderer, *camera, reference, cubes, reference_mips, options.blends) : std::map<int, ViewOracle>{};
     if (const auto it = oracles.find(report.sheet_blend); it != oracles.end()) images.oracle = it->second.reflection;
     for (ParallaxMode mode : modes) {
       TradeoffResult row;

@@ -36,6 +36,9 @@ TEST(BspTradeoff, BakedAndRebuiltCubemapsAreSeparateRows) {
     EXPECT_EQ(rebuilt->cubemaps, "rebuilt");
     EXPECT_EQ(baked->cubemaps, "baked");
     EXPECT_GT(rebuilt->error.psnr_db, baked->error.psnr_db + 10) << ParallaxModeName(mode) << ": the flat baked colour is far from the room";
+    // The rebuilt cubes are EXRs the oracle reads; the baked ones are the pakfile's VTFs: no oracle.
+    EXPECT_TRUE(rebuilt->oracle_gap_db.has_value()) << ParallaxModeName(mode);
+    EXPECT_FALSE(baked->oracle_gap_db.has_value()) << ParallaxModeName(mode);
   }
   const nlohmann::json json = TradeoffJson(report);
   EXPECT_EQ(json["results"][0]["cubemaps"], "rebuilt");
