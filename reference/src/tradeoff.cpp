@@ -290,7 +290,8 @@ void MeasureScene(Renderer& renderer, const std::string& scene, const std::strin
   std::map<ParallaxMode, int> chosen;
   for (const LoadedCubemap& c : renderer.GetScene().Compiled().cubemaps) ++chosen[c.vpd.mode];
   if (!chosen.empty())
-    report.exact_modes[scene] = std::max_element(chosen.begin(), chosen.end(), [](const auto& a, const auto& b) { return a.second < b.second; })->first;
+    report.exact_modes[scene] =
+        std::max_element(chosen.begin(), chosen.end(), [](const auto& a, const auto& b) { return a.second < b.second; })->first;
   std::string cube_error;
   const std::vector<std::optional<CubeMips>> cubes = ReadCubeMips(renderer, renderer.CompiledDir() / "cubemaps", cube_error);
   const std::vector<std::optional<CubeMips>> reference_mips = ReadCubeMips(renderer, reference_cubes, cube_error);

@@ -40,7 +40,8 @@ std::filesystem::path WriteRoom(const std::filesystem::path& dir) {
   t += "}\n";
   for (int k = 0; k < 4; ++k)
     t += "entity\n{\n\t\"id\" \"" + std::to_string(id++) + "\"\n\t\"classname\" \"env_cubemap\"\n\t\"origin\" \"" +
-         std::to_string(static_cast<int>(kX[k])) + " 128 64\"\n\t\"cubemapsize\" \"5\"\n\t\"parallaxradius\" \"96\"\n\t\"blenddistance\" \"192\"\n}\n";
+         std::to_string(static_cast<int>(kX[k])) + " 128 64\"\n\t\"cubemapsize\" \"5\"\n\t\"parallaxradius\" \"96\"\n" +
+         "\t\"blenddistance\" \"192\"\n}\n";
   const auto path = dir / "four_spheres.vmf";
   std::ofstream(path) << t;
   return path;
@@ -118,7 +119,8 @@ TEST_P(BlendWeights, FollowTheFormulaSumToOneAndHaveNoJumpAlongThePath) {
   std::vector<Image> reads;
   for (int pass = 0; pass < 2; ++pass) {
     for (int k = 0; k < 4; ++k) {
-      const std::filesystem::path exr = renderer->CompiledDir() / "cubemaps" / (samples[static_cast<std::size_t>(index[static_cast<std::size_t>(k)])].vpd.name + ".exr");
+      const LoadedCubemap& sample = samples[static_cast<std::size_t>(index[static_cast<std::size_t>(k)])];
+      const std::filesystem::path exr = renderer->CompiledDir() / "cubemaps" / (sample.vpd.name + ".exr");
       const bool lit = pass == 0 ? k < 3 : k == 3;
       FillCube(exr, lit && (k == 0 || k == 3) ? 1.0f : 0.0f, lit && k == 1 ? 1.0f : 0.0f, lit && k == 2 ? 1.0f : 0.0f);
     }
