@@ -54,6 +54,11 @@ p9_scene(materials_room "8 entities, 10 solids (10 compiled), 60 sides, 1 cubema
   "10 brushes, 1 cubemap samples, 0 geometry rows, 4 patched materials"
   "c-64_64_64: aabb")
 
+# Each room its own floor face, each patched with its own room's sample.
+p9_scene(split_rooms "11 entities, 15 solids (15 compiled), 90 sides, 2 cubemap samples"
+  "15 brushes, 2 cubemap samples, 0 geometry rows, 2 patched materials"
+  "c256_256_128: aabb" "c848_256_96: aabb")
+
 # The props' models: every `usemtl` names an installed material with its texture.
 p9_cli_test(NAME scenes.materials.models WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check_scene_files.sh $<TARGET_FILE:parallax9> scenes/game
