@@ -1,6 +1,6 @@
 // Writes the BSP seeds of the fuzz corpus with bspfile's own writer, from the test maps in
 // tests/bspfile/bsp_builders.h: every version and header order, LZMA lumps, a displacement,
-// static props, the tree and lighting lumps in each of their layouts.
+// static props, the tree and lighting lumps in each of their layouts, cubemap sizes past the shift.
 // Usage: p9_fuzz_make_bsp_seeds CORPUS_DIR (writes bsp/).
 #include <cstdio>
 #include <filesystem>
@@ -49,6 +49,11 @@ int main(int argc, char** argv) {
   old_layouts.hdr.leaf_ambient_lighting.resize(old_layouts.leafs.size());  // one cube per leaf
   old_layouts.lumps[p9::kLumpWorldlights].version = 1;
   ok &= Save(dir / "lit_v19_old_layouts.bsp", p9::WriteBsp(old_layouts, {.version = 19, .l4d2_header = false, .compress = {}}));
+  // Cubemap sizes Pixels() cannot shift (1 << 31, 1 << 38) and the first one over 15: validation's
+  // "is over 15" error, never the shift (issue 29).
+  p9::BspFile sizes = p9::test::BoxRoom();
+  sizes.cubemaps = {{{0, 0, 64}, 16}, {{0, 0, 64}, 32}, {{0, 0, 64}, 39}, {{0, 0, 64}, 255}, {{0, 0, 64}, 15}};
+  ok &= Save(dir / "cubemap_sizes_v20.bsp", p9::WriteBsp(sizes, {.version = 20, .l4d2_header = false, .compress = {}}));
   ok &= Save(dir / "disp_v20_lzma.bsp", p9::WriteBsp(disp, {.version = 20, .l4d2_header = false, .compress = {p9::kLumpDispVerts, p9::kLumpGameLump}}));
   if (!ok) std::fprintf(stderr, "make_bsp_seeds: cannot write into %s\n", dir.string().c_str());
   return ok ? 0 : 1;
