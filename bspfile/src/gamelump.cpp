@@ -93,10 +93,10 @@ void ReadGameLump(ParseContext& context, std::span<const std::byte> data) {
     if (e.id == 0 && e.length == 0) continue;  // the compressor's terminator
     std::optional<std::vector<std::byte>> bytes = EntryData(context, file, entries, i);
     if (!bytes) continue;
-    if (e.id == kGameLumpStaticProps) {
-      ReadStaticProps(context, e.version, *bytes, context.file.static_props);
+    // A second sprp, or one in a layout not known here, stays raw like any other game lump.
+    if (e.id == kGameLumpStaticProps && context.file.static_props.version == 0 &&
+        ReadStaticProps(context, e.version, *bytes, context.file.static_props))
       continue;
-    }
     context.file.game_lumps.push_back({e.id, static_cast<std::uint16_t>(e.flags & ~kGameLumpCompressed), e.version, std::move(*bytes)});
   }
 }

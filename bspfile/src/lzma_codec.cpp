@@ -106,21 +106,30 @@ std::optional<std::vector<std::byte>> DecodeValveLzma(std::span<const std::byte>
   return result;
 }
 
-std::vector<std::byte> EncodeValveLzma(std::span<const std::byte> data) {
+std::optional<std::vector<std::byte>> EncodeValveLzma(std::span<const std::byte> data, std::string& error) {
+  // DecodeValveLzma refuses a larger actualSize, so such a lump would not read back.
+  if (data.size() > kLzmaMaxActualSize) {
+    error = std::to_string(data.size()) + " bytes are over the " + std::to_string(kLzmaMaxActualSize) + "-byte limit of an LZMA lump";
+    return std::nullopt;
+  }
   lzma_options_lzma options;
   (void)lzma_lzma_preset(&options, 6);  // preset 6 always exists; a false return is impossible
   StreamGuard guard;
   std::vector<std::uint8_t> alone;
-  if (lzma_alone_encoder(&guard.stream, &options) == LZMA_OK) {
+  lzma_ret ret = lzma_alone_encoder(&guard.stream, &options);
+  if (ret == LZMA_OK) {
     const auto* input = reinterpret_cast<const std::uint8_t*>(data.data());
-    (void)Run(guard.stream, std::span(input, data.size()), alone, SIZE_MAX - 1, true);  // checked below by size
+    ret = Run(guard.stream, std::span(input, data.size()), alone, SIZE_MAX - 1, true);
+  }
+  if (ret != LZMA_STREAM_END || alone.size() < 13) {
+    error = "the LZMA encoder failed: " + LzmaErrorText(ret);
+    return std::nullopt;
   }
   ByteWriter out;
-  const std::size_t stream_size = alone.size() >= 13 ? alone.size() - 13 : 0;
   out.U32(kLzmaId);
   out.U32(static_cast<std::uint32_t>(data.size()));
-  out.U32(static_cast<std::uint32_t>(stream_size));
-  for (std::size_t i = 0; i < 5 && i < alone.size(); ++i) out.U8(alone[i]);
+  out.U32(static_cast<std::uint32_t>(alone.size() - 13));
+  for (std::size_t i = 0; i < 5; ++i) out.U8(alone[i]);
   for (std::size_t i = 13; i < alone.size(); ++i) out.U8(alone[i]);
   return std::move(out.Bytes());
 }

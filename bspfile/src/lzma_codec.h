@@ -27,7 +27,9 @@ bool IsValveLzma(std::span<const std::byte> data);
 [[nodiscard]] std::optional<std::vector<std::byte>> DecodeValveLzma(std::span<const std::byte> data, std::string& error);
 
 // Encodes as lzma_header_t + stream (preset 6, with the end-of-payload marker, which Source's
-// LzmaDecode accepts).
-std::vector<std::byte> EncodeValveLzma(std::span<const std::byte> data);
+// LzmaDecode accepts). nullopt, with the reason in `error`, when liblzma fails or the data is over
+// kLzmaMaxActualSize (the size is checked before a byte of `data` is read); the writer then stores
+// the lump uncompressed, which every reader accepts.
+[[nodiscard]] std::optional<std::vector<std::byte>> EncodeValveLzma(std::span<const std::byte> data, std::string& error);
 
 }  // namespace p9::bsp

@@ -132,18 +132,20 @@ bool ReadCount(const ParseContext& context, const ByteReader& in, std::size_t& a
   return true;
 }
 
-void ReadPropRecords(const ParseContext& context, int version, const ByteReader& in, std::size_t at, std::size_t count, BspStaticProps& out) {
+// False when the records are in a layout this reader does not know (the caller keeps the lump raw).
+bool ReadPropRecords(const ParseContext& context, int version, const ByteReader& in, std::size_t at, std::size_t count, BspStaticProps& out) {
   const std::size_t bytes = in.Size() - at;
   if (bytes % count != 0) {
     context.Error(kLumpGameLump, "sprp version " + std::to_string(version) + ": " + std::to_string(count) + " props do not divide " +
                                      std::to_string(bytes) + " bytes; " + std::to_string(count) + " props skipped");
-    return;
+    return true;
   }
   const PropLayout* layout = FindBySize(version, bytes / count);
   if (!layout) {
     context.Warning(kLumpGameLump, "sprp version " + std::to_string(version) + " with " + std::to_string(bytes / count) +
-                                       "-byte props is not a layout this reader knows; " + std::to_string(count) + " props skipped");
-    return;
+                                       "-byte props is not a layout this reader knows; its " + std::to_string(count) +
+                                       " props are not drawn, and the game lump is kept raw and written back unchanged");
+    return false;
   }
   out.v10_layout = layout->v10;
   for (std::size_t i = 0; i < count; ++i) {
@@ -162,24 +164,27 @@ void ReadPropRecords(const ParseContext& context, int version, const ByteReader&
     prop.model = out.models[prop.prop_type];
     out.props.push_back(std::move(prop));
   }
+  return true;
 }
 
 }  // namespace
 
-void ReadStaticProps(const ParseContext& context, int version, std::span<const std::byte> data, BspStaticProps& out) {
+bool ReadStaticProps(const ParseContext& context, int version, std::span<const std::byte> data, BspStaticProps& out) {
   out = {};
   out.version = version;
   const ByteReader in(data);
   std::size_t at = 0, count = 0;
-  if (!ReadCount(context, in, at, kStaticPropNameSize, "model dictionary", count)) return;
+  if (!ReadCount(context, in, at, kStaticPropNameSize, "model dictionary", count)) return true;
   for (std::size_t i = 0; i < count; ++i, at += kStaticPropNameSize) {
     const auto* name = reinterpret_cast<const char*>(data.data() + at);
     out.models.emplace_back(name, std::find(name, name + kStaticPropNameSize, '\0'));
   }
-  if (!ReadCount(context, in, at, 2, "leaf", count)) return;
+  if (!ReadCount(context, in, at, 2, "leaf", count)) return true;
   for (std::size_t i = 0; i < count; ++i, at += 2) out.leaves.push_back(in.U16(at));
-  if (!ReadCount(context, in, at, 0, "prop", count) || count == 0) return;
-  ReadPropRecords(context, version, in, at, count, out);
+  if (!ReadCount(context, in, at, 0, "prop", count) || count == 0) return true;
+  if (ReadPropRecords(context, version, in, at, count, out)) return true;
+  out = {};
+  return false;
 }
 
 bool CanEncodeStaticProps(const BspStaticProps& props) { return FindForWrite(props) != nullptr; }

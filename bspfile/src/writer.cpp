@@ -92,8 +92,21 @@ std::vector<std::byte> EncodeLump(const BspFile& f, int lump) {
   return std::move(out.Bytes());
 }
 
+// `data` LZMA-compressed when `compress` is set and the encoder succeeds; otherwise nullopt and the
+// data is stored as it is (an uncompressed lump is always valid; a failed encode is not data).
+std::optional<std::vector<std::byte>> Compressed(bool compress, std::span<const std::byte> data, const BspWriteOptions& options,
+                                                 int lump, const std::string& what) {
+  if (!compress) return std::nullopt;
+  std::string error;
+  std::optional<std::vector<std::byte>> packed = bsp::EncodeValveLzma(data, error);
+  if (!packed && options.diagnostics)
+    options.diagnostics->Warning({options.name, 0, 0}, "lump " + std::to_string(lump) + " (" + std::string(BspLumpName(lump)) + ")" +
+                                                           what + ": " + error + "; stored uncompressed");
+  return packed;
+}
+
 // The game lump placed at `offset` in the file (its entries' fileofs are file offsets).
-std::vector<std::byte> EncodeGameLump(const BspFile& f, std::size_t offset, bool compress) {
+std::vector<std::byte> EncodeGameLump(const BspFile& f, std::size_t offset, bool compress, const BspWriteOptions& options) {
   std::vector<BspGameLump> entries;
   if (f.static_props.version != 0 && bsp::CanEncodeStaticProps(f.static_props))
     entries.push_back({kGameLumpStaticProps, 0, static_cast<std::uint16_t>(f.static_props.version), bsp::EncodeStaticProps(f.static_props)});
@@ -102,9 +115,11 @@ std::vector<std::byte> EncodeGameLump(const BspFile& f, std::size_t offset, bool
   const std::size_t directory = 4 + (entries.size() + (compress ? 1 : 0)) * bsp::kGameLumpEntrySize;
   ByteWriter head, body;
   head.I32(static_cast<std::int32_t>(entries.size() + (compress ? 1 : 0)));
-  for (const BspGameLump& e : entries) {
-    const std::vector<std::byte> stored = compress ? bsp::EncodeValveLzma(e.data) : e.data;
-    head.U32(e.id), head.U16(static_cast<std::uint16_t>(e.flags | (compress ? 1 : 0))), head.U16(e.version);
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    const BspGameLump& e = entries[i];
+    std::optional<std::vector<std::byte>> packed = Compressed(compress, e.data, options, kLumpGameLump, " game lump " + std::to_string(i));
+    const std::vector<std::byte>& stored = packed ? *packed : e.data;
+    head.U32(e.id), head.U16(static_cast<std::uint16_t>(e.flags | (packed ? 1 : 0))), head.U16(e.version);
     head.I32(static_cast<std::int32_t>(offset + directory + body.Size()));
     head.I32(static_cast<std::int32_t>(e.data.size()));  // compressed entries keep the uncompressed size here
     body.Append(stored);
@@ -125,12 +140,13 @@ std::vector<std::byte> WriteBsp(const BspFile& file, const BspWriteOptions& opti
   for (int i = 0; i < kBspLumpCount; ++i) {
     const std::size_t offset = (out.Size() + 3) / 4 * 4;  // LUMP_ALIGNMENT
     const bool compress = options.compress.contains(i);
-    std::vector<std::byte> bytes = i == kLumpGameLump ? EncodeGameLump(file, offset, compress) : EncodeLump(file, i);
+    std::vector<std::byte> bytes = i == kLumpGameLump ? EncodeGameLump(file, offset, compress, options) : EncodeLump(file, i);
     std::uint32_t uncompressed = 0;
-    if (compress && i != kLumpGameLump && !bytes.empty()) {
-      uncompressed = static_cast<std::uint32_t>(bytes.size());
-      bytes = bsp::EncodeValveLzma(bytes);
-    }
+    if (i != kLumpGameLump)
+      if (std::optional<std::vector<std::byte>> packed = Compressed(compress && !bytes.empty(), bytes, options, i, "")) {
+        uncompressed = static_cast<std::uint32_t>(bytes.size());
+        bytes = std::move(*packed);
+      }
     // The leaf layout written is leaf_version's (bsplib's LoadLeafs reads it from the lump version).
     const bool leafs = i == kLumpLeafs && !file.leafs.empty() && !RawLump(file, i);
     const std::int32_t version = leafs ? file.leaf_version : file.lumps[static_cast<std::size_t>(i)].version;

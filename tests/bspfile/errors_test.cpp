@@ -157,17 +157,42 @@ TEST(BspErrors, StaticPropModelIndexAndUnknownVersion) {
   EXPECT_MESSAGE(r, "lump 35 \\(game_lump\\): sprp: static prop 1: prop type 9 is out of range \\(2 models\\); the prop is dropped");
   EXPECT_EQ(r.file->static_props.props.size(), 1u);
 
+}
+
+// The bytes of game lump entry `index` (dgamelump_t: id, flags, version, fileofs, filelen) of an
+// uncompressed game lump, read straight from the file.
+std::vector<std::byte> GameLumpEntryBytes(const std::vector<std::byte>& file, std::size_t index) {
+  const std::size_t entry = test::GetU32(file, test::LumpField(kLumpGameLump, 0)) + 4 + index * 16;
+  const std::size_t at = test::GetU32(file, entry + 8), length = test::GetU32(file, entry + 12);
+  return {file.begin() + static_cast<std::ptrdiff_t>(at), file.begin() + static_cast<std::ptrdiff_t>(at + length)};
+}
+
+TEST(BspErrors, UnknownSprpVersionIsKeptRawAndWrittenBackByteForByte) {
   // Version 5's 60-byte records labelled version 12: not a layout the reader knows.
+  BspFile file = test::BoxRoom();
   file.static_props = test::Props(5);
   std::vector<std::byte> bytes = WriteBsp(file);
   const std::size_t game = test::GetU32(bytes, test::LumpField(kLumpGameLump, 0));
   bytes[game + 4 + 6] = std::byte{12};
-  r = Parse(bytes);
+  const std::vector<std::byte> sprp = GameLumpEntryBytes(bytes, 0);
+  ASSERT_GT(sprp.size(), 2u * 60u);
+  const Result r = Parse(bytes);
   ASSERT_TRUE(r.file);
-  EXPECT_MESSAGE(r, "bad\\.bsp: warning: lump 35 \\(game_lump\\): sprp version 12 with 60-byte props is not a layout this reader knows; 2 props skipped");
-  EXPECT_EQ(r.file->static_props.version, 12);
-  EXPECT_TRUE(r.file->static_props.props.empty());
-  EXPECT_EQ(r.file->static_props.models.size(), 2u);
+  EXPECT_MESSAGE(r, "bad\\.bsp: warning: lump 35 \\(game_lump\\): sprp version 12 with 60-byte props is not a layout this reader "
+                    "knows; its 2 props are not drawn, and the game lump is kept raw and written back unchanged");
+  EXPECT_EQ(r.file->static_props.version, 0) << "nothing decoded, nothing to write twice";
+  EXPECT_TRUE(r.file->static_props.models.empty());
+  ASSERT_EQ(r.file->game_lumps.size(), 1u);
+  EXPECT_EQ(r.file->game_lumps[0].id, kGameLumpStaticProps);
+  EXPECT_EQ(r.file->game_lumps[0].version, 12);
+  EXPECT_EQ(r.file->game_lumps[0].data, sprp);
+
+  const std::vector<std::byte> again = WriteBsp(*r.file);
+  const std::size_t game_again = test::GetU32(again, test::LumpField(kLumpGameLump, 0));
+  EXPECT_EQ(test::GetU32(again, game_again), 1u) << "one game lump";
+  EXPECT_EQ(test::GetU32(again, game_again + 4), kGameLumpStaticProps);
+  EXPECT_EQ(test::GetU32(again, game_again + 8), 12u << 16) << "flags 0, version 12";
+  EXPECT_EQ(GameLumpEntryBytes(again, 0), sprp);
 }
 
 TEST(BspErrors, GameLumpEntryOutsideTheFile) {

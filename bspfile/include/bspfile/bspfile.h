@@ -353,6 +353,10 @@ struct BspWriteOptions {
   int version = 20;            // 19, 20 or 21 (written as given; the reader accepts only these)
   bool l4d2_header = false;    // write lump_t as {version, fileofs, filelen, fourCC} (Left 4 Dead 2)
   std::set<int> compress;      // lumps to LZMA-compress; kLumpGameLump compresses each game lump
+  // A lump (or game lump) the LZMA encoder fails on is stored uncompressed, which every reader
+  // accepts, with a warning here naming `name` and the lump.
+  Diagnostics* diagnostics = nullptr;
+  std::string name = "map.bsp";
 };
 
 // Writes `file` as a .bsp: the header, then the lumps in number order, each 4-byte aligned
