@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -51,6 +52,54 @@ TEST(StagedFilesTest, NothingChangesUntilCommit) {
   EXPECT_EQ(Read(dir / "sub" / "b.txt"), "new b");
   EXPECT_EQ(Read(dir / "c.bin"), "new c");
   EXPECT_EQ(FileCount(dir), 3u) << "no temporaries left";
+}
+
+unsigned Mode(const std::filesystem::path& path) {
+  struct stat st {};
+  return ::stat(path.c_str(), &st) == 0 ? st.st_mode & 07777 : 07777;
+}
+
+// Sets the umask for one scope (the process's; the tests of this executable run one at a time).
+class ScopedUmask {
+ public:
+  explicit ScopedUmask(mode_t mask) : old_(::umask(mask)) {}
+  ~ScopedUmask() { ::umask(old_); }
+  ScopedUmask(const ScopedUmask&) = delete;
+  ScopedUmask& operator=(const ScopedUmask&) = delete;
+
+ private:
+  mode_t old_;
+};
+
+TEST(AtomicFileMode, NewFilesFollowTheUmask) {
+  const auto dir = Dir("mode_new");
+  const ScopedUmask mask(027);
+  ASSERT_EQ(WriteFileAtomically(dir / "a.txt", "a"), "");
+  EXPECT_EQ(Mode(dir / "a.txt"), 0640u);
+  StagedFiles staged;
+  ASSERT_EQ(staged.Stage(dir / "b.txt", "b"), "");
+  std::ofstream(staged.StagePath(dir / "c.bin"), std::ios::binary) << "c";
+  ASSERT_EQ(staged.Commit(), "");
+  EXPECT_EQ(Mode(dir / "b.txt"), 0640u);
+  EXPECT_EQ(Mode(dir / "c.bin"), 0640u);
+}
+
+TEST(AtomicFileMode, AReplacedFileKeepsItsMode) {
+  const auto dir = Dir("mode_kept");
+  const ScopedUmask mask(022);
+  for (const char* name : {"a.txt", "b.txt", "c.bin"}) std::ofstream(dir / name) << "old";
+  ASSERT_EQ(::chmod((dir / "a.txt").c_str(), 0600), 0);
+  ASSERT_EQ(::chmod((dir / "b.txt").c_str(), 0751), 0);
+  ASSERT_EQ(::chmod((dir / "c.bin").c_str(), 0604), 0);
+  ASSERT_EQ(WriteFileAtomically(dir / "a.txt", "new"), "");
+  StagedFiles staged;
+  ASSERT_EQ(staged.Stage(dir / "b.txt", "new"), "");
+  std::ofstream(staged.StagePath(dir / "c.bin"), std::ios::binary) << "new";
+  ASSERT_EQ(staged.Commit(), "");
+  EXPECT_EQ(Read(dir / "a.txt"), "new");
+  EXPECT_EQ(Mode(dir / "a.txt"), 0600u);
+  EXPECT_EQ(Mode(dir / "b.txt"), 0751u);
+  EXPECT_EQ(Mode(dir / "c.bin"), 0604u);
 }
 
 TEST(StagedFilesTest, AbandonedStagingLeavesEarlierOutputsAndNoTemporaries) {

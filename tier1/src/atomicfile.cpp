@@ -65,23 +65,39 @@ std::string TempPrefix(const fs::path& path) {
   return "." + path.filename().string() + std::string(kTempMarker) + std::to_string(::getpid()) + "-";
 }
 
+std::atomic<unsigned> temp_serial{0};
+
+// A replaced file keeps its permission bits (as an editor's save does); a new one gets 0666 less
+// the umask, as open(2) gives any file. `fd` is the temporary, created with 0666 & ~umask.
+bool KeepTargetMode(int fd, const fs::path& target) {
+  struct stat st {};
+  if (::stat(target.c_str(), &st) != 0) return errno == ENOENT;
+  return ::fchmod(fd, st.st_mode & 07777) == 0;
+}
+
 // Writes `bytes` to a new temporary file beside `path` and flushes it; sets `temp`.
 std::string WriteTemporary(const fs::path& path, std::string_view bytes, std::string& temp) {
   std::error_code ec;
   const auto parent = path.parent_path();
   if (!parent.empty()) fs::create_directories(parent, ec);
-  temp = (parent / (TempPrefix(path) + "XXXXXX")).string();
-  const int fd = ::mkostemp(temp.data(), O_CLOEXEC);
+  // Not mkstemp: its 0600 would have to be widened by hand, ignoring the umask. O_EXCL makes the
+  // name ours; a leftover of an earlier process with the same pid makes us try the next serial.
+  int fd = -1;
+  for (int attempt = 0; fd < 0 && attempt < 100; ++attempt) {
+    temp = (parent / (TempPrefix(path) + "w" + std::to_string(temp_serial.fetch_add(1)))).string();
+    fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (fd < 0 && errno != EEXIST) break;
+  }
   if (fd < 0) return Failure(path, "cannot create a temporary file");
-  const bool written = WriteAll(fd, bytes) && ::fsync(fd) == 0;
+  const bool moded = KeepTargetMode(fd, path);
+  const bool written = moded && WriteAll(fd, bytes) && ::fsync(fd) == 0;
   const int saved = errno;
   ::close(fd);
   if (!written) {
     ::unlink(temp.c_str());
     errno = saved;
-    return Failure(path, "write failed");
+    return Failure(path, moded ? "write failed" : "cannot give the temporary file the mode of the file it replaces");
   }
-  ::chmod(temp.c_str(), 0644);  // mkstemp makes 0600; outputs are ordinary files
   return {};
 }
 
@@ -324,7 +340,9 @@ std::string StagedFiles::Commit() {
   for (std::size_t i = 0; i < staged_.size(); ++i) {
     Entry& e = staged_[i];
     if (!e.flushed) {
-      if (!SyncPath(e.temp, O_RDONLY)) return Failure(e.target, "cannot flush the staged file");
+      const Fd fd(::open(e.temp.c_str(), O_RDONLY | O_CLOEXEC));
+      if (fd.get() < 0 || !KeepTargetMode(fd.get(), e.target)) return Failure(e.target, "cannot give the staged file the target's mode");
+      if (::fsync(fd.get()) != 0) return Failure(e.target, "cannot flush the staged file");
       e.flushed = true;
       FaultPoint("stage");
     }
@@ -387,6 +405,8 @@ std::string WriteFileAtomically(const fs::path& path, std::string_view bytes) {
     ::unlink(temp.c_str());
     return message;
   }
+  // The rename is durable only once the folder naming the file is flushed.
+  if (!SyncDir(path.parent_path())) return Failure(path.parent_path(), "cannot flush the folder");
   return {};
 }
 

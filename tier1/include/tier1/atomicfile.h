@@ -12,7 +12,8 @@
 namespace p9 {
 
 // Returns an empty string on success, otherwise a message naming the path and the reason. Creates
-// missing parent folders.
+// missing parent folders. The new file gets the replaced file's permission bits, or 0666 less the
+// umask when there was none; the folder is flushed after the rename, so the new name is durable.
 [[nodiscard]] std::string WriteFileAtomically(const std::filesystem::path& path, std::string_view bytes);
 
 // The commit journal's file name, in the folder that is the common parent of a commit's targets.
