@@ -1,15 +1,35 @@
 # The driver of p9_cli_test (cmake/P9CliTest.cmake), run as `cmake -P <build>/cli_tests/NAME.cmake`
 # after that file has set P9_COMMAND, P9_EXIT, P9_OUTPUT, P9_NOT_OUTPUT, P9_FILES,
-# P9_FILE_MATCHES, P9_ABSENT, P9_CLEAN and P9_BEFORE. Prints the command's output, then every expectation
+# P9_FILE_MATCHES, P9_ABSENT, P9_CLEAN, P9_INPUT and P9_BEFORE. Prints the command's output, then every expectation
 # that does not hold; fails (exit 1) if any does not.
+
+# execute_process runs no shell: a `>` or `|` in a command is passed to the program as an
+# argument, so a redirection written there silently does nothing. Refuse them (INPUT writes files).
+foreach(arg IN LISTS P9_BEFORE P9_COMMAND)
+  if(arg MATCHES "^[0-9]*[<>]|^[|&]|[`]|[$][(]")
+    message(FATAL_ERROR "p9 check: the shell metacharacter argument \"${arg}\" in ${P9_BEFORE} ${P9_COMMAND}: "
+                        "commands run without a shell; write input files with INPUT")
+  endif()
+endforeach()
+
 foreach(path IN LISTS P9_CLEAN)
   file(REMOVE_RECURSE "${path}")
 endforeach()
+list(LENGTH P9_INPUT n)
+set(i 0)
+while(i LESS n)
+  list(GET P9_INPUT ${i} path)
+  math(EXPR i "${i} + 1")
+  list(GET P9_INPUT ${i} text)
+  math(EXPR i "${i} + 1")
+  file(WRITE "${path}" "${text}")
+endwhile()
 
 set(failures "")
-macro(p9_fail what)
-  string(APPEND failures "  FAILED: ${what}\n")
-endmacro()
+# A function, not a macro: a macro would paste a regex's backslashes into its body as escapes.
+function(p9_fail what)
+  set(failures "${failures}  FAILED: ${what}\n" PARENT_SCOPE)
+endfunction()
 
 if(P9_BEFORE)
   execute_process(COMMAND ${P9_BEFORE} RESULT_VARIABLE before_rc OUTPUT_VARIABLE before_out ERROR_VARIABLE before_out)

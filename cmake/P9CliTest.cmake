@@ -8,6 +8,8 @@
 #               [FILE_MATCHES path regex ...]  pairs: the file's text must match the regex
 #               [ABSENT path...]             none may exist afterwards (a failed run writes nothing)
 #               [CLEAN path...]              removed before the run (a fresh output folder)
+#               [INPUT path text ...]        pairs: written after CLEAN, before BEFORE (an input file;
+#                                            commands run without a shell, so `>` is refused)
 #               [BEFORE exe args...]         run first; must exit 0 (a compile before a render)
 #               [WORKING_DIRECTORY dir]
 #               [PROPERTIES prop value ...]  passed to set_tests_properties
@@ -22,7 +24,7 @@ set(P9_CHECK_COMMAND_DRIVER ${CMAKE_CURRENT_LIST_DIR}/P9CheckCommand.cmake)
 
 function(p9_cli_test)
   cmake_parse_arguments(ARG "SCRIPT_ONLY" "NAME;EXIT;WORKING_DIRECTORY"
-    "COMMAND;OUTPUT;NOT_OUTPUT;FILES;FILE_MATCHES;ABSENT;CLEAN;BEFORE;PROPERTIES" ${ARGN})
+    "COMMAND;OUTPUT;NOT_OUTPUT;FILES;FILE_MATCHES;ABSENT;CLEAN;INPUT;BEFORE;PROPERTIES" ${ARGN})
   if(NOT ARG_NAME OR NOT ARG_COMMAND)
     message(FATAL_ERROR "p9_cli_test: NAME and COMMAND are required")
   endif()
@@ -34,10 +36,15 @@ function(p9_cli_test)
   if(odd)
     message(FATAL_ERROR "p9_cli_test(${ARG_NAME}): FILE_MATCHES takes path/regex pairs")
   endif()
+  list(LENGTH ARG_INPUT pairs)
+  math(EXPR odd "${pairs} % 2")
+  if(odd)
+    message(FATAL_ERROR "p9_cli_test(${ARG_NAME}): INPUT takes path/text pairs")
+  endif()
   # Bracket arguments keep every value as written (regex backslashes and quotes; a value must not
   # hold a semicolon, the list separator).
   set(script "set(P9_EXIT ${ARG_EXIT})\n")
-  foreach(var COMMAND OUTPUT NOT_OUTPUT FILES FILE_MATCHES ABSENT CLEAN BEFORE)
+  foreach(var COMMAND OUTPUT NOT_OUTPUT FILES FILE_MATCHES ABSENT CLEAN INPUT BEFORE)
     string(APPEND script "set(P9_${var})\n")
     foreach(item IN LISTS ARG_${var})
       string(APPEND script "list(APPEND P9_${var} [==[${item}]==])\n")

@@ -91,11 +91,13 @@ p9_cli_test(NAME cli.inspect_bsp_placeholder
   BEFORE ${P9_MAKE_BSP} ${P9_BSP_OUT}/placeholder --placeholder --l4d2 --version 21
   COMMAND $<TARGET_FILE:parallax9> inspect ${P9_BSP_OUT}/placeholder/p9_box.bsp
   OUTPUT "BSP version 21 \\(Left 4 Dead 2 header\\)" "cubemap maps/p9_box/c0_0_64 at \\(0 0 64\\), 16 px: placeholder")
+# A 4-byte file that starts like a BSP: the header's own error, not "cannot open".
 p9_cli_test(NAME cli.inspect_bsp_truncated
   CLEAN ${P9_BSP_OUT}/truncated.bsp
-  BEFORE ${CMAKE_COMMAND} -E echo_append VBSP > ${P9_BSP_OUT}/truncated.bsp
+  INPUT ${P9_BSP_OUT}/truncated.bsp "VBSP"
   COMMAND $<TARGET_FILE:parallax9> inspect ${P9_BSP_OUT}/truncated.bsp
-  EXIT 1 OUTPUT "truncated.bsp")
+  EXIT 1 OUTPUT "truncated\\.bsp: error: truncated header: 4 bytes, the header is 1036"
+  NOT_OUTPUT "cannot (open|read)")
 p9_cli_test(NAME cli.render_bsp_trace
   CLEAN ${P9_BSP_OUT}/render
   BEFORE ${P9_MAKE_BSP} ${P9_BSP_OUT}/render

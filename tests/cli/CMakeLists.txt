@@ -34,6 +34,19 @@ p9_driver_case(absent "FAILED: file written although it must not be"
   COMMAND ${P9_DRIVER_ECHO} ABSENT ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt)
 p9_driver_case(before "the step before the command exited 1"
   COMMAND ${P9_DRIVER_ECHO} BEFORE ${CMAKE_COMMAND} -E false)
+# Commands run without a shell: a redirection is refused, not passed on as an argument.
+p9_driver_case(shell_redirect "the shell metacharacter argument \">\""
+  COMMAND ${P9_DRIVER_ECHO} > ${CMAKE_CURRENT_BINARY_DIR}/never_written)
+p9_driver_case(shell_pipe "the shell metacharacter argument \"[|]\""
+  COMMAND ${P9_DRIVER_ECHO} | ${CMAKE_COMMAND} -E cat)
+p9_driver_case(shell_before "the shell metacharacter argument \"2>\""
+  COMMAND ${P9_DRIVER_ECHO} BEFORE ${CMAKE_COMMAND} -E echo x 2> ${CMAKE_CURRENT_BINARY_DIR}/never_written)
+# INPUT writes its file before the command runs (after CLEAN).
+p9_cli_test(NAME cli_driver.input_is_written
+  CLEAN ${CMAKE_CURRENT_BINARY_DIR}/driver_input.txt
+  INPUT ${CMAKE_CURRENT_BINARY_DIR}/driver_input.txt "written by INPUT"
+  COMMAND ${CMAKE_COMMAND} -E cat ${CMAKE_CURRENT_BINARY_DIR}/driver_input.txt
+  OUTPUT "^written by INPUT")
 # And one that holds passes, printing so.
 p9_cli_test(NAME cli_driver.accepts_what_holds
   COMMAND ${P9_DRIVER_ECHO} OUTPUT "hello" NOT_OUTPUT "goodbye" FILES ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt
