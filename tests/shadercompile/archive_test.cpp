@@ -13,6 +13,7 @@
 #include "shadercompile/compiler.h"
 #include "tinted_ps30.inc"
 
+#include "scratch_dir.h"
 #include "shader_source.h"
 
 namespace p9 {
@@ -71,7 +72,7 @@ TEST(ComboArchive, CompileWriteReadMatches) {
   ASSERT_TRUE(result.ok);
   EXPECT_EQ(result.combos_compiled, 7);
   EXPECT_EQ(result.combos_skipped, 1);
-  const std::string path = (std::filesystem::temp_directory_path() / "p9_archive_test.p9ca").string();
+  const std::string path = (test::ScratchDir("shadercompile_tests", "archive_roundtrip") / "tinted_ps30.p9ca").string();
   std::string error;
   ASSERT_TRUE(result.archive.WriteFile(path, &error)) << error;
   auto back = ComboArchive::ReadFile(path, &error);
@@ -88,8 +89,7 @@ TEST(ComboArchive, CompileWriteReadMatches) {
 // part-way (past the file-size limit, RLIMIT_FSIZE, which stops root too) names the file and leaves
 // the earlier archive as it was, with no temporary beside it.
 TEST(ComboArchive, WriteFileIsAtomicAndReportsAFailedWrite) {
-  const auto dir = std::filesystem::temp_directory_path() / "p9_archive_write_test";
-  std::filesystem::remove_all(dir);
+  const auto dir = test::ScratchDir("shadercompile_tests", "archive_write");
   std::filesystem::create_directories(dir / "tinted_ps30.p9ca.tmp");  // what a parallel build's temporary was named
   const std::string path = (dir / "tinted_ps30.p9ca").string();
   ComboArchive small("tinted_ps30", Profile::kPs30, {});

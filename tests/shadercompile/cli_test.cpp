@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "scratch_dir.h"
 #include "shadercompile/cli.h"
 
 namespace p9 {
@@ -14,8 +15,11 @@ namespace {
 
 std::string Shader(const std::string& name) { return std::string(P9_TEST_SHADER_SOURCE_DIR) + "/" + name; }
 
+// Inputs go to this suite's own scratch folder (test::ScratchDir), never a fixed /tmp name another
+// run could be using.
 std::string WriteTemp(const std::string& name, const std::string& text) {
-  const auto path = std::filesystem::temp_directory_path() / name;
+  static const std::filesystem::path dir = test::ScratchDir("shadercompile_tests", "cli_inputs");
+  const auto path = dir / name;
   std::ofstream(path) << text;
   return path.string();
 }
@@ -51,8 +55,7 @@ TEST(ValidateCommand, JsonHasLoopsRegistersAndSlots) {
 }
 
 TEST(ShaderCompileCommand, WritesArchiveAndHeaderOrFails) {
-  const auto dir = std::filesystem::temp_directory_path() / "p9_cli_shadercompile";
-  std::filesystem::remove_all(dir);
+  const auto dir = test::ScratchDir("shadercompile_tests", "cli_shadercompile");
   std::ostringstream out, err;
   ShaderCompileCommand command;
   command.inputs = {Shader("tinted_ps30.glsl")};
@@ -72,9 +75,7 @@ TEST(ShaderCompileCommand, WritesArchiveAndHeaderOrFails) {
 // that cannot be made (below a regular file), an index header that cannot replace what is there (a
 // folder of its name), a depfile below a regular file.
 TEST(ShaderCompileCommand, OutputsThatCannotBeWrittenAreErrorsNamingThem) {
-  const auto dir = std::filesystem::temp_directory_path() / "p9_cli_shadercompile_outputs";
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
+  const auto dir = test::ScratchDir("shadercompile_tests", "cli_shadercompile_outputs");
   std::ofstream(dir / "afile") << "a file where a folder is needed\n";
   const auto run = [&](const ShaderCompileCommand& command, std::string& messages) {
     std::ostringstream out, err;

@@ -1,6 +1,7 @@
 // Real files (srctools' test data) and write/read round trips.
 #include <gtest/gtest.h>
 
+#include "scratch_dir.h"
 #include "tier1/keyvalues.h"
 
 namespace p9 {
@@ -89,7 +90,7 @@ TEST(KeyValuesData, WriterUsesSourceLayout) {
 TEST(KeyValuesData, SaveToFileAndLoadFromFile) {
   KeyValues kv;
   kv.SetString("a/b", "c");
-  const std::filesystem::path path = std::filesystem::temp_directory_path() / "p9_tier1_save_test.txt";
+  const std::filesystem::path path = test::ScratchDir("tier1_tests", "keyvalues_save") / "save.txt";
   ASSERT_TRUE(kv.SaveToFile(path));
   KeyValues reread;
   ASSERT_TRUE(reread.LoadFromFile(path));
