@@ -1,4 +1,5 @@
 #include "bitmap/imageio.h"
+#include "tier1/strtools.h"
 
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
@@ -11,6 +12,11 @@
 namespace p9 {
 namespace {
 
+// Images are held as RGBA float (16 bytes a texel): 2^27 texels is 2 GiB, enough for a 4096-texel
+// cube as a 4096 x 24576 strip, and the check comes before anything is allocated, so a 70-byte
+// header claiming 16384 x 98304 is refused rather than thrown as std::bad_alloc.
+constexpr std::size_t kMaxImageTexels = std::size_t{1} << 27;
+
 OIIO::ImageBuf ToBuf(const Image& image) {
   OIIO::ImageSpec spec(image.width, image.height, 4, OIIO::TypeDesc::FLOAT);
   OIIO::ImageBuf buf(spec);
@@ -18,35 +24,41 @@ OIIO::ImageBuf ToBuf(const Image& image) {
   return buf;
 }
 
-std::string Extension(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext;
-}
+std::string Extension(const std::string& path) { return ToLower(std::filesystem::path(path).extension().string()); }
 
 }  // namespace
 
-std::string StageImageFile(StagedFiles& files, const std::filesystem::path& path, const Image& image) {
+std::string StageImageFile(StagedFiles& files, const std::filesystem::path& path, const Image& image, const std::string& textureformat) {
   const std::string ext = Extension(path.string());
-  if (ext != ".png" && ext != ".exr") return path.string() + ": unsupported image extension '" + ext + "' (use .png or .exr)";
+  const bool is_float = ext == ".exr" || ext == ".hdr";
+  const bool eight_bit = ext == ".png" || ext == ".tga" || ext == ".jpg" || ext == ".jpeg";
+  if (!is_float && !eight_bit)
+    return path.string() + ": unsupported image extension '" + ext + "' (use .png, .tga, .jpg, .exr or .hdr)";
   if (image.width <= 0 || image.height <= 0) return path.string() + ": refusing to write an empty image";
   if (image.pixels.size() != static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 4)
     return path.string() + ": image of " + std::to_string(image.width) + "x" + std::to_string(image.height) + " has " +
            std::to_string(image.pixels.size()) + " floats, not 4 per pixel";
+  const int channels = ext == ".hdr" || ext == ".jpg" || ext == ".jpeg" ? 3 : 4;  // formats without alpha
   // The temporary keeps the extension, so OpenImageIO picks the format from it.
   const std::string temp = files.StagePath(path).string();
-  OIIO::ImageSpec spec(image.width, image.height, 4, ext == ".png" ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::HALF);
+  OIIO::ImageSpec spec(image.width, image.height, channels,
+                       eight_bit ? OIIO::TypeDesc::UINT8 : ext == ".exr" ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::FLOAT);
   if (ext == ".exr") spec.attribute("compression", "zip");
+  if (!textureformat.empty()) spec.attribute("textureformat", textureformat);
   auto out = OIIO::ImageOutput::create(temp);
   if (!out || !out->open(temp, spec)) return path.string() + ": cannot open for writing: " + OIIO::geterror();
+  const std::size_t texels = static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height);
+  const auto n = static_cast<std::size_t>(channels);
   bool ok = true;
-  if (ext == ".png") {
-    std::vector<unsigned char> bytes(image.pixels.size());
+  if (eight_bit) {
+    std::vector<unsigned char> bytes(texels * n);
     for (std::size_t i = 0; i < bytes.size(); ++i)
-      bytes[i] = static_cast<unsigned char>(std::lround(std::clamp(image.pixels[i], 0.0f, 1.0f) * 255.0f));
+      bytes[i] = static_cast<unsigned char>(std::lround(std::clamp(image.pixels[i / n * 4 + i % n], 0.0f, 1.0f) * 255.0f));
     ok = out->write_image(OIIO::TypeDesc::UINT8, bytes.data());
   } else {
-    ok = out->write_image(OIIO::TypeDesc::FLOAT, image.pixels.data());
+    std::vector<float> values(texels * n);
+    for (std::size_t i = 0; i < values.size(); ++i) values[i] = image.pixels[i / n * 4 + i % n];
+    ok = out->write_image(OIIO::TypeDesc::FLOAT, values.data());
   }
   ok = out->close() && ok;
   if (!ok) {
@@ -81,20 +93,31 @@ std::string WriteImageFile(const std::string& path, const Image& image) {
   return files.Commit();
 }
 
-std::string ReadImageFile(const std::string& path, Image& image) {
+std::string ReadImageFile(const std::string& path, Image& image, ImageFileInfo* info) {
   auto in = OIIO::ImageInput::open(path);
   if (!in) return path + ": cannot read image: " + OIIO::geterror();
   const OIIO::ImageSpec& spec = in->spec();
-  const int channels = spec.nchannels;
-  std::vector<float> raw(static_cast<std::size_t>(spec.width) * static_cast<std::size_t>(spec.height) * static_cast<std::size_t>(channels));
+  const int channels = std::min(spec.nchannels, 4);  // RGBA; further channels are not read
+  if (spec.width < 1 || spec.height < 1 || spec.width > 16384 || spec.height > 16384 * 6 || channels < 1)
+    return path + ": bad image size " + std::to_string(spec.width) + "x" + std::to_string(spec.height);
+  const std::size_t texels = static_cast<std::size_t>(spec.width) * static_cast<std::size_t>(spec.height);
+  if (texels > kMaxImageTexels)
+    return path + ": image " + std::to_string(spec.width) + "x" + std::to_string(spec.height) + " is too large to load (over " +
+           std::to_string(kMaxImageTexels) + " texels)";
+  const auto n = static_cast<std::size_t>(channels);
+  std::vector<float> raw(texels * n);
   if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, raw.data())) return path + ": " + in->geterror();
   image = Image(spec.width, spec.height);
-  for (std::size_t p = 0; p < static_cast<std::size_t>(spec.width) * static_cast<std::size_t>(spec.height); ++p) {
-    for (std::size_t c = 0; c < 4; ++c) {
-      const bool have = c < static_cast<std::size_t>(channels);
-      image.pixels[p * 4 + c] = have ? raw[p * static_cast<std::size_t>(channels) + c] : (c == 3 ? 1.0f : 0.0f);
-    }
+  for (std::size_t i = 0; i < texels; ++i) {
+    const float* src = &raw[i * n];
+    float* dst = &image.pixels[i * 4];
+    const bool grey = channels <= 2;
+    dst[0] = src[0];
+    dst[1] = grey ? src[0] : src[1];
+    dst[2] = grey ? src[0] : src[2];
+    dst[3] = channels == 2 ? src[1] : channels == 4 ? src[3] : 1.0f;
   }
+  if (info) *info = {spec.format.is_floating_point(), spec.get_string_attribute("textureformat")};
   return {};
 }
 

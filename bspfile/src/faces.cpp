@@ -1,5 +1,6 @@
 // BuildBspFaces: brush faces from surfedges, displacements from dispinfo + disp_verts.
 #include "bspfile/bspfaces.h"
+#include "tier1/strtools.h"
 
 #include <algorithm>
 #include <cctype>
@@ -10,12 +11,6 @@ namespace p9 {
 namespace {
 
 constexpr std::int32_t kNotDrawn = kSurfNoDraw | kSurfSky | kSurfSky2D | kSurfHint | kSurfSkip;
-
-std::string Normalised(std::string_view name) {
-  std::string out(name);
-  for (char& c : out) c = c == '\\' ? '/' : static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
-}
 
 template <typename T>
 bool Has(const std::vector<T>& v, std::int64_t i) { return i >= 0 && i < static_cast<std::int64_t>(v.size()); }
@@ -138,7 +133,7 @@ bool IsBspToolMaterial(std::string_view material) {
       "tools/toolsnpcclip", "tools/toolstrigger", "tools/toolsskybox", "tools/toolsskybox2d", "tools/toolsblocklight",
       "tools/toolsblockbullets", "tools/toolsblock_los", "tools/toolsinvisible", "tools/toolsinvisibleladder",
       "tools/toolsareaportal", "tools/toolsoccluder", "tools/toolsfog", "tools/toolsorigin", "tools/toolscontrolclip"};
-  const std::string name = Normalised(material);
+  const std::string name = ToLowerForwardSlashes(material);
   return std::any_of(std::begin(kTools), std::end(kTools), [&](const char* tool) { return name == tool; });
 }
 

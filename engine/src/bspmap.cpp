@@ -4,6 +4,7 @@
 
 #include "materialsystem/vmt.h"
 #include "materialsystem/vtf.h"
+#include "tier1/strtools.h"
 #include "vbsp/vpd.h"
 
 namespace p9 {
@@ -85,10 +86,7 @@ std::string PakfileName(const BspMap& map) { return map.path.string() + " pakfil
 
 void ReadPatchedMaterials(BspMap& map, Diagnostics& diagnostics) {
   FileSystem files;
-  if (const std::string e = files.AddPakfile(map.file.pakfile, PakfileName(map)); !e.empty()) {
-    diagnostics.Error({map.path.string(), 0, 0}, e);
-    return;
-  }
+  files.AddPakfile(map.pakfile);
   for (const std::string& name : PatchedMaterialNames(map))
     if (auto material = ReadPatch(name, files, diagnostics)) map.materials.push_back(std::move(*material));
 }
@@ -116,11 +114,7 @@ void ResolvePatchedMaterials(BspMap& map, const FileSystem& files, Diagnostics& 
 bool ResolvePatchedMaterials(BspMap& map, const std::vector<std::filesystem::path>& games, Diagnostics& diagnostics) {
   if (games.empty()) return true;  // the pakfile alone: ReadBspMap's reading
   FileSystem files;
-  if (map.pakfile)
-    if (const std::string e = files.AddPakfile(map.file.pakfile, PakfileName(map)); !e.empty()) {
-      diagnostics.Error({map.path.string(), 0, 0}, e);
-      return false;
-    }
+  files.AddPakfile(map.pakfile);
   for (const std::filesystem::path& game : games)
     if (!files.AddGame(game, diagnostics)) return false;
   ResolvePatchedMaterials(map, files, diagnostics);

@@ -1,9 +1,8 @@
 #include "engine/buildcubemaps.h"
 
-#include <OpenImageIO/imageio.h>
-
 #include <glm/geometric.hpp>
 
+#include "bitmap/imageio.h"
 #include "tier1/atomicfile.h"
 
 namespace p9 {
@@ -23,20 +22,14 @@ Image MirrorColumns(const Image& in) {
   return out;
 }
 
+// OpenEXR's cube environment: the six faces as one vertical strip, +X -X +Y -Y +Z -Z.
 std::string WriteCubeExr(const std::filesystem::path& path, const std::array<Image, 6>& faces) {
   const int n = faces[0].width;
-  std::vector<float> strip;
-  strip.reserve(static_cast<std::size_t>(n) * static_cast<std::size_t>(n) * 24);
-  for (const Image& f : faces) strip.insert(strip.end(), f.pixels.begin(), f.pixels.end());
+  Image strip(n, 6 * n);
+  strip.pixels.clear();
+  for (const Image& f : faces) strip.pixels.insert(strip.pixels.end(), f.pixels.begin(), f.pixels.end());
   StagedFiles staged;
-  const std::filesystem::path temp = staged.StagePath(path);
-  auto out = OIIO::ImageOutput::create("openexr");
-  if (!out) return path.string() + ": OpenImageIO has no OpenEXR writer";
-  OIIO::ImageSpec spec(n, 6 * n, 4, OIIO::TypeDesc::HALF);
-  spec.attribute("textureformat", "CubeFace Environment");
-  spec.attribute("compression", "zip");
-  if (!out->open(temp.string(), spec) || !out->write_image(OIIO::TypeDesc::FLOAT, strip.data()) || !out->close())
-    return path.string() + ": " + out->geterror();
+  if (std::string error = StageImageFile(staged, path, strip, "CubeFace Environment"); !error.empty()) return error;
   return staged.Commit();
 }
 

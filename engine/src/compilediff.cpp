@@ -1,4 +1,5 @@
 #include "engine/compilediff.h"
+#include "tier1/strtools.h"
 
 #include <algorithm>
 #include <cctype>
@@ -14,17 +15,10 @@
 namespace p9 {
 namespace {
 
-std::string Lower(std::string_view text) {
-  std::string out(text);
-  std::transform(out.begin(), out.end(), out.begin(), [](char c) { return static_cast<char>(std::tolower(static_cast<unsigned char>(c))); });
-  std::replace(out.begin(), out.end(), '\\', '/');
-  return out;
-}
-
 // "maps/<map>/dev/floor_0_0_64" -> "dev/floor_0_0_64": both compiles put the map's own name
 // first, and a VMF and its BSP need not share a file name.
 std::string WithoutMapPrefix(const std::string& name) {
-  const std::string lower = Lower(name);
+  const std::string lower = ToLowerForwardSlashes(name);
   if (lower.rfind("maps/", 0) != 0) return lower;
   const auto slash = lower.find('/', 5);
   return slash == std::string::npos ? lower : lower.substr(slash + 1);
@@ -88,9 +82,9 @@ CompareSide TheirSide(const BspMap& map, int index) {
   side.index = index;
   side.origin = glm::dvec3(sample.origin);
   side.size = sample.size;
-  const std::string texture = Lower(sample.texture);
+  const std::string texture = ToLowerForwardSlashes(sample.texture);
   for (const BspPatchedMaterial& m : map.materials) {
-    if (Lower(m.Param("$envmap")) != texture) continue;
+    if (ToLowerForwardSlashes(m.Param("$envmap")) != texture) continue;
     side.materials.push_back(m.name);
     // ReadEnvmapParallaxKeys decides, as load and the shaders do; its problems keep the first.
     const EnvmapParallaxKeys keys = m.Parallax();
@@ -208,7 +202,7 @@ CompileComparison CompareCompiles(const CompiledMap& ours, const BspMap& theirs)
   }
   std::set<std::string> textures;
   for (std::size_t j = 0; j < theirs.cubemaps.size(); ++j) {
-    textures.insert(Lower(theirs.cubemaps[j].texture));
+    textures.insert(ToLowerForwardSlashes(theirs.cubemaps[j].texture));
     if (taken[j]) continue;
     SampleComparison s;
     s.origin = theirs.cubemaps[j].origin;
@@ -219,7 +213,7 @@ CompileComparison CompareCompiles(const CompiledMap& ours, const BspMap& theirs)
   }
   // Patches without $envmap (VBSP also patches e.g. world vertex transitions) are not about cubemaps.
   for (const BspPatchedMaterial& m : theirs.materials)
-    if (const std::string envmap = Lower(m.Param("$envmap")); !envmap.empty() && !textures.count(envmap)) out.unbound_theirs.push_back(m.name);
+    if (const std::string envmap = ToLowerForwardSlashes(m.Param("$envmap")); !envmap.empty() && !textures.count(envmap)) out.unbound_theirs.push_back(m.name);
   return out;
 }
 

@@ -23,6 +23,7 @@
 #include "materialsystem/vmt.h"
 #include "shaderapi/queuedshaderapi.h"
 #include "tier1/atomicfile.h"
+#include "tier1/strtools.h"
 
 namespace p9 {
 namespace {
@@ -195,9 +196,7 @@ Scene& Renderer::GetScene() { return *impl_->scene; }
 const std::filesystem::path& Renderer::CompiledDir() const { return impl_->compiled; }
 
 bool IsBspPath(const std::filesystem::path& path) {
-  std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](char c) { return static_cast<char>(std::tolower(static_cast<unsigned char>(c))); });
-  return ext == ".bsp";
+  return EqualsIgnoreCase(path.extension().string(), ".bsp");
 }
 
 // A VMF (compiled into the cache when stale) or a compile output folder: sets the VMF and compile

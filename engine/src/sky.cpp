@@ -10,6 +10,7 @@
 #include <glm/geometric.hpp>
 
 #include "entitykeys.h"
+#include "tier1/strtools.h"
 
 namespace p9 {
 namespace {
@@ -45,8 +46,7 @@ bool NearFar(const std::array<float, 16>& m, float& n, float& f) {
 
 // tools/toolsskybox and tools/toolsskybox2d (vbsp gives them SURF_SKY / SURF_SKY2D), either slash.
 bool IsSkyMaterial(std::string_view material) {
-  std::string m(material);
-  for (char& c : m) c = c == '\\' ? '/' : static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  const std::string m = ToLowerForwardSlashes(material);
   return m == "tools/toolsskybox" || m == "tools/toolsskybox2d";
 }
 

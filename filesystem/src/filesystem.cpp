@@ -14,7 +14,7 @@ namespace p9 {
 struct FileSystem::Path {
   std::filesystem::path directory;  // a loose folder
   std::unique_ptr<VpkArchive> vpk;
-  std::unique_ptr<ZipArchive> zip;
+  std::shared_ptr<const ZipArchive> zip;
 
   std::string Describe() const {
     if (vpk) return "vpk:" + vpk->Path().string();
@@ -60,16 +60,9 @@ std::string FileSystem::AddDirectory(const std::filesystem::path& directory, Pos
 }
 
 std::string FileSystem::AddVpk(const std::filesystem::path& vpk_path, Position where) {
-  std::filesystem::path chosen = vpk_path;
-  const std::string text = vpk_path.string();
-  std::error_code code;
-  if (text.size() > 4 && !text.ends_with("_dir.vpk") && text.ends_with(".vpk")) {
-    const std::filesystem::path dir = text.substr(0, text.size() - 4) + "_dir.vpk";
-    if (std::filesystem::is_regular_file(dir, code)) chosen = dir;  // gameinfo's NAME.vpk is NAME_dir.vpk
-  }
   std::string error;
   auto path = std::make_unique<Path>();
-  path->vpk = VpkArchive::Open(chosen, error);
+  path->vpk = VpkArchive::Open(VpkDirectoryFile(vpk_path), error);
   if (!path->vpk) return error;
   paths_.insert(where == kHead ? paths_.begin() : paths_.end(), std::move(path));
   return "";
@@ -82,6 +75,13 @@ std::string FileSystem::AddPakfile(std::vector<std::byte> zip, std::string name)
   if (!path->zip) return error;
   paths_.insert(paths_.begin(), std::move(path));
   return "";
+}
+
+void FileSystem::AddPakfile(std::shared_ptr<const ZipArchive> zip) {
+  if (!zip) return;
+  auto path = std::make_unique<Path>();
+  path->zip = std::move(zip);
+  paths_.insert(paths_.begin(), std::move(path));
 }
 
 void FileSystem::RemovePakfiles() {

@@ -12,13 +12,11 @@
 
 #include "filesystem/filedata.h"
 #include "tier1/keyvalues.h"
+#include "tier1/strtools.h"
+#include "filesystem/vpk.h"
 
 namespace p9 {
 namespace {
-
-bool EndsWithIgnoreCase(std::string_view text, std::string_view suffix) {
-  return text.size() >= suffix.size() && NormalizeFileKey(text.substr(text.size() - suffix.size())) == NormalizeFileKey(suffix);
-}
 
 bool IsContentPath(std::string_view ids) {
   for (std::size_t start = 0; start <= ids.size();) {
@@ -80,12 +78,10 @@ struct Resolver {
 };
 
 void Resolver::AddVpk(const GameInfoSearchPath& entry, const std::filesystem::path& path) {
-  std::string text = path.string();
-  if (!EndsWithIgnoreCase(text, "_dir.vpk")) text = text.substr(0, text.size() - 4) + "_dir.vpk";
+  const std::filesystem::path directory_file = VpkDirectoryFile(path);
   std::error_code code;
-  if (std::filesystem::is_regular_file(text, code)) return Add(entry, SearchPathKind::kVpk, text);
-  if (std::filesystem::is_regular_file(path, code)) return Add(entry, SearchPathKind::kVpk, path);  // a single-file VPK
-  Missing(entry, "VPK '" + text + "'");
+  if (std::filesystem::is_regular_file(directory_file, code)) return Add(entry, SearchPathKind::kVpk, directory_file);
+  Missing(entry, "VPK '" + directory_file.string() + "'");
 }
 
 void Resolver::AddWildcard(const GameInfoSearchPath& entry, const std::filesystem::path& folder) {
@@ -93,7 +89,7 @@ void Resolver::AddWildcard(const GameInfoSearchPath& entry, const std::filesyste
   if (!std::filesystem::is_directory(folder, code)) return Missing(entry, "folder '" + folder.string() + "'");
   std::vector<std::filesystem::path> found;
   for (const auto& item : std::filesystem::directory_iterator(folder, code))
-    if (item.is_directory(code) || (item.is_regular_file(code) && EndsWithIgnoreCase(item.path().filename().string(), "_dir.vpk")))
+    if (item.is_directory(code) || (item.is_regular_file(code) && HasSuffixIgnoreCase(item.path().filename().string(), "_dir.vpk")))
       found.push_back(item.path());
   // Sorted by name, as Windows lists folders, so the order does not depend on the file system.
   std::sort(found.begin(), found.end(), [](const auto& a, const auto& b) { return NormalizeFileKey(a.filename().string()) < NormalizeFileKey(b.filename().string()); });
@@ -110,7 +106,7 @@ void Resolver::AddEntry(GameInfoSearchPath entry) {
   std::string value = entry.value;
   std::replace(value.begin(), value.end(), '\\', '/');
   if (value.ends_with("/*")) return AddWildcard(entry, Expand(value.substr(0, value.size() - 2)));
-  if (EndsWithIgnoreCase(value, ".vpk")) return AddVpk(entry, path);
+  if (HasSuffixIgnoreCase(value, ".vpk")) return AddVpk(entry, path);
   std::error_code code;
   if (!std::filesystem::is_directory(path, code)) return Missing(entry, "folder '" + path.string() + "'");
   Add(entry, SearchPathKind::kDirectory, path);

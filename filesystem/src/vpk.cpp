@@ -10,6 +10,8 @@
 #include <system_error>
 
 #include "vpkformat.h"
+#include "tier1/strtools.h"
+#include "filesystem/filesystem.h"  // ResolveCaseInsensitive
 
 namespace p9 {
 namespace {
@@ -137,6 +139,17 @@ std::unique_ptr<VpkArchive> VpkArchive::Parse(std::vector<std::byte> directory, 
 
 // Reads only the header and tree; embedded data is read from the file when an entry is (a
 // single-file VPK can be large).
+std::filesystem::path VpkDirectoryFile(const std::filesystem::path& vpk) {
+  const std::string name = vpk.filename().string();
+  if (HasSuffixIgnoreCase(name, "_dir.vpk") || !HasSuffixIgnoreCase(name, ".vpk")) return vpk;
+  // Either file's name matched exactly first, then ignoring case, as every other lookup here.
+  const std::string dir_name = name.substr(0, name.size() - 4) + "_dir.vpk";
+  const std::filesystem::path folder = vpk.has_parent_path() ? vpk.parent_path() : std::filesystem::path(".");
+  if (auto found = ResolveCaseInsensitive(folder, dir_name)) return vpk.parent_path() / found->filename();
+  if (auto found = ResolveCaseInsensitive(folder, name)) return vpk.parent_path() / found->filename();
+  return vpk.parent_path() / dir_name;
+}
+
 std::unique_ptr<VpkArchive> VpkArchive::Open(const std::filesystem::path& path, std::string& error) {
   std::error_code code;
   const std::uintmax_t size = std::filesystem::file_size(path, code);

@@ -26,7 +26,7 @@ class CMaterialSystem final : public IMaterialSystem, public IShaderInit {
 
   ITexture* FindTexture(std::string_view name, std::string_view group, bool complain, int additional_creation_flags) override;
   bool IsTextureLoaded(std::string_view name) const override {
-    const std::string key = Lowercase(NormalizeTextureName(name));
+    const std::string key = ToLower(NormalizeTextureName(name));
     return textures_.contains(key) || textures_.contains(key + kParallaxSuffix);
   }
   [[nodiscard]] bool ReloadTexture(ITexture* texture) override;

@@ -1,64 +1,16 @@
 #include "imagefiles.h"
 
-#include <OpenImageIO/imageio.h>
-
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
 namespace p9 {
-namespace {
-
-// Images are held as RGBA float (16 bytes a texel): 2^27 texels is 2 GiB, enough for a 4096-texel
-// cube as a 4096 x 24576 strip, and the check comes before anything is allocated, so a 70-byte
-// header claiming 16384 x 98304 is refused rather than thrown as std::bad_alloc.
-constexpr std::size_t kMaxImageTexels = std::size_t{1} << 27;
-
-}  // namespace
-
 std::string ReadImage(const std::string& path, ImageFile& out) {
-  auto input = OIIO::ImageInput::open(path);
-  if (!input) return path + ": " + OIIO::geterror();
-  const OIIO::ImageSpec& spec = input->spec();
-  const int channels = std::min(spec.nchannels, 4);  // RGBA; further channels are not read
-  if (spec.width < 1 || spec.height < 1 || spec.width > 16384 || spec.height > 16384 * 6 || channels < 1)
-    return path + ": bad image size " + std::to_string(spec.width) + "x" + std::to_string(spec.height);
-  const std::size_t texels = static_cast<std::size_t>(spec.width) * static_cast<std::size_t>(spec.height);
-  if (texels > kMaxImageTexels)
-    return path + ": image " + std::to_string(spec.width) + "x" + std::to_string(spec.height) + " is too large to load (over " +
-           std::to_string(kMaxImageTexels) + " texels)";
-  std::vector<float> raw(static_cast<std::size_t>(spec.width) * static_cast<std::size_t>(spec.height) * static_cast<std::size_t>(channels));
-  if (!input->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, raw.data())) return path + ": " + input->geterror();
-  out.image = Image(spec.width, spec.height);
-  const auto n = static_cast<std::size_t>(channels);
-  for (std::size_t i = 0; i < static_cast<std::size_t>(spec.width) * static_cast<std::size_t>(spec.height); ++i) {
-    const float* src = &raw[i * n];
-    float* dst = &out.image.pixels[i * 4];
-    const bool grey = channels <= 2;
-    dst[0] = src[0];
-    dst[1] = grey ? src[0] : src[1];
-    dst[2] = grey ? src[0] : src[2];
-    dst[3] = channels == 2 ? src[1] : channels >= 4 ? src[3] : 1.0f;
-  }
-  out.is_float = spec.format.is_floating_point();
-  out.envmap = spec.get_string_attribute("textureformat");
-  return "";
-}
-
-std::string WriteImage(const std::string& path, const Image& image) {
-  auto output = OIIO::ImageOutput::create(path);
-  if (!output) return path + ": " + OIIO::geterror();
-  const std::string ext = path.substr(path.find_last_of('.') + 1);
-  const bool is_float = ext == "exr" || ext == "hdr";
-  const int channels = ext == "hdr" || ext == "jpg" || ext == "jpeg" ? 3 : 4;  // formats without alpha
-  std::vector<float> pixels;
-  pixels.reserve(image.pixels.size());
-  for (std::size_t i = 0; i < image.pixels.size(); ++i)
-    if (i % 4 < static_cast<std::size_t>(channels)) pixels.push_back(image.pixels[i]);
-  OIIO::ImageSpec spec(image.width, image.height, channels, is_float ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::UINT8);
-  if (!output->open(path, spec)) return path + ": " + output->geterror();
-  if (!output->write_image(OIIO::TypeDesc::FLOAT, pixels.data()) || !output->close()) return path + ": " + output->geterror();
-  return "";
+  ImageFileInfo info;
+  if (std::string error = ReadImageFile(path, out.image, &info); !error.empty()) return error;
+  out.is_float = info.is_float;
+  out.envmap = std::move(info.textureformat);
+  return {};
 }
 
 std::array<float, 3> CubeTexelDirection(int face, int x, int y, int size) {

@@ -1,9 +1,11 @@
-// Image files through OpenImageIO, and the cube conversions of FindTexture.
+// Image files as textures (read through bitmap's ReadImageFile), and the cube conversions of
+// FindTexture.
 #pragma once
 
 #include <array>
 #include <string>
 
+#include "bitmap/imageio.h"
 #include "shaderapi/image.h"
 
 namespace p9 {
@@ -14,10 +16,9 @@ struct ImageFile {
   std::string envmap;      // OpenImageIO "textureformat": "LatLong Environment", "CubeFace Environment" or ""
 };
 
-// Returns "" on success, else an error naming the path.
+// bitmap's ReadImageFile with what a texture needs of the file. "" on success, else an error
+// naming the path.
 [[nodiscard]] std::string ReadImage(const std::string& path, ImageFile& out);
-// PNG/TGA/JPEG written as 8 bits, HDR/EXR as float, by extension.
-[[nodiscard]] std::string WriteImage(const std::string& path, const Image& image);
 
 // D3DCUBEMAP_FACES order. Face directions follow the D3D9 / GL cube map face selection table
 // (GL 4.5 core, 8.13 "Cube Map Texture Selection"), with Source's world axes as the cube's axes.

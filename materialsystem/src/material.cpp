@@ -50,9 +50,9 @@ void CMaterial::OnVarChanged() {
 }
 
 CMaterialVar* CMaterial::Lookup(std::string_view name) const {
-  const std::string wanted = Lowercase(name);
+  const std::string wanted = ToLower(name);
   for (const auto& var : vars_)
-    if (Lowercase(var->GetName()) == wanted) return var.get();
+    if (ToLower(var->GetName()) == wanted) return var.get();
   return nullptr;
 }
 

@@ -8,7 +8,7 @@
 namespace p9 {
 
 void CMaterialSystem::AddSearchPath(const std::string& game_directory) {
-  const std::string lower = Lowercase(game_directory);
+  const std::string lower = ToLower(game_directory);
   const bool vpk = lower.size() > 4 && lower.ends_with(".vpk");
   if (std::string error = vpk ? filesystem_.AddVpk(game_directory) : filesystem_.AddDirectory(game_directory); !error.empty())
     Warning("search path '" + game_directory + "': " + error);
@@ -23,7 +23,7 @@ std::unique_ptr<CMaterial> CMaterialSystem::CreateMaterial(const std::string& na
 
 IMaterial* CMaterialSystem::FindMaterial(std::string_view name, std::string_view group, bool complain) {
   const std::string normalized = NormalizeMaterialName(name);
-  const std::string key = Lowercase(normalized);
+  const std::string key = ToLower(normalized);
   if (const auto it = materials_.find(key); it != materials_.end()) return it->second.get();
   Diagnostics diagnostics;
   const std::optional<VmtMaterial> vmt =
@@ -37,7 +37,7 @@ IMaterial* CMaterialSystem::FindMaterial(std::string_view name, std::string_view
 }
 
 bool CMaterialSystem::IsMaterialLoaded(std::string_view name) const {
-  return materials_.contains(Lowercase(NormalizeMaterialName(name)));
+  return materials_.contains(ToLower(NormalizeMaterialName(name)));
 }
 
 IMaterial* CMaterialSystem::GetErrorMaterial() {
@@ -81,7 +81,7 @@ ShaderHandle CMaterialSystem::ResolveProgram(IShader& shader, const ProgramRef& 
   }
   char library[32];
   std::snprintf(library, sizeof library, "%p", static_cast<void*>(dll));
-  std::string key = std::string(library) + "|" + (stage == ShaderStage::kVertex ? "vs" : "ps") + "|" + Lowercase(ref.name) + "|" +
+  std::string key = std::string(library) + "|" + (stage == ShaderStage::kVertex ? "vs" : "ps") + "|" + ToLower(ref.name) + "|" +
                     std::to_string(ref.static_index);
   for (const SpecConstant& c : ref.spec_constants) key += "|" + std::to_string(c.id) + "=" + std::to_string(c.value);
   if (const auto it = programs_.find(key); it != programs_.end()) return it->second;
@@ -131,7 +131,7 @@ int CMaterialSystem::DrawMesh(MeshHandle mesh, VertexFormat_t format, const Inst
   auto* material = dynamic_cast<CMaterial*>(bound_ != nullptr ? bound_ : GetErrorMaterial());
   if (material == nullptr) return 0;
   if (material->GetShader() == nullptr) {
-    if (warned_.insert("shader:" + Lowercase(material->GetName())).second)
+    if (warned_.insert("shader:" + ToLower(material->GetName())).second)
       Warning("material '" + std::string(material->GetName()) + "': no loaded shader library implements shader '" +
               material->GetShaderName() + "'; drawing the error material");
     material = static_cast<CMaterial*>(GetErrorMaterial());
@@ -144,7 +144,7 @@ int CMaterialSystem::DrawMesh(MeshHandle mesh, VertexFormat_t format, const Inst
   // The once-per-material key is built only when there is something to warn about: this runs
   // for every draw.
   const auto warn = [this, material](const std::string& message) {
-    if (warned_.insert("draw:" + Lowercase(material->GetName()) + ":" + message).second) Warning(message);
+    if (warned_.insert("draw:" + ToLower(material->GetName()) + ":" + message).second) Warning(message);
   };
   return material->Draw(api_, mesh, format, instance, view_.eye_position, view_.output_mode, resolve, warn);
 }
@@ -166,7 +166,7 @@ void CMaterialSystem::LoadBumpMap(IMaterialVar* var, const char* texture_group) 
 void CMaterialSystem::LoadCubeMap(IMaterialVar* var, int additional_creation_flags) {
   // "env_cubemap" means the per-object cubemap the engine picks (Source binds it at draw time),
   // so it stays a string var for the shader to recognise.
-  if (var == nullptr || !var->IsDefined() || var->IsTexture() || Lowercase(var->GetStringValue()) == "env_cubemap") return;
+  if (var == nullptr || !var->IsDefined() || var->IsTexture() || ToLower(var->GetStringValue()) == "env_cubemap") return;
   var->SetTextureValue(FindTexture(var->GetStringValue(), TEXTURE_GROUP_CUBE_MAP, true,
                                    additional_creation_flags | static_cast<int>(TEXTUREFLAGS_ENVMAP)));
 }

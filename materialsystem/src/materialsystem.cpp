@@ -52,7 +52,7 @@ ITexture* CMaterialSystem::FindTexture(std::string_view name, std::string_view g
   const auto flags = static_cast<std::uint32_t>(additional_creation_flags);
   const bool parallax = (flags & TEXTUREFLAGS_PARALLAX_CUBEMAP) != 0;
   const std::string normalized = NormalizeTextureName(name);
-  const std::string key = Lowercase(normalized) + (parallax ? kParallaxSuffix : "");
+  const std::string key = ToLower(normalized) + (parallax ? kParallaxSuffix : "");
   if (const auto it = textures_.find(key); it != textures_.end()) return it->second.get();
   LoadResult loaded = p9::LoadTexture(filesystem_, normalized, flags);  // the loader, not IShaderInit::LoadTexture
   if (loaded.status != LoadStatus::kOk) {
@@ -91,7 +91,7 @@ bool CMaterialSystem::ReloadTexture(ITexture* texture) {
 ITexture* CMaterialSystem::CreateProceduralTexture(std::string_view name, std::string_view /*group*/, int width, int height,
                                                    ImageFormat format, int flags) {
   const auto texture_flags = static_cast<std::uint32_t>(flags) | TEXTUREFLAGS_PROCEDURAL;
-  const std::string key = Lowercase(NormalizeTextureName(name));
+  const std::string key = ToLower(NormalizeTextureName(name));
   if (ITexture* existing = Existing(key, name, &ITexture::IsProcedural)) return existing;
   const int faces = (texture_flags & TEXTUREFLAGS_ENVMAP) != 0 ? 6 : 1;
   TextureBits bits = BitsFromImages(std::vector<Image>(static_cast<std::size_t>(faces), Image(width, height)),
@@ -105,7 +105,7 @@ ITexture* CMaterialSystem::CreateProceduralTexture(std::string_view name, std::s
 ITexture* CMaterialSystem::CreateNamedRenderTargetTextureEx(std::string_view name, int width, int height, RenderTargetSizeMode_t /*size_mode*/,
                                                             ImageFormat format, MaterialRenderTargetDepth_t depth,
                                                             std::uint32_t texture_flags, std::uint32_t render_target_flags) {
-  const std::string key = Lowercase(NormalizeTextureName(name));
+  const std::string key = ToLower(NormalizeTextureName(name));
   if (ITexture* existing = Existing(key, name, &ITexture::IsRenderTarget)) return existing;
   if ((render_target_flags & CREATERENDERTARGETFLAGS_HDR) != 0 && format == ImageFormat::kRGBA8) format = ImageFormat::kRGBA16F;
   if (depth == MATERIAL_RT_DEPTH_ONLY) format = ImageFormat::kDepth24;

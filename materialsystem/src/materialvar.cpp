@@ -72,7 +72,7 @@ bool ParseTextureTransform(std::string_view text, VarMatrix& out) {
     return v.has_value();
   };
   while (i < tokens.size()) {
-    const std::string word = Lowercase(tokens[i++]);
+    const std::string word = ToLower(tokens[i++]);
     bool ok = false;
     if (word == "center") ok = read(cx) && read(cy);
     else if (word == "scale") ok = read(sx) && read(sy);

@@ -77,7 +77,7 @@ bool ShaderSystem::Load(const std::string& name_or_path, std::string& error) {
     libraries_.push_back({canonical, handle, dll});
     for (int i = 0; i < dll->GetShaderCount(); ++i)
       if (IShader* shader = dll->GetShader(i); shader != nullptr)
-        shaders_.emplace(Lowercase(NormalizeShaderName(shader->GetName())), std::make_pair(shader, dll));  // first library wins
+        shaders_.emplace(ToLower(NormalizeShaderName(shader->GetName())), std::make_pair(shader, dll));  // first library wins
     return true;
   }
   error = "shader library " + QuoteForMessage(name_or_path) + " not found (tried " + (tried.empty() ? "nothing" : tried) +
@@ -86,7 +86,7 @@ bool ShaderSystem::Load(const std::string& name_or_path, std::string& error) {
 }
 
 IShader* ShaderSystem::Find(std::string_view name) const {
-  const auto it = shaders_.find(Lowercase(NormalizeShaderName(name)));
+  const auto it = shaders_.find(ToLower(NormalizeShaderName(name)));
   return it == shaders_.end() ? nullptr : it->second.first;
 }
 

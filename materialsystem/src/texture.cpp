@@ -9,6 +9,7 @@
 #include "dxt.h"
 #include "imagefiles.h"
 #include "materialsystem/textureflags.h"
+#include "tier1/strtools.h"
 
 namespace p9 {
 
@@ -138,7 +139,7 @@ bool CTexture::SaveToFile(const char* file_name) {
     image = DecodeDxt(bits_.gl_compressed, surface.blocks, surface.width, surface.height);
   }
   if (image.width == 0) return false;
-  return WriteImage(file_name, image).empty();
+  return WriteImageFile(file_name, image).empty();
 }
 
 void CTexture::DecrementReferenceCount() {
@@ -200,11 +201,8 @@ std::string_view ParallaxModeName(ParallaxMode mode) {
 std::optional<ParallaxMode> ParseParallaxMode(std::string_view name) {
   constexpr ParallaxMode kModes[] = {ParallaxMode::kNone, ParallaxMode::kSphere, ParallaxMode::kAabb,
                                      ParallaxMode::kObb,  ParallaxMode::kConvex, ParallaxMode::kConcave};
-  const auto same = [](std::string_view a, std::string_view b) {
-    return std::ranges::equal(a, b, [](char x, char y) { return std::tolower(static_cast<unsigned char>(x)) == std::tolower(static_cast<unsigned char>(y)); });
-  };
   for (ParallaxMode m : kModes)
-    if (same(name, ParallaxModeName(m))) return m;
+    if (EqualsIgnoreCase(name, ParallaxModeName(m))) return m;
   return std::nullopt;
 }
 

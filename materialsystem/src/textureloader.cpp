@@ -81,7 +81,7 @@ LoadResult CombineFaces(std::vector<LoadResult> faces) {
 // One file of search path `index`: a VTF read through the file system, an image file only when
 // it is loose. kNotFound when the path does not have it.
 LoadResult LoadOne(const FileSystem& filesystem, std::size_t index, const std::string& relative, std::uint32_t flags) {
-  if (Lowercase(relative).ends_with(".vtf")) {
+  if (ToLower(relative).ends_with(".vtf")) {
     const FileData data = filesystem.ReadFileFrom(index, relative);
     return data.status == ReadStatus::kNotFound ? LoadResult{} : LoadVtf(data);
   }

@@ -5,18 +5,12 @@
 
 namespace p9 {
 
-std::string Lowercase(std::string_view text) {
-  std::string out(text);
-  std::transform(out.begin(), out.end(), out.begin(), [](char c) { return static_cast<char>(std::tolower(static_cast<unsigned char>(c))); });
-  return out;
-}
-
 std::string NormalizeTextureName(std::string_view name) {
   std::string out(name);
   std::replace(out.begin(), out.end(), '\\', '/');
   while (!out.empty() && out.front() == '/') out.erase(0, 1);
-  if (Lowercase(out).rfind("materials/", 0) == 0) out.erase(0, 10);
-  if (out.size() > 4 && Lowercase(out.substr(out.size() - 4)) == ".vtf") out.resize(out.size() - 4);
+  if (ToLower(out).rfind("materials/", 0) == 0) out.erase(0, 10);
+  if (out.size() > 4 && ToLower(out.substr(out.size() - 4)) == ".vtf") out.resize(out.size() - 4);
   return out;
 }
 

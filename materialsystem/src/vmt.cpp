@@ -11,6 +11,7 @@
 
 #include "texturesearch.h"
 #include "tier1/keyvalues.h"
+#include "tier1/strtools.h"
 
 namespace p9 {
 namespace {
@@ -25,14 +26,10 @@ constexpr std::array kSourceShaders = {
     "AfterShock",         "Decal",            "LightmappedReflective", "VortWarp",  "WorldGGX",
     "PBR",                "Cloud",            "SkyFog"};
 
-bool StartsWithIgnoreCase(std::string_view text, std::string_view prefix) {
-  return text.size() >= prefix.size() && Lowercase(text.substr(0, prefix.size())) == Lowercase(prefix);
-}
-
 KeyValues* DirectChild(const KeyValues& block, std::string_view name) {
-  const std::string wanted = Lowercase(name);
+  const std::string wanted = ToLower(name);
   for (std::size_t i = 0; i < block.GetSubKeyCount(); ++i)
-    if (Lowercase(block.GetSubKey(i)->GetName()) == wanted) return block.GetSubKey(i);
+    if (ToLower(block.GetSubKey(i)->GetName()) == wanted) return block.GetSubKey(i);
   return nullptr;
 }
 
@@ -78,10 +75,10 @@ std::optional<bool> EvaluateLevelCondition(std::string_view lower, const VmtHard
 
 // Whether a sub-block applies on `hw`; nullopt when the name is not a condition parallax9 knows.
 std::optional<bool> EvaluateBlockCondition(std::string_view name, std::string_view shader, const VmtHardware& hw) {
-  std::string lower = Lowercase(name);
+  std::string lower = ToLower(name);
   if (auto level = EvaluateLevelCondition(lower, hw)) return level;
   if (lower.starts_with("sdk_")) lower.erase(0, 4);
-  const std::string prefix = Lowercase(shader) + "_";
+  const std::string prefix = ToLower(shader) + "_";
   if (!lower.starts_with(prefix)) return std::nullopt;
   const std::string suffix = lower.substr(prefix.size());
   if (suffix == "dx9" || suffix == "dx90" || suffix == "dx95") return hw.dx_level >= 90;
@@ -95,7 +92,7 @@ std::optional<bool> EvaluateBlockCondition(std::string_view name, std::string_vi
 std::optional<bool> EvaluateKeyCondition(std::string_view condition, const VmtHardware& hw) {
   const bool negate = condition.starts_with('!');
   if (negate) condition.remove_prefix(1);
-  const std::string lower = Lowercase(condition);
+  const std::string lower = ToLower(condition);
   std::optional<bool> value = EvaluateLevelCondition(lower, hw);
   if (!value) {
     if (lower == "srgb" || lower == "srgb_pc") value = hw.srgb;
@@ -121,7 +118,7 @@ struct Reader {
 };
 
 void Reader::SetParam(std::string key, std::string value) {
-  key = Lowercase(key);
+  key = ToLower(key);
   for (VmtParam& p : out.params)
     if (p.key == key) {
       p.value = std::move(value);  // a later definition wins, as Source re-sets the var
@@ -155,7 +152,7 @@ void Reader::ApplyPatch(KeyValues& base, const KeyValues& patch, const std::stri
   std::vector<std::string> ignored;
   for (std::size_t i = 0; i < patch.GetSubKeyCount(); ++i) {
     const KeyValues& section = *patch.GetSubKey(i);
-    const std::string lower = Lowercase(section.GetName());
+    const std::string lower = ToLower(section.GetName());
     if (lower == "insert" || lower == "replace")
       MergeInto(base, section, lower == "insert", ignored);
     else if (lower != "include")
@@ -178,7 +175,7 @@ std::unique_ptr<KeyValues> Reader::LoadTree(std::string_view name, const std::st
     return nullptr;
   }
   const std::string& file = data.origin;
-  const std::string key = Lowercase(file);
+  const std::string key = ToLower(file);
   if (std::find(chain.begin(), chain.end(), key) != chain.end()) {
     diagnostics.Error({file, 0, 0}, "patch include cycle: " + QuoteForMessage(normalized) + " includes itself");
     return nullptr;
@@ -194,7 +191,7 @@ std::unique_ptr<KeyValues> Reader::LoadTree(std::string_view name, const std::st
                                        (root == nullptr ? std::string("an empty file") : QuoteForMessage(root->GetName())));
     return nullptr;
   }
-  if (Lowercase(root->GetName()) != "patch") return root->MakeCopy();
+  if (ToLower(root->GetName()) != "patch") return root->MakeCopy();
   const char* include = root->GetString("include", "");
   if (*include == '\0') {
     diagnostics.Error({file, 0, 0}, "patch material has no \"include\" key naming the material it patches");
@@ -218,7 +215,7 @@ void Reader::Flatten(const KeyValues& block, std::string_view shader) {
     const KeyValues& key = *block.GetSubKey(i);
     const std::string& name = key.GetName();
     if (key.IsBlock()) {
-      if (Lowercase(name) == "proxies") {
+      if (ToLower(name) == "proxies") {
         for (std::size_t p = 0; p < key.GetSubKeyCount(); ++p) out.proxies.push_back(key.GetSubKey(p)->GetName());
       } else if (const std::optional<bool> applies = EvaluateBlockCondition(name, shader, hardware)) {
         if (*applies) Flatten(key, shader);
@@ -243,7 +240,7 @@ void Reader::Flatten(const KeyValues& block, std::string_view shader) {
 }  // namespace
 
 std::optional<std::string_view> VmtMaterial::Find(std::string_view key) const {
-  const std::string wanted = Lowercase(key);
+  const std::string wanted = ToLower(key);
   for (const VmtParam& p : params)
     if (p.key == wanted) return p.value;
   return std::nullopt;
@@ -253,16 +250,16 @@ std::string NormalizeMaterialName(std::string_view name) {
   std::string out(name);
   std::replace(out.begin(), out.end(), '\\', '/');
   while (!out.empty() && out.front() == '/') out.erase(0, 1);
-  if (StartsWithIgnoreCase(out, "materials/")) out.erase(0, 10);
-  if (out.size() > 4 && Lowercase(out.substr(out.size() - 4)) == ".vmt") out.resize(out.size() - 4);
+  if (HasPrefixIgnoreCase(out, "materials/")) out.erase(0, 10);
+  if (out.size() > 4 && ToLower(out.substr(out.size() - 4)) == ".vmt") out.resize(out.size() - 4);
   return out;
 }
 
 std::string NormalizeShaderName(std::string_view shader) {
-  if (StartsWithIgnoreCase(shader, "sdk_")) shader.remove_prefix(4);
-  const std::string lower = Lowercase(shader);
+  if (HasPrefixIgnoreCase(shader, "sdk_")) shader.remove_prefix(4);
+  const std::string lower = ToLower(shader);
   for (const char* known : kSourceShaders)
-    if (Lowercase(known) == lower) return known;
+    if (ToLower(known) == lower) return known;
   return std::string(shader);
 }
 

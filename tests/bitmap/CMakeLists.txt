@@ -2,4 +2,4 @@
 # OpenImageIO's render_text in DejaVu Sans).
 p9_test(bitmap_tests
   SOURCES imageio_test.cpp contactsheet_test.cpp
-  LIBS p9::bitmap)
+  LIBS p9::bitmap OpenImageIO::OpenImageIO)

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <filesystem>
 
+#include <OpenImageIO/imageio.h>
+
 #include "bitmap/imageio.h"
 #include "scratch_dir.h"
 
@@ -46,6 +48,54 @@ TEST(ImageFiles, PngAndExrRoundTrip) {
   EXPECT_EQ(FileCount(dir), 2u) << "no temporaries left beside the images";
 }
 
+// The other formats a texture may be saved as: TGA keeps alpha, JPEG and HDR have none (read back
+// as 1); HDR keeps values over 1. The file's kind comes back in ImageFileInfo.
+TEST(ImageFiles, TgaJpegAndHdrRoundTrip) {
+  const auto dir = Dir("formats");
+  Image image = Gradient(16, 8);
+  // Black under the alpha: OpenImageIO's readers associate alpha, which leaves black as it is.
+  std::fill(image.At(3, 2), image.At(3, 2) + 3, 0.0f);
+  image.At(3, 2)[3] = 0.4f;
+  Image back;
+  ImageFileInfo info;
+  ASSERT_EQ(WriteImageFile((dir / "a.tga").string(), image), "");
+  ASSERT_EQ(ReadImageFile((dir / "a.tga").string(), back, &info), "");
+  EXPECT_LE(CompareImages(back, image, 0.5f / 255.0f + 1e-6f).failing_pixels, 0);
+  EXPECT_FALSE(info.is_float);
+  ASSERT_EQ(WriteImageFile((dir / "a.JPG").string(), image), "");
+  ASSERT_EQ(ReadImageFile((dir / "a.JPG").string(), back), "");
+  EXPECT_EQ(back.At(3, 2)[3], 1.0f);
+  const Image hdr = Gradient(16, 8, 40.0f);
+  ASSERT_EQ(WriteImageFile((dir / "a.hdr").string(), hdr), "");
+  ASSERT_EQ(ReadImageFile((dir / "a.hdr").string(), back, &info), "");
+  EXPECT_TRUE(info.is_float);
+  EXPECT_NEAR(back.At(15, 0)[0], 40.0f, 40.0f / 128.0f);  // RGBE: 8 bits of mantissa
+  EXPECT_EQ(back.At(15, 0)[3], 1.0f);
+}
+
+// Grey files (one channel, or grey and alpha) sample as grey in red, green and blue, as Source's
+// I8 and IA88 formats do; the values are the bytes written here.
+TEST(ImageFiles, GreyAndGreyAlphaFillEveryColourChannel) {
+  const auto dir = Dir("grey");
+  for (const int channels : {1, 2}) {
+    const std::string path = (dir / ("g" + std::to_string(channels) + ".png")).string();
+    const unsigned char bytes[] = {51, 204, 102, 153};  // 0.2 0.8 / 0.4 0.6
+    auto out = OIIO::ImageOutput::create(path);
+    ASSERT_TRUE(out);
+    ASSERT_TRUE(out->open(path, OIIO::ImageSpec(channels == 1 ? 4 : 2, 1, channels, OIIO::TypeDesc::UINT8)));
+    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, bytes));
+    ASSERT_TRUE(out->close());
+    Image back;
+    ASSERT_EQ(ReadImageFile(path, back), "");
+    const float* p = back.At(1, 0);
+    const float grey = channels == 1 ? 0.8f : 0.4f, alpha = channels == 1 ? 1.0f : 0.6f;
+    EXPECT_FLOAT_EQ(p[0], grey);
+    EXPECT_FLOAT_EQ(p[1], grey);
+    EXPECT_FLOAT_EQ(p[2], grey);
+    EXPECT_FLOAT_EQ(p[3], alpha);
+  }
+}
+
 TEST(ImageFiles, StagedImageReplacesTheOldOnlyAtCommit) {
   const auto dir = Dir("staged");
   const auto path = dir / "sheet.png";
@@ -73,9 +123,9 @@ TEST(ImageFiles, StagedImageReplacesTheOldOnlyAtCommit) {
 
 TEST(ImageFiles, ErrorsNameThePath) {
   const auto dir = Dir("errors");
-  const std::string tga = (dir / "x.tga").string();
-  std::string e = WriteImageFile(tga, Gradient(2, 2));
-  EXPECT_NE(e.find(tga), std::string::npos) << e;
+  const std::string gif = (dir / "x.gif").string();
+  std::string e = WriteImageFile(gif, Gradient(2, 2));
+  EXPECT_NE(e.find(gif), std::string::npos) << e;
   EXPECT_NE(e.find("unsupported image extension"), std::string::npos) << e;
   e = WriteImageFile((dir / "empty.png").string(), Image());
   EXPECT_NE(e.find("empty.png"), std::string::npos) << e;

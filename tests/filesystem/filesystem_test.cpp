@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "filesystem/filesystem.h"
+#include "filesystem/vpk.h"
 #include "filesystem/zip.h"
 #include "game_fixture.h"
 
@@ -87,6 +88,22 @@ TEST(FileSystem, LoosePathSkipsArchives) {
   ASSERT_TRUE(found);
   EXPECT_EQ(found->search_path, 3u);
   EXPECT_FALSE(found->loose);
+}
+
+// NAME.vpk means NAME_dir.vpk by one rule (VpkDirectoryFile) for AddVpk and gameinfo.txt: any
+// case in the name given, a single-file VPK when there is no _dir, the _dir named when neither is.
+TEST(FileSystem, VpkNamesResolveToTheDirectoryFileIgnoringCase) {
+  const auto base = test::MakeGame("fs_vpk_names");
+  const auto hl2 = base / "hl2";
+  EXPECT_EQ(VpkDirectoryFile(hl2 / "HL2_Misc.VPK"), hl2 / "hl2_misc_dir.vpk");
+  EXPECT_EQ(VpkDirectoryFile(hl2 / "hl2_misc_DIR.vpk"), hl2 / "hl2_misc_DIR.vpk") << "a _dir name is itself";
+  test::WriteText(hl2 / "single.vpk", "x");
+  EXPECT_EQ(VpkDirectoryFile(hl2 / "Single.vpk"), hl2 / "single.vpk");
+  EXPECT_EQ(VpkDirectoryFile(hl2 / "absent.vpk"), hl2 / "absent_dir.vpk");
+  FileSystem fs = MountGame(hl2);
+  ASSERT_EQ(fs.AddVpk(hl2 / "HL2_MISC.vpk"), "");
+  EXPECT_EQ(fs.SearchPaths().back(), "vpk:" + (hl2 / "hl2_misc_dir.vpk").string());
+  EXPECT_EQ(fs.AddVpk(hl2 / "absent.vpk").find((hl2 / "absent_dir.vpk").string()), 0u);
 }
 
 TEST(FileSystem, PlainFolderWithoutGameInfoAndVpkNames) {

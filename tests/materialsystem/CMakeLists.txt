@@ -1,6 +1,6 @@
 p9_test(materialsystem_tests
   SOURCES vtf_test.cpp texture_test.cpp imagefiles_test.cpp cubemap_test.cpp dxt_test.cpp filesystem_lookup_test.cpp
-  LIBS p9::materialsystem OpenImageIO::OpenImageIO)
+  LIBS p9::materialsystem p9::bitmap)
 # imagefiles_test.cpp checks the cube conversions, which are private to the library;
 # filesystem_lookup_test.cpp writes VPKs with the filesystem tests' writer.
 target_include_directories(materialsystem_tests PRIVATE ${CMAKE_SOURCE_DIR}/materialsystem/src ${CMAKE_SOURCE_DIR}/tests/filesystem)

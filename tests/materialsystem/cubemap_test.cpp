@@ -1,6 +1,5 @@
 // Cubemaps from six face images, EXR environments and lat-long maps; CCubemapTexture through
 // TEXTUREFLAGS_PARALLAX_CUBEMAP.
-#include <OpenImageIO/imageio.h>
 
 #include "imagefiles.h"
 #include "ms_fixture.h"
@@ -16,13 +15,9 @@ Image Filled(int w, int h, float value) {
 
 // An EXR with OpenImageIO's "textureformat", which its OpenEXR writer stores as the envmap attribute.
 void WriteEnvExr(const std::string& path, const Image& image, const char* textureformat) {
-  auto output = OIIO::ImageOutput::create(path);
-  ASSERT_TRUE(output);
-  OIIO::ImageSpec spec(image.width, image.height, 4, OIIO::TypeDesc::HALF);
-  spec.attribute("textureformat", textureformat);
-  ASSERT_TRUE(output->open(path, spec));
-  ASSERT_TRUE(output->write_image(OIIO::TypeDesc::FLOAT, image.pixels.data()));
-  ASSERT_TRUE(output->close());
+  StagedFiles files;
+  ASSERT_EQ(StageImageFile(files, path, image, textureformat), "");
+  ASSERT_EQ(files.Commit(), "");
 }
 
 using CubemapTest = MaterialSystemTest;
@@ -30,7 +25,7 @@ using CubemapTest = MaterialSystemTest;
 TEST_F(CubemapTest, SixFacesWithSourceSuffixes) {
   const char* suffixes[] = {"rt", "lf", "bk", "ft", "up", "dn"};
   for (int face = 0; face < 6; ++face)
-    ASSERT_EQ(WriteImage(File(std::string("skybox/sky_day") + suffixes[face] + ".png"), Filled(4, 4, static_cast<float>(face) / 5.0f)), "");
+    ASSERT_EQ(WriteImageFile(File(std::string("skybox/sky_day") + suffixes[face] + ".png"), Filled(4, 4, static_cast<float>(face) / 5.0f)), "");
   ITexture* sky = materials->FindTexture("skybox/SKY_DAY", TEXTURE_GROUP_SKYBOX);
   ASSERT_FALSE(sky->IsError());
   EXPECT_TRUE(sky->IsCubeMap());
@@ -44,7 +39,7 @@ TEST_F(CubemapTest, SixFacesWithSourceSuffixes) {
 
 TEST_F(CubemapTest, MismatchedFacesAreAnError) {
   const char* suffixes[] = {"rt", "lf", "bk", "ft", "up", "dn"};
-  for (int face = 0; face < 6; ++face) ASSERT_EQ(WriteImage(File(std::string("bad") + suffixes[face] + ".png"), Filled(face == 3 ? 8 : 4, 4, 0)), "");
+  for (int face = 0; face < 6; ++face) ASSERT_EQ(WriteImageFile(File(std::string("bad") + suffixes[face] + ".png"), Filled(face == 3 ? 8 : 4, 4, 0)), "");
   EXPECT_TRUE(materials->FindTexture("bad", TEXTURE_GROUP_SKYBOX)->IsError());
   ASSERT_EQ(warnings.size(), 1u);
   EXPECT_NE(warnings[0].find("badft.png: cube face is 8x4"), std::string::npos) << warnings[0];
@@ -68,7 +63,7 @@ TEST_F(CubemapTest, LatLongExrBecomesACube) {
   EXPECT_TRUE(cube->IsCubeMap());
   EXPECT_EQ(cube->GetMappingWidth(), 4);
   // A plain 2:1 EXR is a 2D texture unless a cubemap is asked for.
-  ASSERT_EQ(WriteImage(File("env/plain.exr"), Filled(16, 8, 1.0f)), "");
+  ASSERT_EQ(WriteImageFile(File("env/plain.exr"), Filled(16, 8, 1.0f)), "");
   EXPECT_FALSE(materials->FindTexture("env/plain", TEXTURE_GROUP_WORLD)->IsCubeMap());
   EXPECT_TRUE(materials->FindTexture("env/plain", TEXTURE_GROUP_CUBE_MAP, true, TEXTUREFLAGS_PARALLAX_CUBEMAP)->IsCubeMap());
 }

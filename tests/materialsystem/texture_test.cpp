@@ -108,21 +108,21 @@ TEST_F(FindTextureTest, CubeVtfAndAnimationFrames) {
 TEST_F(FindTextureTest, ImageFilesThroughOpenImageIo) {
   for (const char* ext : {"png", "tga", "jpg", "hdr", "exr"}) {
     const std::string name = std::string("img_") + ext;
-    ASSERT_EQ(WriteImage(File(name + "." + ext), Solid(8, 4, 0.5f, 0.25f, 1.0f)), "");
+    ASSERT_EQ(WriteImageFile(File(name + "." + ext), Solid(8, 4, 0.5f, 0.25f, 1.0f)), "");
     ITexture* texture = materials->FindTexture(name, TEXTURE_GROUP_WORLD);
     EXPECT_FALSE(texture->IsError()) << ext;
     EXPECT_EQ(texture->GetMappingWidth(), 8) << ext;
     EXPECT_TRUE(texture->IsMipmapped()) << ext;
   }
-  ASSERT_EQ(WriteImage(File("alpha.png"), Solid(2, 2, 1, 1, 1, 0.5f)), "");
+  ASSERT_EQ(WriteImageFile(File("alpha.png"), Solid(2, 2, 1, 1, 1, 0.5f)), "");
   EXPECT_TRUE(materials->FindTexture("alpha", TEXTURE_GROUP_WORLD)->IsTranslucent());
-  ASSERT_EQ(WriteImage(File("nomip.png"), Solid(4, 4, 1, 1, 1)), "");
+  ASSERT_EQ(WriteImageFile(File("nomip.png"), Solid(4, 4, 1, 1, 1)), "");
   EXPECT_FALSE(materials->FindTexture("nomip", TEXTURE_GROUP_WORLD, true, TEXTUREFLAGS_NOMIP)->IsMipmapped());
   EXPECT_TRUE(warnings.empty()) << warnings.front();
 }
 
 TEST_F(FindTextureTest, VtfIsTriedBeforeOtherExtensions) {
-  ASSERT_EQ(WriteImage(File("both.png"), Solid(8, 8, 1, 1, 1)), "");
+  ASSERT_EQ(WriteImageFile(File("both.png"), Solid(8, 8, 1, 1, 1)), "");
   test::VtfSpec spec;
   WriteVtf("both.vtf", spec, Rgba(16, 0, 0, 0, 255));
   EXPECT_EQ(materials->FindTexture("both", TEXTURE_GROUP_WORLD)->GetMappingWidth(), 4);
@@ -131,10 +131,10 @@ TEST_F(FindTextureTest, VtfIsTriedBeforeOtherExtensions) {
 TEST_F(FindTextureTest, EarlierSearchPathWins) {
   const auto second = game / "second";
   std::filesystem::create_directories(second / "materials");
-  ASSERT_EQ(WriteImage((second / "materials" / "shared.png").string(), Solid(2, 2, 1, 1, 1)), "");
-  ASSERT_EQ(WriteImage(File("shared.png"), Solid(4, 4, 1, 1, 1)), "");
+  ASSERT_EQ(WriteImageFile((second / "materials" / "shared.png").string(), Solid(2, 2, 1, 1, 1)), "");
+  ASSERT_EQ(WriteImageFile(File("shared.png"), Solid(4, 4, 1, 1, 1)), "");
   materials->AddSearchPath(second.string());
-  ASSERT_EQ(WriteImage((second / "materials" / "only_second.png").string(), Solid(2, 2, 1, 1, 1)), "");
+  ASSERT_EQ(WriteImageFile((second / "materials" / "only_second.png").string(), Solid(2, 2, 1, 1, 1)), "");
   EXPECT_EQ(materials->FindTexture("shared", TEXTURE_GROUP_WORLD)->GetMappingWidth(), 4);
   EXPECT_FALSE(materials->FindTexture("only_second", TEXTURE_GROUP_WORLD)->IsError());
 }
@@ -167,8 +167,8 @@ TEST_F(FindTextureTest, MalformedVtfWarnsWithTheReason) {
 }
 
 TEST_F(FindTextureTest, ReferenceCountingAndUncache) {
-  ASSERT_EQ(WriteImage(File("kept.png"), Solid(2, 2, 1, 1, 1)), "");
-  ASSERT_EQ(WriteImage(File("dropped.png"), Solid(2, 2, 1, 1, 1)), "");
+  ASSERT_EQ(WriteImageFile(File("kept.png"), Solid(2, 2, 1, 1, 1)), "");
+  ASSERT_EQ(WriteImageFile(File("dropped.png"), Solid(2, 2, 1, 1, 1)), "");
   ITexture* kept = materials->FindTexture("kept", TEXTURE_GROUP_WORLD);
   ITexture* dropped = materials->FindTexture("dropped", TEXTURE_GROUP_WORLD);
   kept->IncrementReferenceCount();
@@ -222,7 +222,7 @@ TEST_F(FindTextureTest, NamedRenderTargets) {
   ASSERT_TRUE(target->SaveToFile(saved.c_str()));
   EXPECT_FLOAT_EQ(Load(saved).At(7, 7)[1], 1.0f);
   api->SetRenderTarget(INVALID_SHADERAPI_TEXTURE_HANDLE, 0, INVALID_SHADERAPI_TEXTURE_HANDLE);
-  ASSERT_EQ(WriteImage(File("taken.png"), Solid(2, 2, 1, 1, 1)), "");
+  ASSERT_EQ(WriteImageFile(File("taken.png"), Solid(2, 2, 1, 1, 1)), "");
   ITexture* file = materials->FindTexture("taken", TEXTURE_GROUP_WORLD);
   EXPECT_EQ(materials->CreateNamedRenderTargetTextureEx("taken", 8, 8, RT_SIZE_NO_CHANGE, ImageFormat::kRGBA8), file);
   ASSERT_EQ(warnings.size(), 1u);

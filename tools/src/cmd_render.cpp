@@ -14,6 +14,7 @@
 #include "engine/renderer.h"
 #include "engine/rendertrace.h"
 #include "tier1/atomicfile.h"
+#include "tier1/strtools.h"
 
 namespace p9::tools {
 namespace {
@@ -126,9 +127,7 @@ int RunRender(const RenderArgs& a) {
   for (const Diagnostic& x : renderer->Messages().All()) std::fprintf(stderr, "%s\n", x.ToString().c_str());
   // PNG: what Source's LDR output shows (tonemap scale, clamp, sRGB); EXR: the linear buffer (docs/output.md).
   const Tonemap tonemap = renderer->GetTonemap();
-  std::string ext = std::filesystem::path(a.out).extension().string();
-  for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  const bool png = ext == ".png";
+  const bool png = EqualsIgnoreCase(std::filesystem::path(a.out).extension().string(), ".png");
   if (const std::string e = WriteImageFile(a.out, png ? DisplayEncode(view.image, tonemap.scale) : view.image); !e.empty()) {
     CommandError("render", "cannot write --out " + QuoteValue(a.out) + ": " + e);
     return kExitUsage;

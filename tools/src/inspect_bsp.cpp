@@ -142,8 +142,7 @@ int RunInspectBsp(const std::string& path, bool json, const std::vector<std::str
   // base VMTs and sky materials. A game that cannot be mounted is an error already reported
   // (exit 1); the rest is still listed.
   FileSystem files;
-  if (map && map->pakfile)
-    if (const std::string e = files.AddPakfile(map->file.pakfile, path + " pakfile"); !e.empty()) diagnostics.Error({path, 0, 0}, e);
+  if (map) files.AddPakfile(map->pakfile);
   for (const std::string& game : games) static_cast<void>(files.AddGame(game, diagnostics));  // reported by AddGame
   if (map && !games.empty()) ResolvePatchedMaterials(*map, files, diagnostics);  // without a game: the pakfile alone, as ReadBspMap read it
   if (map) ReportParallaxProblems(*map, diagnostics);

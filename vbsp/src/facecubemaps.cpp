@@ -9,6 +9,7 @@
 
 #include "bspfile/bspfaces.h"  // IsBspToolMaterial
 #include "vbsp/worldmesh.h"
+#include "tier1/strtools.h"
 
 namespace p9 {
 namespace {
@@ -66,9 +67,7 @@ std::vector<FaceCubemap> AssignFaceCubemaps(const std::vector<CompiledBrush>& br
 }
 
 std::string PatchedMaterialName(std::string_view map, std::string_view material, const glm::dvec3& origin) {
-  std::string name(material);
-  std::replace(name.begin(), name.end(), '\\', '/');
-  std::transform(name.begin(), name.end(), name.begin(), [](char c) { return static_cast<char>(std::tolower(static_cast<unsigned char>(c))); });
+  const std::string name = ToLowerForwardSlashes(material);
   const std::string cubemap = CubemapName(origin);  // "c<x>_<y>_<z>"
   return "maps/" + std::string(map) + "/" + name + "_" + cubemap.substr(1);
 }

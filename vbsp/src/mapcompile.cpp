@@ -10,15 +10,10 @@
 #include "texturepack/exr.h"
 #include "texturepack/pack.h"
 #include "tier1/atomicfile.h"
+#include "tier1/strtools.h"
 
 namespace p9 {
 namespace {
-
-std::string Lower(std::string_view text) {
-  std::string out(text);
-  for (char& c : out) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
-}
 
 GeometryRowInput PlaneRow(const CubemapSample& s) {
   GeometryRowInput row;
@@ -120,12 +115,12 @@ void PatchMaterials(CompiledMap& out, const CompileOptions& options, const std::
     if (found == sides.end() || face.sample < 0) continue;
     const BrushSide* side = found->second;
     const std::string material = NormalizeMaterialName(side->material);
-    const std::string key = Lower(material);
+    const std::string key = ToLower(material);
     if (!reflects.contains(key)) {
       Diagnostics vmt_diagnostics;
       const std::optional<VmtMaterial> vmt = LoadVmt(material, resolve, vmt_diagnostics);
       if (!vmt) diagnostics.Warning({file, 0, 0}, "material " + QuoteForMessage(material) + ": " + vmt_diagnostics.ToString() + "; its faces get no cubemap");
-      reflects[key] = vmt && Lower(vmt->Find("$envmap").value_or("")) == "env_cubemap";
+      reflects[key] = vmt && ToLower(vmt->Find("$envmap").value_or("")) == "env_cubemap";
     }
     if (!reflects[key]) continue;
     const VpdData& vpd = out.vpds[static_cast<std::size_t>(face.sample)];

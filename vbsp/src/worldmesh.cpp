@@ -8,15 +8,10 @@
 
 #include "bspfile/bspfaces.h"  // IsBspToolMaterial
 #include "vbsp/displacement.h"
+#include "tier1/strtools.h"
 
 namespace p9 {
 namespace {
-
-std::string Normalised(std::string_view name) {
-  std::string out(name);
-  for (char& c : out) c = c == '\\' ? '/' : static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
-}
 
 bool StartsWith(std::string_view s, std::string_view prefix) { return s.substr(0, prefix.size()) == prefix; }
 
@@ -43,7 +38,7 @@ bool IsDrawnBrushEntity(std::string_view classname) {
   static const char* const kVolumes[] = {"parallax_obb", "cubemap_obb", "func_areaportal", "func_areaportalwindow",
                                          "func_occluder", "func_viewportal", "func_clip_vphysics", "func_precipitation",
                                          "func_vehicleclip", "func_ladderendpoint", "func_buyzone", "func_bomb_target"};
-  const std::string name = Normalised(classname);
+  const std::string name = ToLowerForwardSlashes(classname);
   if (StartsWith(name, "trigger_")) return false;
   for (const char* volume : kVolumes)
     if (name == volume) return false;

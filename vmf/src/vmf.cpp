@@ -253,13 +253,6 @@ VmfEntity ParseEntity(const KeyValues& block, Context& context) {
 
 }  // namespace
 
-bool EqualsIgnoreCase(std::string_view a, std::string_view b) {
-  if (a.size() != b.size()) return false;
-  for (std::size_t i = 0; i < a.size(); ++i)
-    if (std::tolower(static_cast<unsigned char>(a[i])) != std::tolower(static_cast<unsigned char>(b[i]))) return false;
-  return true;
-}
-
 std::optional<std::string_view> VmfEntity::Get(std::string_view key) const {
   for (const VmfKeyValue& kv : keys)
     if (EqualsIgnoreCase(kv.key, key)) return kv.value;

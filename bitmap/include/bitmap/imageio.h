@@ -1,4 +1,5 @@
-// Image files for shaderapi images (OpenImageIO). Writes go through tier1's StagedFiles: the file
+// Image files for shaderapi images (OpenImageIO), the one reader and writer of them: textures,
+// renders, golden images and baked cubemaps all go through here (Source: bitmap's ImageLoader). Writes go through tier1's StagedFiles: the file
 // is written to a temporary beside its target and renamed over it (after a flush) at Commit, so a
 // failed or interrupted write never leaves a half-written image.
 #pragma once
@@ -11,11 +12,14 @@
 
 namespace p9 {
 
-// Writes PNG (8-bit, values clamped to 0..1, no transfer curve applied) or EXR (half float) by
-// the extension of `path`, to files.StagePath(path): the image replaces `path` when `files` is
-// committed, together with whatever else is staged there. Returns an empty string on success,
-// else an error naming `path`.
-[[nodiscard]] std::string StageImageFile(StagedFiles& files, const std::filesystem::path& path, const Image& image);
+// Writes by the extension of `path` (case-insensitive): PNG or TGA (8-bit RGBA), JPEG (8-bit RGB),
+// values clamped to 0..1 and rounded, no transfer curve applied; EXR (half float RGBA, zip) or
+// Radiance HDR (float RGB). The file goes to files.StagePath(path): it replaces `path` when
+// `files` is committed, together with whatever else is staged there. `textureformat`, when given,
+// is OpenImageIO's attribute of that name (an EXR cube strip is "CubeFace Environment"). Returns
+// an empty string on success, else an error naming `path`.
+[[nodiscard]] std::string StageImageFile(StagedFiles& files, const std::filesystem::path& path, const Image& image,
+                                         const std::string& textureformat = "");
 
 // StageImageFile and Commit for one image. Empty string on success, else an error naming the path.
 [[nodiscard]] std::string WriteImageFile(const std::string& path, const Image& image);
@@ -29,8 +33,18 @@ Image DisplayEncode(const Image& linear, float tonemap_scale = 1.0f);
 float LinearToSrgb(float linear);
 float SrgbToLinear(float encoded);
 
-// Reads any format OpenImageIO reads into RGBA floats (missing channels: 0, alpha 1).
-[[nodiscard]] std::string ReadImageFile(const std::string& path, Image& image);
+// What a file says about its pixels besides their values.
+struct ImageFileInfo {
+  bool is_float = false;      // HDR/EXR/half data (a texture uploads it as RGBA16F)
+  std::string textureformat;  // OpenImageIO's "LatLong Environment", "CubeFace Environment" or ""
+};
+
+// Reads any format OpenImageIO reads into RGBA floats, top row first. One or two channels are grey
+// (and alpha): grey goes to red, green and blue, as Source's I8/IA88 formats sample; three
+// channels get alpha 1; channels past four are not read. Sizes over 16384 wide, 98304 high (a
+// 16384 cube strip) or 2^27 texels (2 GiB of floats) are refused before anything is allocated.
+// Empty string on success, else an error naming the path.
+[[nodiscard]] std::string ReadImageFile(const std::string& path, Image& image, ImageFileInfo* info = nullptr);
 
 struct ImageDifference {
   double max_error = 0;   // largest per-channel absolute difference

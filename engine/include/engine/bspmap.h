@@ -52,7 +52,9 @@ struct BspMap {
   std::filesystem::path path;
   std::string name;  // the file stem, as the engine names maps/<name>/
   BspFile file;
-  std::unique_ptr<ZipArchive> pakfile;  // null when the lump is empty or unreadable
+  // The pakfile lump opened, null when it is empty or unreadable; shared with the FileSystems that
+  // mount it (FileSystem::AddPakfile), so its bytes are not copied again for each.
+  std::shared_ptr<const ZipArchive> pakfile;
   std::vector<BspCubemapSample> cubemaps;
   std::vector<BspPatchedMaterial> materials;  // pakfile materials/maps/<name>/*.vmt in pakfile order
   std::vector<BspDrawFace> faces;  // the drawn faces (BuildBspFaces), built once for inspect and load

@@ -54,6 +54,9 @@ class FileSystem {
   [[nodiscard]] std::string AddVpk(const std::filesystem::path& path, Position where = kTail);
   // A zip held in memory at the HEAD (Source: the BSP's pakfile lump, searched first).
   [[nodiscard]] std::string AddPakfile(std::vector<std::byte> zip, std::string name);
+  // An open zip at the HEAD, shared rather than copied (a map's pakfile, held once by the BspMap
+  // and by every FileSystem that mounts it). Null is ignored.
+  void AddPakfile(std::shared_ptr<const ZipArchive> zip);
   // `--game DIR`: DIR/gameinfo.txt's content search paths in its order when it exists, else DIR
   // itself as a loose folder. Missing paths are warnings; false on errors.
   [[nodiscard]] bool AddGame(const std::filesystem::path& directory, Diagnostics& diagnostics);

@@ -30,6 +30,14 @@ struct VpkEntry {
   std::uint32_t length = 0;  // archive bytes, after the preload bytes
 };
 
+// The directory file a VPK name means, by one rule for gameinfo.txt's search paths and for
+// FileSystem::AddVpk: a name ending in `_dir.vpk` (any case) is itself; for NAME.vpk it is
+// NAME_dir.vpk when that file exists (Source's CPackedStore opens NAME_dir.vpk for NAME.vpk), else
+// NAME.vpk when that exists (a single-file VPK), else NAME_dir.vpk (the file that is missing).
+// Both names are matched exactly first, then ignoring case (ResolveCaseInsensitive), so
+// "HL2_Misc.vpk" finds hl2_misc_dir.vpk.
+std::filesystem::path VpkDirectoryFile(const std::filesystem::path& vpk);
+
 class VpkArchive {
  public:
   // Reads the directory file at `path` (NAME_dir.vpk or a single-file NAME.vpk). Null with

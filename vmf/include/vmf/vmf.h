@@ -17,7 +17,7 @@
 #include <glm/vec3.hpp>
 
 #include "tier1/diagnostic.h"
-#include "tier1/strtools.h"  // ParseFiniteNumber, which the map readers share
+#include "tier1/strtools.h"  // ParseFiniteNumber and EqualsIgnoreCase, which the map readers share
 
 namespace p9 {
 
@@ -86,8 +86,6 @@ struct VmfMap {
   VmfEntity world;                 // classname worldspawn
   std::vector<VmfEntity> entities;  // point and brush entities, in file order
 };
-
-bool EqualsIgnoreCase(std::string_view a, std::string_view b);
 
 // Reads a VMF. Syntax errors (from tier1's KeyValues) and bad values (a "plane" that is not three
 // points, non-numeric ids, a dispinfo power other than 2-4 or a row with the wrong number of
