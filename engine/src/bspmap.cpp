@@ -1,5 +1,6 @@
 #include "engine/bspmap.h"
 
+#include <map>
 #include <utility>
 
 #include "materialsystem/vmt.h"
@@ -84,6 +85,25 @@ std::vector<std::string> PatchedMaterialNames(const BspMap& map) {
 
 std::string PakfileName(const BspMap& map) { return map.path.string() + " pakfile"; }
 
+// The name the map was compiled under: VBSP names each patched material
+// "maps/<name>/<material>_<x>_<y>_<z>" with the compile's file name and the texdata lump keeps
+// those names, so a renamed file still names its patches and cubemaps (the name most texdata
+// maps/<name>/ materials use; the file stem when none does).
+std::string CompiledName(const BspFile& file, const std::filesystem::path& path) {
+  std::map<std::string, int> count;
+  std::string best;
+  for (const BspTexdata& t : file.texdata) {
+    const std::string m = ToLowerForwardSlashes(t.material);
+    if (!HasPrefixIgnoreCase(m, "maps/")) continue;
+    const std::size_t slash = m.find('/', 5);
+    if (slash == std::string::npos || slash == 5) continue;
+    const std::string name = t.material.substr(5, slash - 5);
+    const int n = ++count[ToLower(name)];
+    if (best.empty() || n > count[ToLower(best)]) best = name;
+  }
+  return best.empty() ? path.stem().string() : best;
+}
+
 void ReadPatchedMaterials(BspMap& map, Diagnostics& diagnostics) {
   FileSystem files;
   files.AddPakfile(map.pakfile);
@@ -140,8 +160,8 @@ std::optional<BspMap> ReadBspMap(const std::filesystem::path& path, Diagnostics&
   if (!file) return std::nullopt;
   BspMap map;
   map.path = path;
-  map.name = path.stem().string();
   map.file = std::move(*file);
+  map.name = CompiledName(map.file, path);
   if (!map.file.pakfile.empty()) {
     std::string error;
     map.pakfile = ZipArchive::Open(map.file.pakfile, path.string() + " pakfile (lump 40)", error);

@@ -1,12 +1,14 @@
 // gameinfo.txt SearchPaths, resolved as Source's FileSystem_LoadSearchPaths does
 // (filesystem_init.cpp): |gameinfo_path| is the gameinfo folder, |all_source_engine_paths| and
 // plain values are relative to the base folder above it, NAME.vpk means NAME_dir.vpk, and
-// FOLDER/* mounts each subfolder and *_dir.vpk there (custom content).
+// FOLDER/* mounts each subfolder and *_dir.vpk there (custom content), |appid_N| is the folder
+// Steam installed app N in (steamapps.h).
 #include "filesystem/gameinfo.h"
 
 #include <algorithm>
 #include <fstream>
 #include <iterator>
+#include <optional>
 #include <set>
 #include <system_error>
 
@@ -14,6 +16,7 @@
 #include "tier1/keyvalues.h"
 #include "tier1/strtools.h"
 #include "filesystem/vpk.h"
+#include "steamapps.h"
 
 namespace p9 {
 namespace {
@@ -53,8 +56,20 @@ struct Resolver {
     const std::filesystem::path normal = path.lexically_normal();
     return normal.has_filename() || !normal.has_relative_path() ? normal : normal.parent_path();
   }
+  // |appid_N|REST: REST in the folder Steam installed app N in (Source's engine asks Steam for
+  // it). Nothing when `value` has no such token; an empty path when no Steam library holds app N.
+  std::optional<std::filesystem::path> SteamApp(const std::string& value) const {
+    constexpr std::string_view kToken = "|appid_";
+    if (!HasPrefixIgnoreCase(value, kToken)) return std::nullopt;
+    const std::size_t end = value.find('|', kToken.size());
+    const std::string digits = end == std::string::npos ? "" : value.substr(kToken.size(), end - kToken.size());
+    if (digits.empty() || digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos) return std::filesystem::path();
+    const std::optional<std::filesystem::path> folder = SteamAppFolder(std::stoul(digits), SteamLibraries());
+    return folder ? Tidy(*folder / value.substr(end + 1)) : std::filesystem::path();
+  }
   std::filesystem::path Expand(std::string value) const {
     std::replace(value.begin(), value.end(), '\\', '/');
+    if (const std::optional<std::filesystem::path> app = SteamApp(value)) return *app;
     for (const auto& [macro, dir] : {std::pair{std::string_view("|gameinfo_path|"), gameinfo_dir},
                                      std::pair{std::string_view("|all_source_engine_paths|"), base_dir}})
       if (NormalizeFileKey(value.substr(0, std::min(value.size(), macro.size()))) == macro) return Tidy(dir / value.substr(macro.size()));
@@ -103,6 +118,12 @@ void Resolver::AddEntry(GameInfoSearchPath entry) {
     return;
   }
   const std::filesystem::path path = Expand(entry.value);
+  if (path.empty()) {
+    diagnostics.Warning({file, entry.line, 0}, "search path " + QuoteForMessage(entry.value) +
+                                                   ": no Steam library on this machine holds the app its |appid_N| names (Source asks Steam "
+                                                   "for the app's folder: install the app, or mount its content with another --game); skipped");
+    return;
+  }
   std::string value = entry.value;
   std::replace(value.begin(), value.end(), '\\', '/');
   if (value.ends_with("/*")) return AddWildcard(entry, Expand(value.substr(0, value.size() - 2)));

@@ -57,6 +57,26 @@ TEST(BspMap, ReadsEveryHeaderVariantWithItsPakfile) {
   }
 }
 
+// A renamed .bsp keeps its patches and cubemaps: the maps/<name>/ they use comes from the texdata
+// names the compile wrote (maps/p9_box/dev/p9_floor_0_0_64), not from the file's new stem.
+TEST(BspMap, ARenamedFileKeepsItsPatchesAndCubemapsByTheTexdataNames) {
+  const auto dir = test::ScratchDir("bsp_tests", "renamed");
+  const test::BspFixture fx = test::WriteBspFixture(dir);
+  const auto renamed = dir / "Renamed Copy.bsp";
+  std::filesystem::rename(fx.bsp, renamed);
+  Diagnostics d;
+  const auto map = ReadBspMap(renamed, d);
+  ASSERT_TRUE(map.has_value()) << d.ToString();
+  EXPECT_FALSE(d.HasErrors()) << d.ToString();
+  EXPECT_EQ(map->name, "p9_box");
+  ASSERT_EQ(map->materials.size(), 1u) << "the patch is found under maps/p9_box/";
+  EXPECT_EQ(map->materials[0].name, fx.floor_material);
+  ASSERT_EQ(map->cubemaps.size(), 1u);
+  EXPECT_EQ(map->cubemaps[0].texture, "maps/p9_box/c0_0_64");
+  EXPECT_TRUE(map->cubemaps[0].has_ldr && map->cubemaps[0].has_hdr && map->cubemaps[0].built);
+  EXPECT_EQ(SampleMaterial(*map, map->cubemaps[0]), &map->materials[0]);
+}
+
 TEST(BspMap, BlackBakedCubemapsArePlaceholdersNamedByTexture) {
   test::BspFixtureOptions o;
   o.placeholder = true;

@@ -2,6 +2,8 @@
 // NAME_dir.vpk, custom/* expansion, non-content IDs dropped, missing paths as located warnings.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include "filesystem/gameinfo.h"
 #include "game_fixture.h"
 
@@ -44,6 +46,37 @@ TEST(GameInfo, MissingPathsAreLocatedWarnings) {
   EXPECT_EQ(diagnostics.All()[1].where.line, 14);
   EXPECT_NE(diagnostics.All()[1].message.find("VPK '" + (base / "hl2/missing_dir.vpk").string() + "' does not exist"), std::string::npos)
       << diagnostics.ToString();
+}
+
+// |appid_N| is the folder Steam installed app N in, found as Steam's own files say: a library
+// listed in the home Steam folder's libraryfolders.vdf, its appmanifest_N.acf's installdir under
+// steamapps/common/. An app no library holds is a located warning and the path is skipped.
+TEST(GameInfo, AppIdPathsResolveThroughTheSteamLibraries) {
+  const auto home = test::ScratchDir("filesystem_tests", "steam_home");
+  const auto library = home / "games";
+  test::WriteText(home / ".steam/steam/steamapps/libraryfolders.vdf",
+                  "\"libraryfolders\"\n{\n\t\"0\"\n\t{\n\t\t\"path\"\t\"" + library.string() + "\"\n\t}\n}\n");
+  test::WriteText(library / "steamapps/appmanifest_243730.acf",
+                  "\"AppState\"\n{\n\t\"appid\"\t\"243730\"\n\t\"installdir\"\t\"Source SDK Base 2013 Singleplayer\"\n}\n");
+  const auto sdk_hl2 = library / "steamapps/common/Source SDK Base 2013 Singleplayer/hl2";
+  std::filesystem::create_directories(sdk_hl2);
+  test::WriteText(home / "mod/gameinfo.txt",
+                  "\"GameInfo\"\n{\n\tFileSystem\n\t{\n\t\tSearchPaths\n\t\t{\n\t\t\tgame\t\"|appid_243730|hl2\"\n"
+                  "\t\t\tgame\t\"|appid_440|tf\"\n\t\t}\n\t}\n}\n");
+  const char* old_home = std::getenv("HOME");
+  const std::string saved = old_home ? old_home : "";
+  ASSERT_EQ(::setenv("HOME", home.c_str(), 1), 0);
+  GameInfo info;
+  Diagnostics diagnostics;
+  const bool ok = ReadGameInfo(home / "mod", info, diagnostics);
+  if (old_home) ::setenv("HOME", saved.c_str(), 1);
+  ASSERT_TRUE(ok) << diagnostics.ToString();
+  ASSERT_EQ(info.search_paths.size(), 1u) << diagnostics.ToString();
+  EXPECT_EQ(info.search_paths[0].path, std::filesystem::weakly_canonical(sdk_hl2));
+  ASSERT_EQ(diagnostics.All().size(), 1u) << diagnostics.ToString();
+  EXPECT_EQ(diagnostics.All()[0].where.line, 8);
+  EXPECT_NE(diagnostics.All()[0].message.find("search path '|appid_440|tf': no Steam library on this machine holds the app"),
+            std::string::npos) << diagnostics.ToString();
 }
 
 TEST(GameInfo, StructureAndSyntaxErrorsNameFileAndLine) {

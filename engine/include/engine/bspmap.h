@@ -50,7 +50,9 @@ struct BspCubemapSample {
 
 struct BspMap {
   std::filesystem::path path;
-  std::string name;  // the file stem, as the engine names maps/<name>/
+  // The name it was compiled under, which its maps/<name>/ patched materials and cubemap
+  // textures carry: from the texdata names (a renamed .bsp keeps them), else the file stem.
+  std::string name;
   BspFile file;
   // The pakfile lump opened, null when it is empty or unreadable; shared with the FileSystems that
   // mount it (FileSystem::AddPakfile), so its bytes are not copied again for each.
