@@ -139,6 +139,16 @@ const KeyValues* Child(const KeyValues& parent, std::string_view name) {
   return nullptr;
 }
 
+// The base folder |all_source_engine_paths| and plain values are relative to: the folder of the
+// app FileSystem's SteamAppId names when a Steam library holds it (a sourcemod's base game, as
+// Source runs a sourcemod from its base app's folder), else the gameinfo folder's parent.
+std::filesystem::path BaseFolder(const KeyValues& filesystem, const std::filesystem::path& dir) {
+  const std::string app = filesystem.GetString("SteamAppId", "");
+  if (!app.empty() && app.size() <= 9 && app.find_first_not_of("0123456789") == std::string::npos)
+    if (const auto folder = SteamAppFolder(std::stoul(app), SteamLibraries())) return folder->lexically_normal();
+  return (dir / "..").lexically_normal();
+}
+
 }  // namespace
 
 bool ParseGameInfo(const std::filesystem::path& file, std::string_view text, GameInfo& out, Diagnostics& diagnostics) {
@@ -158,7 +168,7 @@ bool ParseGameInfo(const std::filesystem::path& file, std::string_view text, Gam
   }
   out.game = info->GetString("game", "");
   const std::filesystem::path dir = file.parent_path().empty() ? std::filesystem::path(".") : file.parent_path();
-  Resolver resolver{dir.lexically_normal(), (dir / "..").lexically_normal(), name, out, diagnostics};
+  Resolver resolver{dir.lexically_normal(), BaseFolder(*fs, dir), name, out, diagnostics};
   LineFinder lines{text};
   (void)lines.Find("SearchPaths");  // entries are searched for after the block's name; 0 when spelt otherwise
   for (const KeyValues& key : paths->SubKeys()) {

@@ -50,7 +50,8 @@ TEST(GameInfo, MissingPathsAreLocatedWarnings) {
 
 // |appid_N| is the folder Steam installed app N in, found as Steam's own files say: a library
 // listed in the home Steam folder's libraryfolders.vdf, its appmanifest_N.acf's installdir under
-// steamapps/common/. An app no library holds is a located warning and the path is skipped.
+// steamapps/common/. An app no library holds is a located warning and the path is skipped. The
+// SteamAppId of FileSystem makes that app's folder the base folder, as for a sourcemod.
 TEST(GameInfo, AppIdPathsResolveThroughTheSteamLibraries) {
   const auto home = test::ScratchDir("filesystem_tests", "steam_home");
   const auto library = home / "games";
@@ -59,10 +60,10 @@ TEST(GameInfo, AppIdPathsResolveThroughTheSteamLibraries) {
   test::WriteText(library / "steamapps/appmanifest_243730.acf",
                   "\"AppState\"\n{\n\t\"appid\"\t\"243730\"\n\t\"installdir\"\t\"Source SDK Base 2013 Singleplayer\"\n}\n");
   const auto sdk_hl2 = library / "steamapps/common/Source SDK Base 2013 Singleplayer/hl2";
-  std::filesystem::create_directories(sdk_hl2);
+  std::filesystem::create_directories(sdk_hl2 / "custom");
   test::WriteText(home / "mod/gameinfo.txt",
-                  "\"GameInfo\"\n{\n\tFileSystem\n\t{\n\t\tSearchPaths\n\t\t{\n\t\t\tgame\t\"|appid_243730|hl2\"\n"
-                  "\t\t\tgame\t\"|appid_440|tf\"\n\t\t}\n\t}\n}\n");
+                  "\"GameInfo\"\n{\n\tFileSystem\n\t{\n\t\tSteamAppId\t243730\n\t\tSearchPaths\n\t\t{\n\t\t\tgame\t\"|appid_243730|hl2\"\n"
+                  "\t\t\tgame\t\"|appid_440|tf\"\n\t\t\tgame\t\"|all_source_engine_paths|hl2/custom\"\n\t\t}\n\t}\n}\n");
   const char* old_home = std::getenv("HOME");
   const std::string saved = old_home ? old_home : "";
   ASSERT_EQ(::setenv("HOME", home.c_str(), 1), 0);
@@ -71,10 +72,12 @@ TEST(GameInfo, AppIdPathsResolveThroughTheSteamLibraries) {
   const bool ok = ReadGameInfo(home / "mod", info, diagnostics);
   if (old_home) ::setenv("HOME", saved.c_str(), 1);
   ASSERT_TRUE(ok) << diagnostics.ToString();
-  ASSERT_EQ(info.search_paths.size(), 1u) << diagnostics.ToString();
+  // A sourcemod: its SteamAppId's folder is the base |all_source_engine_paths| names.
+  ASSERT_EQ(info.search_paths.size(), 2u) << diagnostics.ToString();
   EXPECT_EQ(info.search_paths[0].path, std::filesystem::weakly_canonical(sdk_hl2));
+  EXPECT_EQ(info.search_paths[1].path, std::filesystem::weakly_canonical(sdk_hl2 / "custom"));
   ASSERT_EQ(diagnostics.All().size(), 1u) << diagnostics.ToString();
-  EXPECT_EQ(diagnostics.All()[0].where.line, 8);
+  EXPECT_EQ(diagnostics.All()[0].where.line, 9);
   EXPECT_NE(diagnostics.All()[0].message.find("search path '|appid_440|tf': no Steam library on this machine holds the app"),
             std::string::npos) << diagnostics.ToString();
 }

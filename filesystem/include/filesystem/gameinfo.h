@@ -7,8 +7,9 @@
 //       "game+mod"  "custom/*"                     // every subfolder and *_dir.vpk of custom/
 //   } } }
 //
-// The base folder is the parent of the gameinfo folder (where Source's executable lives); a
-// plain value is relative to it. Only entries whose path IDs include `game` or `mod` are kept
+// The base folder is the folder of the app FileSystem's "SteamAppId" names when a Steam library
+// holds it (a sourcemod's base game), else the parent of the gameinfo folder (where Source's
+// executable lives); a plain value is relative to it. "|appid_N|" is app N's folder. Only entries whose path IDs include `game` or `mod` are kept
 // (content lookup); `platform`, `gamebin`, `executable_path`... are skipped.
 #pragma once
 
