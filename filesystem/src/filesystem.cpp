@@ -84,10 +84,6 @@ void FileSystem::AddPakfile(std::shared_ptr<const ZipArchive> zip) {
   paths_.insert(paths_.begin(), std::move(path));
 }
 
-void FileSystem::RemovePakfiles() {
-  std::erase_if(paths_, [](const std::unique_ptr<Path>& path) { return path->zip != nullptr; });
-}
-
 bool FileSystem::AddGame(const std::filesystem::path& directory, Diagnostics& diagnostics) {
   std::error_code code;
   if (!std::filesystem::is_directory(directory, code)) {

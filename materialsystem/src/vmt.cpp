@@ -263,14 +263,6 @@ std::string NormalizeShaderName(std::string_view shader) {
   return std::string(shader);
 }
 
-VmtFileResolver GameDirectoryResolver(std::vector<std::filesystem::path> game_directories) {
-  return [games = std::move(game_directories)](std::string_view name) -> std::optional<std::filesystem::path> {
-    for (const std::filesystem::path& game : games)
-      if (auto path = ResolveCaseInsensitive(game / "materials", std::string(name) + ".vmt")) return path;
-    return std::nullopt;
-  };
-}
-
 VmtFileReader FileSystemVmtReader(const FileSystem& filesystem) {
   return [&filesystem](std::string_view name) { return filesystem.ReadFile("materials/" + std::string(name) + ".vmt"); };
 }

@@ -13,6 +13,7 @@
 #include "engine/mapload.h"
 #include "engine/renderer.h"
 #include "map_builders.h"
+#include "filesystem/filesystem.h"
 #include "materialsystem/vmt.h"
 
 namespace p9 {
@@ -139,7 +140,10 @@ TEST(MapCompile, PatchedMaterialsOnlyForEnvCubemapFacesWithOneWarningPerMissingM
   ASSERT_EQ(WriteCompiledMap(compiled, out), "");
   // The patched material resolves through the output folder and the game, like a mod over a game.
   Diagnostics vmt_d;
-  const auto vmt = LoadVmt("maps/room/dev/dev_shiny_0_0_48", GameDirectoryResolver({out, game}), vmt_d);
+  FileSystem files;
+  ASSERT_EQ(files.AddDirectory(out), "");
+  ASSERT_EQ(files.AddDirectory(game), "");
+  const auto vmt = LoadVmt("maps/room/dev/dev_shiny_0_0_48", FileSystemVmtReader(files), vmt_d);
   ASSERT_TRUE(vmt) << vmt_d.ToString();
   EXPECT_EQ(vmt->Find("$basetexture").value_or(""), "dev/dev_shiny");
   EXPECT_EQ(vmt->Find("$envmap").value_or(""), "maps/room/c0_0_48");

@@ -56,15 +56,13 @@ TEST(FileSystem, PakfileIsSearchedFirst) {
   const FileData data = fs.ReadFile("MATERIALS/SHARED/BOTH.VMT");
   EXPECT_EQ(data.Text(), "pak");
   EXPECT_EQ(data.origin, "pak:maps/x.bsp:materials/shared/both.vmt");
-  fs.RemovePakfiles();
-  EXPECT_EQ(fs.ReadFile("materials/shared/both.vmt").Text(), "loose");
   // PATH_ADD_TO_HEAD: a folder (e.g. rebuilt materials) before everything else.
   test::WriteText(base / "rebuilt/materials/shared/both.vmt", "rebuilt");
   ASSERT_EQ(fs.AddDirectory(base / "rebuilt", FileSystem::kHead), "");
   EXPECT_EQ(fs.ReadFile("materials/shared/both.vmt").Text(), "rebuilt");
   ASSERT_EQ(fs.AddVpk(base / "hl2/hl2_misc_dir.vpk", FileSystem::kHead), "");
   EXPECT_EQ(fs.ReadFile("materials/shared/both.vmt").Text(), "vpk");
-  EXPECT_EQ(fs.SearchPaths().size(), 7u);
+  EXPECT_EQ(fs.SearchPaths().size(), 8u);
 }
 
 TEST(FileSystem, CaseInsensitiveEitherSlashInEveryKind) {

@@ -1,6 +1,6 @@
 // The drawable world of a compiled map: each drawn face as a polygon (or a displacement grid)
 // with Source's texture coordinates, triangulated clockwise seen from the front (D3D9's front
-// face, as engine/worldmesh.h). The counterpart of the engine's world-surface build
+// face, as vbsp/worldmesh.h builds a VMF's world). The counterpart of the engine's world-surface build
 // (Source: engine/gl_model.cpp's surface setup, CDispInfo for displacements).
 #pragma once
 

@@ -60,8 +60,6 @@ class FileSystem {
   // `--game DIR`: DIR/gameinfo.txt's content search paths in its order when it exists, else DIR
   // itself as a loose folder. Missing paths are warnings; false on errors.
   [[nodiscard]] bool AddGame(const std::filesystem::path& directory, Diagnostics& diagnostics);
-  // Removes every pakfile (the map unloaded).
-  void RemovePakfiles();
 
   [[nodiscard]] FileData ReadFile(std::string_view relative) const;
   // The same in one search path only (callers that try several names per path, in path order).

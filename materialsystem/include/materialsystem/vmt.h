@@ -69,10 +69,6 @@ using VmtFileReader = std::function<FileData(std::string_view name)>;
 class FileSystem;
 VmtFileReader FileSystemVmtReader(const FileSystem& filesystem);
 
-// Looks in <game>/materials/ of each game directory in order (Source's -game search paths), each
-// path component matched exactly or else case-insensitively, as Source does on Windows.
-VmtFileResolver GameDirectoryResolver(std::vector<std::filesystem::path> game_directories);
-
 // Reads material `name`. Syntax errors, missing patch includes, patch cycles or chains deeper than
 // kMaxPatchDepth are reported to `diagnostics` (file:line:col where the text has one) and make
 // it return nullopt; a material that merely has odd blocks loads with notes.
