@@ -51,3 +51,16 @@ p9_cli_test(NAME cli_driver.input_is_written
 p9_cli_test(NAME cli_driver.accepts_what_holds
   COMMAND ${P9_DRIVER_ECHO} OUTPUT "hello" NOT_OUTPUT "goodbye" FILES ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt
   FILE_MATCHES ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt "p9_cli_test" ABSENT ${CMAKE_CURRENT_BINARY_DIR}/never_written)
+
+# Header layering (cmake/P9CheckLayering.cmake): no library includes a header of a library at its
+# level or above it. The tree passes; a tree whose tier1 includes an engine header fails, naming
+# the file, the line and both libraries.
+p9_cli_test(NAME layering.headers_go_down_the_levels
+  COMMAND ${CMAKE_COMMAND} -DP9_ROOT=${CMAKE_SOURCE_DIR} -P ${CMAKE_SOURCE_DIR}/cmake/P9CheckLayering.cmake
+  OUTPUT "every include goes down the levels")
+set(P9_LAYERING_BAD ${CMAKE_CURRENT_BINARY_DIR}/layering_bad)
+p9_cli_test(NAME layering.rejects_an_include_from_above
+  CLEAN ${P9_LAYERING_BAD}
+  INPUT ${P9_LAYERING_BAD}/tier1/src/upward.cpp "// a low library reaching up\n#include \"tier1/strtools.h\"\n#include \"engine/scene.h\"\n"
+  COMMAND ${CMAKE_COMMAND} -DP9_ROOT=${P9_LAYERING_BAD} -P ${CMAKE_SOURCE_DIR}/cmake/P9CheckLayering.cmake
+  EXIT 1 OUTPUT "tier1/src/upward.cpp:3: tier1 \\(level 0\\) includes a header of engine \\(level 6\\)")
