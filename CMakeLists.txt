@@ -36,6 +36,11 @@ if(P9_BUILD_TESTS)
   enable_testing()
 endif()
 
+# bitmap's image type, header only, which the shader API (added before bitmap) uses.
+add_library(bitmap_headers INTERFACE)
+add_library(p9::bitmap_headers ALIAS bitmap_headers)
+target_include_directories(bitmap_headers INTERFACE ${CMAKE_SOURCE_DIR}/bitmap/include)
+
 # Libraries in dependency order (docs/architecture.md). A folder joins the build once it has code.
 foreach(dir tier1 mathlib shaderapi bitmap shadercompile texturepack stability filesystem materialsystem stdshaders bspfile vmf vbsp engine reference tools)
   if(EXISTS ${CMAKE_SOURCE_DIR}/${dir}/CMakeLists.txt)

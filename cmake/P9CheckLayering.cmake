@@ -10,14 +10,15 @@ endif()
 # library folder, level (a library's dependencies all sit at lower levels)
 set(P9_LEVELS
   tier1 0  mathlib 0
-  filesystem 1  bspfile 1  vmf 1  shaderapi 1  texturepack 1
-  bitmap 2  shadercompile 2
-  materialsystem 3  testscene 3
-  stdshaders 4
-  vbsp 5
-  engine 6  stability 6
-  reference 7
-  tools 8)
+  filesystem 1  bspfile 1  vmf 1  texturepack 1  bitmap 1
+  shaderapi 2
+  shadercompile 3
+  materialsystem 4  testscene 4
+  stdshaders 5
+  vbsp 6
+  engine 7  stability 7
+  reference 8
+  tools 9)
 list(LENGTH P9_LEVELS n)
 set(names "")
 set(i 0)

@@ -6,7 +6,7 @@ file(GLOB P9_SHADERCOMPILE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}
 p9_library(shadercompile TYPE STATIC SOURCES ${P9_SHADERCOMPILE_SOURCES})
 target_include_directories(shadercompile PUBLIC ${CMAKE_SOURCE_DIR}/shaderapi/include)
 target_link_libraries(shadercompile
-  PUBLIC Threads::Threads
+  PUBLIC Threads::Threads p9::bitmap_headers
   PRIVATE p9::tier1 glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits SPIRV-Tools-opt SPIRV-Tools-static
           nlohmann_json::nlohmann_json)
 

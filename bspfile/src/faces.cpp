@@ -1,6 +1,7 @@
 // BuildBspFaces: brush faces from surfedges, displacements from dispinfo + disp_verts.
 #include "bspfile/bspfaces.h"
 #include "tier1/strtools.h"
+#include "tier1/toolmaterials.h"
 
 #include <algorithm>
 #include <cctype>
@@ -127,16 +128,6 @@ bool BuildDisplacement(const FaceContext& c, const std::vector<glm::vec3>& polyg
 
 }  // namespace
 
-bool IsBspToolMaterial(std::string_view material) {
-  static const char* const kTools[] = {
-      "tools/toolsnodraw", "tools/toolsskip", "tools/toolshint", "tools/toolsclip", "tools/toolsplayerclip",
-      "tools/toolsnpcclip", "tools/toolstrigger", "tools/toolsskybox", "tools/toolsskybox2d", "tools/toolsblocklight",
-      "tools/toolsblockbullets", "tools/toolsblock_los", "tools/toolsinvisible", "tools/toolsinvisibleladder",
-      "tools/toolsareaportal", "tools/toolsoccluder", "tools/toolsfog", "tools/toolsorigin", "tools/toolscontrolclip"};
-  const std::string name = ToLowerForwardSlashes(material);
-  return std::any_of(std::begin(kTools), std::end(kTools), [&](const char* tool) { return name == tool; });
-}
-
 std::vector<BspDrawFace> BuildBspFaces(const BspFile& file) {
   std::vector<BspDrawFace> faces;
   for (std::size_t i = 0; i < file.faces.size(); ++i) {
@@ -145,7 +136,7 @@ std::vector<BspDrawFace> BuildBspFaces(const BspFile& file) {
     const BspTexinfo& texinfo = file.texinfo[static_cast<std::size_t>(face.texinfo)];
     if ((texinfo.flags & kNotDrawn) != 0 || !Has(file.texdata, texinfo.texdata)) continue;
     const BspTexdata& texdata = file.texdata[static_cast<std::size_t>(texinfo.texdata)];
-    if (IsBspToolMaterial(texdata.material)) continue;
+    if (IsNeverDrawnToolMaterial(texdata.material)) continue;
     const std::vector<glm::vec3> polygon = Polygon(file, face);
     if (polygon.size() < 3) continue;
     BspDrawFace out;

@@ -6,6 +6,7 @@
 
 #include "bsp_builders.h"
 #include "bspfile/bspfaces.h"
+#include "tier1/toolmaterials.h"
 
 namespace p9 {
 namespace {
@@ -89,10 +90,10 @@ TEST(BspFaces, DisplacementVerticesFromCornerNearestStartPosition) {
 }
 
 TEST(BspFaces, ToolMaterialsAreRecognised) {
-  EXPECT_TRUE(IsBspToolMaterial("tools/toolsnodraw"));
-  EXPECT_TRUE(IsBspToolMaterial("TOOLS\\TOOLSSKYBOX"));
-  EXPECT_FALSE(IsBspToolMaterial("tools/toolsblack"));
-  EXPECT_FALSE(IsBspToolMaterial("dev/dev_measuregeneric01"));
+  EXPECT_TRUE(IsNeverDrawnToolMaterial("tools/toolsnodraw"));
+  EXPECT_TRUE(IsNeverDrawnToolMaterial("TOOLS\\TOOLSSKYBOX"));
+  EXPECT_FALSE(IsNeverDrawnToolMaterial("tools/toolsblack"));
+  EXPECT_FALSE(IsNeverDrawnToolMaterial("dev/dev_measuregeneric01"));
 }
 
 TEST(BspFaces, SkipsFacesWithoutTexinfoAndHintSkipFlags) {

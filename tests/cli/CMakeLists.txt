@@ -63,4 +63,4 @@ p9_cli_test(NAME layering.rejects_an_include_from_above
   CLEAN ${P9_LAYERING_BAD}
   INPUT ${P9_LAYERING_BAD}/tier1/src/upward.cpp "// a low library reaching up\n#include \"tier1/strtools.h\"\n#include \"engine/scene.h\"\n"
   COMMAND ${CMAKE_COMMAND} -DP9_ROOT=${P9_LAYERING_BAD} -P ${CMAKE_SOURCE_DIR}/cmake/P9CheckLayering.cmake
-  EXIT 1 OUTPUT "tier1/src/upward.cpp:3: tier1 \\(level 0\\) includes a header of engine \\(level 6\\)")
+  EXIT 1 OUTPUT "tier1/src/upward.cpp:3: tier1 \\(level 0\\) includes a header of engine \\(level 7\\)")

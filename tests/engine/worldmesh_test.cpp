@@ -1,5 +1,6 @@
 #include "bspfile/bspfaces.h"
 #include "vbsp/worldmesh.h"
+#include "tier1/toolmaterials.h"
 
 #include <gtest/gtest.h>
 
@@ -84,11 +85,11 @@ TEST(WorldMesh, DetailAndFuncBrushesDrawButTriggersAndParallaxVolumesDoNot) {
 }
 
 TEST(WorldMesh, ToolMaterialsMatchCaseInsensitivelyWithEitherSlash) {
-  EXPECT_TRUE(IsBspToolMaterial("TOOLS\\TOOLSNODRAW"));
-  EXPECT_TRUE(IsBspToolMaterial("tools/toolsskybox"));
-  EXPECT_TRUE(IsBspToolMaterial("Tools/ToolsTrigger"));
-  EXPECT_FALSE(IsBspToolMaterial("dev/dev_measuregeneric01b"));
-  EXPECT_FALSE(IsBspToolMaterial("tools/toolsnodraw_extra"));
+  EXPECT_TRUE(IsNeverDrawnToolMaterial("TOOLS\\TOOLSNODRAW"));
+  EXPECT_TRUE(IsNeverDrawnToolMaterial("tools/toolsskybox"));
+  EXPECT_TRUE(IsNeverDrawnToolMaterial("Tools/ToolsTrigger"));
+  EXPECT_FALSE(IsNeverDrawnToolMaterial("dev/dev_measuregeneric01b"));
+  EXPECT_FALSE(IsNeverDrawnToolMaterial("tools/toolsnodraw_extra"));
 }
 
 }  // namespace

@@ -7,7 +7,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "bspfile/bspfaces.h"  // IsBspToolMaterial
+#include "tier1/toolmaterials.h"
 #include "vbsp/worldmesh.h"
 #include "tier1/strtools.h"
 
@@ -55,7 +55,7 @@ std::vector<FaceCubemap> AssignFaceCubemaps(const std::vector<CompiledBrush>& br
   for (const CompiledBrush& brush : brushes) {
     if (!IsDrawnBrushEntity(brush.owner.classname)) continue;
     for (const BrushSide& side : brush.sides) {
-      if (IsBspToolMaterial(side.material) || side.winding.empty()) continue;
+      if (IsNeverDrawnToolMaterial(side.material) || side.winding.empty()) continue;
       int sample = ForcedSample(side.id, samples);
       const glm::dvec3 centre = Centre(side.winding);
       if (sample < 0) sample = NearestSample(centre, samples, &side.plane);

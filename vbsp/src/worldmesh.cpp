@@ -6,7 +6,7 @@
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 
-#include "bspfile/bspfaces.h"  // IsBspToolMaterial
+#include "tier1/toolmaterials.h"
 #include "vbsp/displacement.h"
 #include "tier1/strtools.h"
 
@@ -72,7 +72,7 @@ WorldMesh BuildWorldMesh(const std::vector<CompiledBrush>& brushes, const Materi
     bool displaced = false;
     for (const BrushSide& side : brush.sides) displaced = displaced || side.has_dispinfo;
     for (const BrushSide& side : brush.sides) {
-      if (side.winding.size() < 3 || IsBspToolMaterial(side.material)) continue;
+      if (side.winding.size() < 3 || IsNeverDrawnToolMaterial(side.material)) continue;
       if (displaced) {
         if (side.dispinfo) AddDisplacement(side, batch(side.material), sizes[side.material], mesh);
         continue;

@@ -14,7 +14,7 @@
 #include <utility>
 #include <vector>
 
-#include "shaderapi/image.h"
+#include "bitmap/image.h"
 
 namespace p9 {
 

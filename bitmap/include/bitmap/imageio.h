@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <string>
 
-#include "shaderapi/image.h"
+#include "bitmap/image.h"
 #include "tier1/atomicfile.h"
 
 namespace p9 {

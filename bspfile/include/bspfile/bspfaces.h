@@ -39,10 +39,6 @@ struct BspDrawFace {
   std::vector<std::uint32_t> indices;  // triangles, clockwise seen from the front
 };
 
-// vbsp's tool materials, never drawn (tools/toolsnodraw, toolsclip, toolstrigger, toolsskybox...);
-// case-insensitive, either slash.
-bool IsBspToolMaterial(std::string_view material);
-
 // Every face Source draws: not SURF_NODRAW, SURF_SKY, SURF_SKY2D, SURF_HINT or SURF_SKIP, a
 // texinfo and texdata, at least 3 edges, not a tool material. Expects a BspFile from ParseBsp
 // (whose indices are checked); faces a hand-made BspFile gets wrong are skipped, never read past.
