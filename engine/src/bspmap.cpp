@@ -1,9 +1,11 @@
 #include "engine/bspmap.h"
 
+#include <map>
 #include <utility>
 
 #include "materialsystem/vmt.h"
 #include "materialsystem/vtf.h"
+#include "tier1/strtools.h"
 #include "vbsp/vpd.h"
 
 namespace p9 {
@@ -83,12 +85,28 @@ std::vector<std::string> PatchedMaterialNames(const BspMap& map) {
 
 std::string PakfileName(const BspMap& map) { return map.path.string() + " pakfile"; }
 
+// The name the map was compiled under: VBSP names each patched material
+// "maps/<name>/<material>_<x>_<y>_<z>" with the compile's file name and the texdata lump keeps
+// those names, so a renamed file still names its patches and cubemaps (the name most texdata
+// maps/<name>/ materials use; the file stem when none does).
+std::string CompiledName(const BspFile& file, const std::filesystem::path& path) {
+  std::map<std::string, int> count;
+  std::string best;
+  for (const BspTexdata& t : file.texdata) {
+    const std::string m = ToLowerForwardSlashes(t.material);
+    if (!HasPrefixIgnoreCase(m, "maps/")) continue;
+    const std::size_t slash = m.find('/', 5);
+    if (slash == std::string::npos || slash == 5) continue;
+    const std::string name = t.material.substr(5, slash - 5);
+    const int n = ++count[ToLower(name)];
+    if (best.empty() || n > count[ToLower(best)]) best = name;
+  }
+  return best.empty() ? path.stem().string() : best;
+}
+
 void ReadPatchedMaterials(BspMap& map, Diagnostics& diagnostics) {
   FileSystem files;
-  if (const std::string e = files.AddPakfile(map.file.pakfile, PakfileName(map)); !e.empty()) {
-    diagnostics.Error({map.path.string(), 0, 0}, e);
-    return;
-  }
+  files.AddPakfile(map.pakfile);
   for (const std::string& name : PatchedMaterialNames(map))
     if (auto material = ReadPatch(name, files, diagnostics)) map.materials.push_back(std::move(*material));
 }
@@ -116,11 +134,7 @@ void ResolvePatchedMaterials(BspMap& map, const FileSystem& files, Diagnostics& 
 bool ResolvePatchedMaterials(BspMap& map, const std::vector<std::filesystem::path>& games, Diagnostics& diagnostics) {
   if (games.empty()) return true;  // the pakfile alone: ReadBspMap's reading
   FileSystem files;
-  if (map.pakfile)
-    if (const std::string e = files.AddPakfile(map.file.pakfile, PakfileName(map)); !e.empty()) {
-      diagnostics.Error({map.path.string(), 0, 0}, e);
-      return false;
-    }
+  files.AddPakfile(map.pakfile);
   for (const std::filesystem::path& game : games)
     if (!files.AddGame(game, diagnostics)) return false;
   ResolvePatchedMaterials(map, files, diagnostics);
@@ -146,8 +160,8 @@ std::optional<BspMap> ReadBspMap(const std::filesystem::path& path, Diagnostics&
   if (!file) return std::nullopt;
   BspMap map;
   map.path = path;
-  map.name = path.stem().string();
   map.file = std::move(*file);
+  map.name = CompiledName(map.file, path);
   if (!map.file.pakfile.empty()) {
     std::string error;
     map.pakfile = ZipArchive::Open(map.file.pakfile, path.string() + " pakfile (lump 40)", error);

@@ -1,24 +1,25 @@
 // gameinfo.txt SearchPaths, resolved as Source's FileSystem_LoadSearchPaths does
 // (filesystem_init.cpp): |gameinfo_path| is the gameinfo folder, |all_source_engine_paths| and
 // plain values are relative to the base folder above it, NAME.vpk means NAME_dir.vpk, and
-// FOLDER/* mounts each subfolder and *_dir.vpk there (custom content).
+// FOLDER/* mounts each subfolder and *_dir.vpk there (custom content), |appid_N| is the folder
+// Steam installed app N in (steamapps.h).
 #include "filesystem/gameinfo.h"
 
 #include <algorithm>
 #include <fstream>
 #include <iterator>
+#include <optional>
 #include <set>
 #include <system_error>
 
 #include "filesystem/filedata.h"
 #include "tier1/keyvalues.h"
+#include "tier1/strtools.h"
+#include "filesystem/vpk.h"
+#include "steamapps.h"
 
 namespace p9 {
 namespace {
-
-bool EndsWithIgnoreCase(std::string_view text, std::string_view suffix) {
-  return text.size() >= suffix.size() && NormalizeFileKey(text.substr(text.size() - suffix.size())) == NormalizeFileKey(suffix);
-}
 
 bool IsContentPath(std::string_view ids) {
   for (std::size_t start = 0; start <= ids.size();) {
@@ -55,8 +56,20 @@ struct Resolver {
     const std::filesystem::path normal = path.lexically_normal();
     return normal.has_filename() || !normal.has_relative_path() ? normal : normal.parent_path();
   }
+  // |appid_N|REST: REST in the folder Steam installed app N in (Source's engine asks Steam for
+  // it). Nothing when `value` has no such token; an empty path when no Steam library holds app N.
+  std::optional<std::filesystem::path> SteamApp(const std::string& value) const {
+    constexpr std::string_view kToken = "|appid_";
+    if (!HasPrefixIgnoreCase(value, kToken)) return std::nullopt;
+    const std::size_t end = value.find('|', kToken.size());
+    const std::string digits = end == std::string::npos ? "" : value.substr(kToken.size(), end - kToken.size());
+    if (digits.empty() || digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos) return std::filesystem::path();
+    const std::optional<std::filesystem::path> folder = SteamAppFolder(std::stoul(digits), SteamLibraries());
+    return folder ? Tidy(*folder / value.substr(end + 1)) : std::filesystem::path();
+  }
   std::filesystem::path Expand(std::string value) const {
     std::replace(value.begin(), value.end(), '\\', '/');
+    if (const std::optional<std::filesystem::path> app = SteamApp(value)) return *app;
     for (const auto& [macro, dir] : {std::pair{std::string_view("|gameinfo_path|"), gameinfo_dir},
                                      std::pair{std::string_view("|all_source_engine_paths|"), base_dir}})
       if (NormalizeFileKey(value.substr(0, std::min(value.size(), macro.size()))) == macro) return Tidy(dir / value.substr(macro.size()));
@@ -80,12 +93,10 @@ struct Resolver {
 };
 
 void Resolver::AddVpk(const GameInfoSearchPath& entry, const std::filesystem::path& path) {
-  std::string text = path.string();
-  if (!EndsWithIgnoreCase(text, "_dir.vpk")) text = text.substr(0, text.size() - 4) + "_dir.vpk";
+  const std::filesystem::path directory_file = VpkDirectoryFile(path);
   std::error_code code;
-  if (std::filesystem::is_regular_file(text, code)) return Add(entry, SearchPathKind::kVpk, text);
-  if (std::filesystem::is_regular_file(path, code)) return Add(entry, SearchPathKind::kVpk, path);  // a single-file VPK
-  Missing(entry, "VPK '" + text + "'");
+  if (std::filesystem::is_regular_file(directory_file, code)) return Add(entry, SearchPathKind::kVpk, directory_file);
+  Missing(entry, "VPK '" + directory_file.string() + "'");
 }
 
 void Resolver::AddWildcard(const GameInfoSearchPath& entry, const std::filesystem::path& folder) {
@@ -93,7 +104,7 @@ void Resolver::AddWildcard(const GameInfoSearchPath& entry, const std::filesyste
   if (!std::filesystem::is_directory(folder, code)) return Missing(entry, "folder '" + folder.string() + "'");
   std::vector<std::filesystem::path> found;
   for (const auto& item : std::filesystem::directory_iterator(folder, code))
-    if (item.is_directory(code) || (item.is_regular_file(code) && EndsWithIgnoreCase(item.path().filename().string(), "_dir.vpk")))
+    if (item.is_directory(code) || (item.is_regular_file(code) && HasSuffixIgnoreCase(item.path().filename().string(), "_dir.vpk")))
       found.push_back(item.path());
   // Sorted by name, as Windows lists folders, so the order does not depend on the file system.
   std::sort(found.begin(), found.end(), [](const auto& a, const auto& b) { return NormalizeFileKey(a.filename().string()) < NormalizeFileKey(b.filename().string()); });
@@ -107,10 +118,16 @@ void Resolver::AddEntry(GameInfoSearchPath entry) {
     return;
   }
   const std::filesystem::path path = Expand(entry.value);
+  if (path.empty()) {
+    diagnostics.Warning({file, entry.line, 0}, "search path " + QuoteForMessage(entry.value) +
+                                                   ": no Steam library on this machine holds the app its |appid_N| names (Source asks Steam "
+                                                   "for the app's folder: install the app, or mount its content with another --game); skipped");
+    return;
+  }
   std::string value = entry.value;
   std::replace(value.begin(), value.end(), '\\', '/');
   if (value.ends_with("/*")) return AddWildcard(entry, Expand(value.substr(0, value.size() - 2)));
-  if (EndsWithIgnoreCase(value, ".vpk")) return AddVpk(entry, path);
+  if (HasSuffixIgnoreCase(value, ".vpk")) return AddVpk(entry, path);
   std::error_code code;
   if (!std::filesystem::is_directory(path, code)) return Missing(entry, "folder '" + path.string() + "'");
   Add(entry, SearchPathKind::kDirectory, path);
@@ -120,6 +137,16 @@ const KeyValues* Child(const KeyValues& parent, std::string_view name) {
   for (const KeyValues& key : parent.SubKeys())
     if (KeyNameEquals(key.GetName(), name) && key.IsBlock()) return &key;
   return nullptr;
+}
+
+// The base folder |all_source_engine_paths| and plain values are relative to: the folder of the
+// app FileSystem's SteamAppId names when a Steam library holds it (a sourcemod's base game, as
+// Source runs a sourcemod from its base app's folder), else the gameinfo folder's parent.
+std::filesystem::path BaseFolder(const KeyValues& filesystem, const std::filesystem::path& dir) {
+  const std::string app = filesystem.GetString("SteamAppId", "");
+  if (!app.empty() && app.size() <= 9 && app.find_first_not_of("0123456789") == std::string::npos)
+    if (const auto folder = SteamAppFolder(std::stoul(app), SteamLibraries())) return folder->lexically_normal();
+  return (dir / "..").lexically_normal();
 }
 
 }  // namespace
@@ -141,7 +168,7 @@ bool ParseGameInfo(const std::filesystem::path& file, std::string_view text, Gam
   }
   out.game = info->GetString("game", "");
   const std::filesystem::path dir = file.parent_path().empty() ? std::filesystem::path(".") : file.parent_path();
-  Resolver resolver{dir.lexically_normal(), (dir / "..").lexically_normal(), name, out, diagnostics};
+  Resolver resolver{dir.lexically_normal(), BaseFolder(*fs, dir), name, out, diagnostics};
   LineFinder lines{text};
   (void)lines.Find("SearchPaths");  // entries are searched for after the block's name; 0 when spelt otherwise
   for (const KeyValues& key : paths->SubKeys()) {

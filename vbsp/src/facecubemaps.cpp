@@ -7,8 +7,9 @@
 
 #include <glm/geometric.hpp>
 
-#include "bspfile/bspfaces.h"  // IsBspToolMaterial
+#include "tier1/toolmaterials.h"
 #include "vbsp/worldmesh.h"
+#include "tier1/strtools.h"
 
 namespace p9 {
 namespace {
@@ -54,7 +55,7 @@ std::vector<FaceCubemap> AssignFaceCubemaps(const std::vector<CompiledBrush>& br
   for (const CompiledBrush& brush : brushes) {
     if (!IsDrawnBrushEntity(brush.owner.classname)) continue;
     for (const BrushSide& side : brush.sides) {
-      if (IsBspToolMaterial(side.material) || side.winding.empty()) continue;
+      if (IsNeverDrawnToolMaterial(side.material) || side.winding.empty()) continue;
       int sample = ForcedSample(side.id, samples);
       const glm::dvec3 centre = Centre(side.winding);
       if (sample < 0) sample = NearestSample(centre, samples, &side.plane);
@@ -66,9 +67,7 @@ std::vector<FaceCubemap> AssignFaceCubemaps(const std::vector<CompiledBrush>& br
 }
 
 std::string PatchedMaterialName(std::string_view map, std::string_view material, const glm::dvec3& origin) {
-  std::string name(material);
-  std::replace(name.begin(), name.end(), '\\', '/');
-  std::transform(name.begin(), name.end(), name.begin(), [](char c) { return static_cast<char>(std::tolower(static_cast<unsigned char>(c))); });
+  const std::string name = ToLowerForwardSlashes(material);
   const std::string cubemap = CubemapName(origin);  // "c<x>_<y>_<z>"
   return "maps/" + std::string(map) + "/" + name + "_" + cubemap.substr(1);
 }

@@ -7,17 +7,12 @@
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 
-#include "bspfile/bspfaces.h"  // IsBspToolMaterial
+#include "tier1/toolmaterials.h"
 #include "vbsp/displacement.h"
+#include "tier1/strtools.h"
 
 namespace p9 {
 namespace {
-
-std::string Normalised(std::string_view name) {
-  std::string out(name);
-  for (char& c : out) c = c == '\\' ? '/' : static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return out;
-}
 
 bool StartsWith(std::string_view s, std::string_view prefix) { return s.substr(0, prefix.size()) == prefix; }
 
@@ -45,7 +40,7 @@ bool IsDrawnBrushEntity(std::string_view classname) {
   static const char* const kVolumes[] = {"parallax_obb", "cubemap_obb", "func_areaportal", "func_areaportalwindow",
                                          "func_occluder", "func_viewportal", "func_clip_vphysics", "func_precipitation",
                                          "func_vehicleclip", "func_ladderendpoint", "func_buyzone", "func_bomb_target"};
-  const std::string name = Normalised(classname);
+  const std::string name = ToLowerForwardSlashes(classname);
   if (StartsWith(name, "trigger_")) return false;
   for (const char* volume : kVolumes)
     if (name == volume) return false;
@@ -88,7 +83,7 @@ WorldMesh BuildWorldMesh(const std::vector<CompiledBrush>& brushes, const Materi
     bool displaced = false;
     for (const BrushSide& side : brush.sides) displaced = displaced || side.has_dispinfo;
     for (const BrushSide& side : brush.sides) {
-      if (side.winding.size() < 3 || IsBspToolMaterial(side.material)) continue;
+      if (side.winding.size() < 3 || IsNeverDrawnToolMaterial(side.material)) continue;
       if (displaced) {
         if (side.dispinfo) AddDisplacement(side, batch(side.material), sizes[side.material], mesh);
         continue;

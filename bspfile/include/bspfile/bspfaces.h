@@ -1,6 +1,6 @@
 // The drawable world of a compiled map: each drawn face as a polygon (or a displacement grid)
 // with Source's texture coordinates, triangulated clockwise seen from the front (D3D9's front
-// face, as engine/worldmesh.h). The counterpart of the engine's world-surface build
+// face, as vbsp/worldmesh.h builds a VMF's world). The counterpart of the engine's world-surface build
 // (Source: engine/gl_model.cpp's surface setup, CDispInfo for displacements).
 #pragma once
 
@@ -38,10 +38,6 @@ struct BspDrawFace {
   std::vector<BspFaceVertex> vertices;
   std::vector<std::uint32_t> indices;  // triangles, clockwise seen from the front
 };
-
-// vbsp's tool materials, never drawn (tools/toolsnodraw, toolsclip, toolstrigger, toolsskybox...);
-// case-insensitive, either slash.
-bool IsBspToolMaterial(std::string_view material);
 
 // Every face Source draws: not SURF_NODRAW, SURF_SKY, SURF_SKY2D, SURF_HINT or SURF_SKIP, a
 // texinfo and texdata, at least 3 edges, not a tool material. Expects a BspFile from ParseBsp
