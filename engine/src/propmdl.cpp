@@ -14,9 +14,8 @@ namespace {
 // "materials/models/props/crate.vmt" -> "models/props/crate" (IMaterialSystem::FindMaterial's name).
 std::string MaterialName(std::string path) {
   constexpr std::string_view kPrefix = "materials/", kSuffix = ".vmt";
-  if (path.size() >= kPrefix.size() && EqualsIgnoreCase(std::string_view(path).substr(0, kPrefix.size()), kPrefix)) path.erase(0, kPrefix.size());
-  if (path.size() >= kSuffix.size() && EqualsIgnoreCase(std::string_view(path).substr(path.size() - kSuffix.size()), kSuffix))
-    path.resize(path.size() - kSuffix.size());
+  if (HasPrefixIgnoreCase(path, kPrefix)) path.erase(0, kPrefix.size());
+  if (HasSuffixIgnoreCase(path, kSuffix)) path.resize(path.size() - kSuffix.size());
   return path;
 }
 

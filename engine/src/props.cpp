@@ -20,19 +20,10 @@
 #include "entitykeys.h"
 #include "filesystem/filesystem.h"
 #include "materialsystem/icubemaptexture.h"
+#include "tier1/strtools.h"
 
 namespace p9 {
 namespace {
-
-std::string Lowercase(std::string_view text) {
-  std::string out(text);
-  std::transform(out.begin(), out.end(), out.begin(), [](char c) { return static_cast<char>(std::tolower(static_cast<unsigned char>(c))); });
-  return out;
-}
-
-bool EndsWithIgnoreCase(std::string_view text, std::string_view suffix) {
-  return text.size() >= suffix.size() && EqualsIgnoreCase(text.substr(text.size() - suffix.size()), suffix);
-}
 
 struct PropReporter {
   const VmfMap& map;
@@ -312,7 +303,7 @@ std::array<float, 12> ModelToWorld(const glm::dvec3& origin, const glm::dvec3& a
 
 namespace {
 
-bool IsDrawnModelFormat(std::string_view name) { return EndsWithIgnoreCase(name, ".obj") || EndsWithIgnoreCase(name, ".mdl"); }
+bool IsDrawnModelFormat(std::string_view name) { return HasSuffixIgnoreCase(name, ".obj") || HasSuffixIgnoreCase(name, ".mdl"); }
 
 std::string SearchPathList(const FileSystem& files) {
   std::string out;
@@ -370,7 +361,7 @@ std::vector<PropInstance> CollectProps(const VmfMap& map, const FileSystem& file
       continue;
     }
     if (!IsDrawnModelFormat(model)) {
-      if (warned_formats.insert(Lowercase(NormalizeModelName(model))).second)
+      if (warned_formats.insert(ToLower(NormalizeModelName(model))).second)
         diagnostics.Warning({map.file, 0, 0}, "model " + QuoteForMessage(model) + " (first used by " + e.classname + " entity " +
                                                   std::to_string(e.id) + ") is neither an .mdl nor an .obj file, so props using it are skipped");
       continue;
@@ -431,7 +422,7 @@ std::vector<PropInstance> CollectStaticProps(const BspStaticProps& lump, const s
 }
 
 std::optional<ModelMesh> LoadPropModel(const FileSystem& files, const PropInstance& prop, Diagnostics& diagnostics) {
-  if (EndsWithIgnoreCase(prop.model_file, ".mdl")) return LoadMdlModel(files, prop.model_file, prop.skin, diagnostics);
+  if (HasSuffixIgnoreCase(prop.model_file, ".mdl")) return LoadMdlModel(files, prop.model_file, prop.skin, diagnostics);
   const FileData data = files.ReadFile(prop.model_file);
   if (!data.Ok()) {
     diagnostics.Error({prop.model_file, 0, 0}, data.error.empty() ? "cannot read the model" : data.error);
