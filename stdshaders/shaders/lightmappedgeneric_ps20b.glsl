@@ -20,6 +20,9 @@
 // SKIP: $BASEALPHAENVMAPMASK && $BUMPMAP
 // LIGHTMAP 1: the world's baked lighting at s1 (engine/lightmap.h), 0: per pixel from the lights.
 // DYNAMIC: "LIGHTMAP" "0..1"
+// FASTPATH 1: contrast 0, saturation 1 and fresnel 1, the SDK's fast path (FASTPATH, with
+// FASTPATHENVMAPCONTRAST 0): the three terms are left out (SetEnvmapTermConstants decides).
+// DYNAMIC: "FASTPATH" "0..1"
 #version 450
 #define P9_ENVMAPMASK_TRANSFORM 1  // the mask's uv from the vertex shader ($envmapmasktransform)
 #define P9_FRESNEL 1  // $fresnelreflection

@@ -21,6 +21,9 @@
 // SKIP: $BASEALPHAENVMAPMASK && $BUMPMAP
 // LIGHTMAP 1: the world's baked lighting at s1 (engine/lightmap.h), 0: per pixel from the lights.
 // DYNAMIC: "LIGHTMAP" "0..1"
+// FASTPATH 1: contrast 0, saturation 1 and fresnel 1, the SDK's fast path (FASTPATH, with
+// FASTPATHENVMAPCONTRAST 0): the three terms are left out (SetEnvmapTermConstants decides).
+// DYNAMIC: "FASTPATH" "0..1"
 #version 450
 // Loop bounds, specialised at run time to the scene's widest geometry row; the defaults are the
 // largest values allowed (validated at build time: 255 planes is one ps_3_0 loop, 768 triangles

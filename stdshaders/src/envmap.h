@@ -105,7 +105,9 @@ void LoadEnvmapMaskTextures(IMaterialVar** params, IShaderInit& init, const char
 void EnableMaskSamplers(IShaderShadow& shadow, const EnvmapMaskCombos& combos);
 // Dynamic: c4, c19, c20 (LightmappedGeneric's fast-path rule for contrast, saturation and
 // fresnel when `rules` says so), the mask transform at vertex c52-c53, the mask textures.
-void SetEnvmapTermConstants(IMaterialVar** params, IShaderDynamicAPI& api, const EnvmapMaskCombos& combos, MaskRules rules);
+// Returns whether the terms are the identity (contrast 0, saturation 1, fresnel 1): Lightmapped-
+// Generic's FASTPATH dynamic combo then leaves them out.
+bool SetEnvmapTermConstants(IMaterialVar** params, IShaderDynamicAPI& api, const EnvmapMaskCombos& combos, MaskRules rules);
 
 // c0 tint, c1 eye, c2 lighting control; lighting from the instance (the world passes one too).
 void SetCommonPixelConstants(IMaterialVar** params, IShaderDynamicAPI& api, const ShaderDrawContext& context);

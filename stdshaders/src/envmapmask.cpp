@@ -70,7 +70,7 @@ void EnableMaskSamplers(IShaderShadow& shadow, const EnvmapMaskCombos& combos) {
   }
 }
 
-void SetEnvmapTermConstants(IMaterialVar** params, IShaderDynamicAPI& api, const EnvmapMaskCombos& combos, MaskRules rules) {
+bool SetEnvmapTermConstants(IMaterialVar** params, IShaderDynamicAPI& api, const EnvmapMaskCombos& combos, MaskRules rules) {
   std::array<float, 4> contrast{0, 0, 0, 0}, saturation{1, 1, 1, 1};
   params[kEnvmapContrast]->GetVecValue(contrast.data(), 3);
   params[kEnvmapSaturation]->GetVecValue(saturation.data(), 3);
@@ -99,6 +99,9 @@ void SetEnvmapTermConstants(IMaterialVar** params, IShaderDynamicAPI& api, const
   api.SetVertexShaderConstant(kEnvmapMaskTransformVertexRegister, rows, 2);
   if (combos.envmap_mask) api.BindTexture(kEnvmapMaskSampler, params[kEnvmapMask]->GetTextureValue()->GetTextureHandle());
   if (combos.normal_alpha || combos.bump) api.BindTexture(kBumpmapSampler, params[kBumpmap]->GetTextureValue()->GetTextureHandle());
+  bool identity = fresnel == 1.0f;
+  for (int i = 0; i < 3; ++i) identity = identity && contrast[static_cast<std::size_t>(i)] == 0.0f && saturation[static_cast<std::size_t>(i)] == 1.0f;
+  return identity;
 }
 
 }  // namespace p9::stdshaders

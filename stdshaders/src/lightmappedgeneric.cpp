@@ -80,15 +80,17 @@ class LightmappedGenericShader final : public IShader {
     }
   }
 
-  // The dynamic combo: LIGHTMAP, in the program the snapshot chose.
-  static int PixelIndex(bool ps30, bool baked) {
+  // The dynamic combos: LIGHTMAP and FASTPATH, in the program the snapshot chose.
+  static int PixelIndex(bool ps30, bool baked, bool fast) {
     if (ps30) {
       lightmappedgeneric_ps30_Dynamic_Index index;
       index.SetLIGHTMAP(baked ? 1 : 0);
+      index.SetFASTPATH(fast ? 1 : 0);
       return index.GetIndex();
     }
     lightmappedgeneric_ps20b_Dynamic_Index index;
     index.SetLIGHTMAP(baked ? 1 : 0);
+    index.SetFASTPATH(fast ? 1 : 0);
     return index.GetIndex();
   }
 
@@ -114,11 +116,11 @@ class LightmappedGenericShader final : public IShader {
     // which the shader still issues so the skip lands on it. Nothing is left for the shader to do.
     static_cast<void>(api.ExecuteCommandBuffer(data.static_commands.Buffer()));
     SetCommonPixelConstants(params, api, context);
-    SetEnvmapTermConstants(params, api, ResolveEnvmapMask(params, params[kEnvmap]->IsTexture(), MaskRules::kLightmappedGeneric),
-                           MaskRules::kLightmappedGeneric);
+    const bool fast = SetEnvmapTermConstants(params, api, ResolveEnvmapMask(params, params[kEnvmap]->IsTexture(), MaskRules::kLightmappedGeneric),
+                                             MaskRules::kLightmappedGeneric);
     api.SetVertexShaderIndex(0);
     const bool baked = context.instance != nullptr && context.instance->lightmap != INVALID_SHADERAPI_TEXTURE_HANDLE;
-    api.SetPixelShaderIndex(PixelIndex(data.ps30, baked));
+    api.SetPixelShaderIndex(PixelIndex(data.ps30, baked, fast));
     if (baked) {
       api.BindTexture(kLightmapSampler, context.instance->lightmap);
     } else if (context.instance != nullptr) {  // the world's lights, through the same commands models use

@@ -51,7 +51,7 @@ class VertexLitGenericShader final : public IShader {
   static void Dynamic(IMaterialVar** params, IShaderDynamicAPI& api, const ShaderDrawContext& context, const EnvmapMaskCombos& masks) {
     const bool envmap = masks.envmap;
     SetCommonPixelConstants(params, api, context);
-    SetEnvmapTermConstants(params, api, masks, MaskRules::kVertexLitGeneric);
+    static_cast<void>(SetEnvmapTermConstants(params, api, masks, MaskRules::kVertexLitGeneric));  // VertexLitGeneric has no fast path
     api.SetVertexShaderIndex(0);
     api.SetPixelShaderIndex(0);
     if (context.instance == nullptr) {  // drawn without an instance: a fixed cubemap at most, uncorrected

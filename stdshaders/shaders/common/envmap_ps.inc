@@ -82,9 +82,11 @@ void main() {
   alpha = 1.0;                     // and no longer draw it as opacity
 #endif
   vec3 specular = reflection * specularFactor * g_EnvmapTint.rgb;
+#if !defined(FASTPATH) || !FASTPATH
   specular = mix(specular, specular * specular, g_EnvmapContrast.xyz);
   specular = mix(vec3(dot(specular, vec3(0.299, 0.587, 0.114))), specular, g_EnvmapSaturation.xyz);
-#ifdef P9_FRESNEL
+#endif
+#if defined(P9_FRESNEL) && !FASTPATH
   // (1 - N.V)^5 x (1 - F) + F, c4 = (0, 0, 1 - F, F) (lightmappedgeneric_ps2_3_x.h).
   float fresnel = pow(1.0 - dot(n, normalize(g_EyePos.xyz - v_worldPos)), 5.0);
   specular *= fresnel * g_FresnelReflection.z + g_FresnelReflection.w;
