@@ -59,10 +59,10 @@ class CMaterialSystem final : public IMaterialSystem, public IShaderInit {
   void LoadTexture(IMaterialVar* var, const char* texture_group, int additional_creation_flags) override;
   void LoadBumpMap(IMaterialVar* var, const char* texture_group) override;
   void LoadCubeMap(IMaterialVar* var, int additional_creation_flags) override;
+  void Warning(const std::string& message) override;
 
  private:
   static constexpr const char* kParallaxSuffix = "#parallax";
-  void Warning(const std::string& message);
   // The texture already named `key`, or null. A texture of another kind under the name is kept
   // (pointers to it stay valid) and returned with a warning.
   ITexture* Existing(const std::string& key, std::string_view name, bool (ITexture::*same_kind)() const);

@@ -291,5 +291,32 @@ TEST_F(MaterialsTest, ModelNormalMapTurnsTheNormalThroughTheComputedTangents) {
       for (int k = 0; k < 3; ++k) EXPECT_NEAR(normals.At(x, y)[k], n[k], 2e-3) << "normal at " << x << "," << y << " component " << k;
 }
 
+// Refract without the refraction: $basetexture x $refracttint (byte 128 decodes to 0.21586), or the
+// tint alone without a base, and one warning per material however often it is drawn.
+TEST_F(MaterialsTest, RefractDrawsItsTintedBaseWithOneWarning) {
+  Texture("grey", 128, 128, 128, 255, 0);
+  const double tint[3] = {1.0, 0.5, 0.25};
+  for (const bool base : {true, false}) {
+    SCOPED_TRACE(base ? "with $basetexture" : "without");
+    WriteText(Materials() / "wall.vmt", std::string("\"Refract\"\n{\n") + (base ? "\t\"$basetexture\" \"test/grey\"\n" : "") +
+                                            "\t\"$refracttint\" \"[1 .5 .25]\"\n\t\"$normalmap\" \"test/none\"\n}\n");
+    Diagnostics d;
+    auto renderer = Open(dir_, Vmf("", BoxSolid(2, {64, -8192, -512}, {80, 8192, 512}, "test/wall", "32")), d);
+    ASSERT_NE(renderer, nullptr) << d.ToString();
+    Camera c;
+    c.width = c.height = kSize;
+    for (int frame = 0; frame < 2; ++frame) {
+      const Image image = renderer->Render(c, std::nullopt, false).image;
+      for (int k = 0; k < 3; ++k) EXPECT_NEAR(image.At(32, 32)[k], (base ? 0.21586 : 1.0) * tint[k], 2e-3) << "channel " << k;
+    }
+    std::string messages = d.ToString();
+    messages += renderer->Messages().ToString();
+    const std::string warning = "Refract draws its $basetexture x $refracttint";
+    ASSERT_NE(messages.find(warning), std::string::npos) << messages;
+    EXPECT_EQ(messages.find(warning), messages.rfind(warning)) << "one warning: " << messages;
+    EXPECT_EQ(messages.find("error material"), std::string::npos) << messages;
+  }
+}
+
 }  // namespace
 }  // namespace p9

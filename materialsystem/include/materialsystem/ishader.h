@@ -62,6 +62,9 @@ class IShaderInit {
   virtual void LoadBumpMap(IMaterialVar* var, const char* texture_group) = 0;
   // Cube maps; TEXTUREFLAGS_PARALLAX_CUBEMAP in the flags yields a CCubemapTexture.
   virtual void LoadCubeMap(IMaterialVar* var, int additional_creation_flags = 0) = 0;
+  // A warning about the material being initialised (through the material system's warning
+  // handler, counted like its own): for what a shader draws only in part (Refract).
+  virtual void Warning(const std::string& message) = 0;
 
  protected:
   virtual ~IShaderInit() = default;
