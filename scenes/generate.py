@@ -656,10 +656,11 @@ def materials_room():
     m = Map("materials_room", "the box room with its floor in four reflective materials, one per quadrant (issue 26): "
                               "$envmapmask tiles whose grout does not shine (south-west), $basealphaenvmapmask painted "
                               "metal (south-east), $fresnelreflection (north-east), $envmapcontrast and $envmapsaturation "
-                              "(north-west); a sphere whose VertexLitGeneric $envmapmask reflects in stripes")
+                              "(north-west); a sphere whose VertexLitGeneric $envmapmask reflects in stripes; the west wall "
+                              "reflects through a rippled $bumpmap")
     h = 256
     plan = rect(-256, -192, 256, 192)
-    m.world_solids += walls(plan, h, ["S", "E", "N", "W"])
+    m.world_solids += walls(plan, h, ["S", "E", "N", "WB"])  # WB: the W wall with a bumped reflection
     axes = floor_axes(0, origin=plan[0])
     for piece, material in ((rect(-256, -192, 0, 0), FLOOR_TILES), (rect(0, -192, 256, 0), FLOOR_PAINTED),
                             (rect(0, 0, 256, 192), FLOOR_FRESNEL), (rect(-256, 0, 0, 192), FLOOR_GREY)):
@@ -848,6 +849,18 @@ def painted_metal_texture():
     return img, alpha
 
 
+def ripples_normal_texture():
+    """A normal map of ripples across u (height 3 sin(2 pi x / 32) texels): the slope tilts the
+    normal along u by up to about 30 degrees; encoded (n + 1) / 2, DirectX style as Source's."""
+    img = Image(256, 256, (128, 128, 255))
+    for x in range(256):
+        slope = 3 * 2 * math.pi / 32 * math.cos(2 * math.pi * (x + 0.5) / 32)
+        n = norm((-slope, 0.0, 1.0))
+        c = [int(round((k + 1) / 2 * 255)) for k in n]
+        img.fill_rect(x, 0, x + 1, 256, c)
+    return img
+
+
 def stripes_mask_texture():
     """Horizontal stripes for the sphere's VertexLitGeneric $envmapmask (read at the base uv)."""
     img = Image(64, 64, (0, 0, 0))
@@ -964,6 +977,11 @@ def write_materials():
     painted, painted_alpha = painted_metal_texture()
     painted.png(os.path.join(mat, "parallax9", "painted_metal.png"), painted_alpha)
     stripes_mask_texture().png(os.path.join(mat, "parallax9", "stripes_mask.png"))
+    ripples_normal_texture().png(os.path.join(mat, "parallax9", "ripples_normal.png"))
+    write_text(os.path.join(mat, "parallax9", "wall_wb.vmt"),
+               vmt("LightmappedGeneric", [("$basetexture", "parallax9/wall_w"), ("$envmap", "env_cubemap"),
+                                          ("$bumpmap", "parallax9/ripples_normal"), ("$envmaptint", "[.5 .5 .5]"),
+                                          ("$surfaceprop", "metal")]))
     floor = [("$basetexture", "parallax9/floor_mirror"), ("$envmap", "env_cubemap")]
     for name, keys in (("floor_tiles", floor + [("$envmapmask", "parallax9/tiles_mask"), ("$envmaptint", "[.8 .8 .8]")]),
                        ("floor_painted", [("$basetexture", "parallax9/painted_metal"), ("$envmap", "env_cubemap"),

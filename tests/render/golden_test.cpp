@@ -86,7 +86,8 @@ TEST(MaterialsRoomSheet, MatchesTheGoldenSheet) {
                       "SE (front right): $basealphaenvmapmask, painted patches (alpha 255) do not reflect, bare metal does",
                       "NE (back right): $fresnelreflection .1: weak at normal incidence, strong at grazing",
                       "NW (back left): $envmapcontrast .5, $envmapsaturation 0: a grey, darker reflection",
-                      "sphere: VertexLitGeneric $envmapmask at the base uv: stripes"};
+                      "sphere: VertexLitGeneric $envmapmask at the base uv: stripes",
+                      "west wall (left): $bumpmap ripples bend its reflection"};
   const ContactSheet sheet = RenderContactSheet(layout);
   ASSERT_EQ(sheet.error, "");
   const auto golden = test::SourceDir() / "tests" / "golden" / "sheets" / "materials_room.png";
