@@ -26,7 +26,7 @@ std::string Extension(const std::string& path) {
 
 }  // namespace
 
-std::string StageImageFile(StagedFiles& files, const std::filesystem::path& path, const Image& image) {
+std::string StageImageFile(StagedFiles& files, const std::filesystem::path& path, const Image& image, ExrPixels exr) {
   const std::string ext = Extension(path.string());
   if (ext != ".png" && ext != ".exr") return path.string() + ": unsupported image extension '" + ext + "' (use .png or .exr)";
   if (image.width <= 0 || image.height <= 0) return path.string() + ": refusing to write an empty image";
@@ -35,7 +35,8 @@ std::string StageImageFile(StagedFiles& files, const std::filesystem::path& path
            std::to_string(image.pixels.size()) + " floats, not 4 per pixel";
   // The temporary keeps the extension, so OpenImageIO picks the format from it.
   const std::string temp = files.StagePath(path).string();
-  OIIO::ImageSpec spec(image.width, image.height, 4, ext == ".png" ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::HALF);
+  OIIO::ImageSpec spec(image.width, image.height, 4,
+                       ext == ".png" ? OIIO::TypeDesc::UINT8 : exr == ExrPixels::kFloat ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::HALF);
   if (ext == ".exr") spec.attribute("compression", "zip");
   auto out = OIIO::ImageOutput::create(temp);
   if (!out || !out->open(temp, spec)) return path.string() + ": cannot open for writing: " + OIIO::geterror();

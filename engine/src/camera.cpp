@@ -39,6 +39,8 @@ std::string Describe(const VmfEntity& e) {
          std::to_string(e.id);
 }
 
+}  // namespace
+
 std::string AvailableCameras(const VmfMap& map) {
   std::string list;
   for (const VmfEntity& e : map.entities) {
@@ -48,6 +50,8 @@ std::string AvailableCameras(const VmfMap& map) {
   }
   return list.empty() ? "the map has no point_camera, player spawn (info_player_*), info_observer_point or info_target" : "camera entities: " + list;
 }
+
+namespace {
 
 // Parses "a<sep>b<sep>c" for the command line, spaces around each number allowed.
 std::optional<glm::dvec3> ParseCommaTriple(std::string_view text) {
@@ -126,8 +130,11 @@ std::array<glm::vec4, 4> ViewProjection(const Camera& camera) {
           row(a * b.forward, -a * glm::dot(b.forward, o) + c), row(b.forward, -glm::dot(b.forward, o))};
 }
 
-std::optional<Camera> CameraFromEntity(const VmfMap& map, std::string_view name, Diagnostics& diagnostics) {
-  const SourceLocation where{map.file, 0, 0};
+namespace {
+
+// The entities CameraFromEntity would take for `name`: those of a camera class with that
+// targetname, else the first of the class `name` names.
+std::vector<const VmfEntity*> CameraEntitiesNamed(const VmfMap& map, std::string_view name) {
   std::vector<const VmfEntity*> found;
   for (const VmfEntity& e : map.entities)
     if (IsCameraClass(e.classname) && EqualsIgnoreCase(e.GetOr("targetname", ""), name)) found.push_back(&e);
@@ -137,6 +144,16 @@ std::optional<Camera> CameraFromEntity(const VmfMap& map, std::string_view name,
         found.push_back(&e);
         break;
       }
+  return found;
+}
+
+}  // namespace
+
+bool HasCameraEntity(const VmfMap& map, std::string_view name) { return !CameraEntitiesNamed(map, name).empty(); }
+
+std::optional<Camera> CameraFromEntity(const VmfMap& map, std::string_view name, Diagnostics& diagnostics) {
+  const SourceLocation where{map.file, 0, 0};
+  const std::vector<const VmfEntity*> found = CameraEntitiesNamed(map, name);
   if (found.empty()) {
     diagnostics.Error(where, "no camera entity named " + QuoteForMessage(name) + "; " + AvailableCameras(map));
     return std::nullopt;

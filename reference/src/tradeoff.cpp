@@ -1,5 +1,6 @@
 // The speed/accuracy trade: timing, reference comparison and validator cost per mode and size.
 #include "reference/tradeoff.h"
+#include "reference/tradeoffjobs.h"
 
 #include <algorithm>
 #include <chrono>
@@ -334,7 +335,10 @@ void CompareCaptures(const std::filesystem::path& input, Open& open, Forward& fo
 
 }  // namespace
 
-TradeoffReport RunTradeoff(const TradeoffOptions& options, Diagnostics& diagnostics) {
+TradeoffReport RunTradeoffMap(const TradeoffOptions& map_options, const TradeoffMapViews& job, Diagnostics& diagnostics) {
+  TradeoffOptions options = map_options;
+  options.views = job.views;
+  const std::filesystem::path& input = job.input;
   TradeoffReport report;
   auto progress = [&](const std::string& s) {
     if (options.progress) options.progress(s);
@@ -343,7 +347,7 @@ TradeoffReport RunTradeoff(const TradeoffOptions& options, Diagnostics& diagnost
   report.reference_size = options.reference_size > 0 ? options.reference_size : largest;
   report.sheet_blend = options.blends.empty() ? 1 : options.blends.front();
   report.prop_path = options.prop_path;
-  for (const std::filesystem::path& input : options.inputs) {
+  {
     const std::string name = SceneName(input);
     const bool bsp = IsBspPath(input);
     // A BSP is measured twice, as separate scenes: with parallax9's rebuilt cubemaps at every size,
@@ -366,10 +370,10 @@ TradeoffReport RunTradeoff(const TradeoffOptions& options, Diagnostics& diagnost
       // A prop path naming no prop fails here, before minutes of measuring.
       if (options.prop_path && !r->GetScene().PropBounds(options.prop_path->prop)) {
         diagnostics.Error({input.string(), 0, 0}, "--prop-path: no prop has the targetname '" + options.prop_path->prop + "'");
-        continue;
+        return report;
       }
     } else {
-      continue;
+      return report;
     }
     // What a renderer reports while it draws joins the run's diagnostics.
     auto forward = [&](const Renderer& r) {
@@ -380,16 +384,23 @@ TradeoffReport RunTradeoff(const TradeoffOptions& options, Diagnostics& diagnost
         MeasureScene(*renderer, rebuilt_scene, bsp ? "rebuilt" : "compiled", size, size == largest, reference_cubes, options, report, diagnostics);
         forward(*renderer);
       }
-    if (!bsp) continue;
+    if (!bsp) return report;
     if (std::unique_ptr<Renderer> renderer = open(0, false)) {
       const auto& cubemaps = renderer->GetScene().Compiled().cubemaps;
       const int baked = cubemaps.empty() ? 0 : cubemaps.front().vpd.size;
       MeasureScene(*renderer, name + " (baked)", "baked", baked, true, reference_cubes, options, report, diagnostics);
       forward(*renderer);
     }
-    CompareCaptures(input, open, forward, report);
+    if (job.captures) CompareCaptures(input, open, forward, report);
   }
   return report;
+}
+
+TradeoffReport RunTradeoff(const TradeoffOptions& options, Diagnostics& diagnostics) {
+  std::vector<TradeoffReport> parts;
+  const std::vector<TradeoffMapViews> jobs = ResolveTradeoffViews(options, diagnostics);
+  for (const TradeoffMapViews& job : jobs) parts.push_back(RunTradeoffMap(options, job, diagnostics));
+  return MergeTradeoffParts(options, jobs, std::move(parts));
 }
 
 const TradeoffResult* FindResult(const TradeoffReport& report, const std::string& scene, const std::string& view, ParallaxMode mode,
@@ -443,30 +454,57 @@ nlohmann::json PropPathJson(const TradeoffReport& report) {
 
 }  // namespace
 
+nlohmann::json TradeoffRowJson(const TradeoffResult& r) {
+  const std::optional<bool>& same = r.rerender_identical;
+  return {{"scene", r.scene},
+          {"view", r.view},
+          {"cubemaps", r.cubemaps},
+          {"mode", std::string(ParallaxModeName(r.mode))},
+          {"cubemap_size", r.cubemap_size},
+          {"blend", r.blend},
+          {"frame_ms", {{"min", r.frame_ms.min}, {"median", r.frame_ms.median}, {"max", r.frame_ms.max}}},
+          {"rmse", r.error.rmse},
+          {"psnr_db", r.error.psnr_db},
+          {"max_error", r.error.max_error},
+          {"reflective_pixels", r.error.pixels},
+          {"seam_psnr_db", r.seam ? nlohmann::json(r.seam->psnr_db) : nlohmann::json(nullptr)},
+          {"seam_jump", r.seam ? Optional(r.seam->jump) : nlohmann::json(nullptr)},
+          {"seam_pixels", r.seam ? r.seam->pixels : 0},
+          {"seam_pairs", r.seam ? r.seam->pairs : 0},
+          {"rerender_identical", same ? nlohmann::json(*same) : nlohmann::json(nullptr)},
+          {"slots", r.cost.slots},
+          {"profile", r.cost.profile},
+          {"notes", r.notes}};
+}
+
+// The reader of TradeoffRowJson's rows: every field the writer writes, so a row read back writes
+// the same JSON (`sweep merge` joins shards through these two; a field added to one belongs in both).
+TradeoffResult TradeoffRowFromJson(const nlohmann::json& j) {
+  TradeoffResult r;
+  j.at("scene").get_to(r.scene), j.at("view").get_to(r.view), j.at("cubemaps").get_to(r.cubemaps);
+  const std::optional<ParallaxMode> mode = ParseParallaxMode(j.at("mode").get<std::string>());
+  if (!mode) throw std::invalid_argument("\"mode\": " + j.at("mode").dump() + " is not a correction mode");
+  r.mode = *mode;
+  j.at("cubemap_size").get_to(r.cubemap_size), j.at("blend").get_to(r.blend);
+  const nlohmann::json& ms = j.at("frame_ms");
+  ms.at("min").get_to(r.frame_ms.min), ms.at("median").get_to(r.frame_ms.median), ms.at("max").get_to(r.frame_ms.max);
+  j.at("rmse").get_to(r.error.rmse), j.at("psnr_db").get_to(r.error.psnr_db), j.at("max_error").get_to(r.error.max_error);
+  j.at("reflective_pixels").get_to(r.error.pixels);
+  if (!j.at("seam_psnr_db").is_null()) {
+    SeamError seam;
+    seam.psnr_db = j.at("seam_psnr_db").get<double>();
+    if (!j.at("seam_jump").is_null()) seam.jump = j.at("seam_jump").get<double>();
+    j.at("seam_pixels").get_to(seam.pixels), j.at("seam_pairs").get_to(seam.pairs);
+    r.seam = seam;
+  }
+  if (!j.at("rerender_identical").is_null()) r.rerender_identical = j.at("rerender_identical").get<bool>();
+  j.at("slots").get_to(r.cost.slots), j.at("profile").get_to(r.cost.profile), j.at("notes").get_to(r.notes);
+  return r;
+}
+
 nlohmann::json TradeoffJson(const TradeoffReport& report) {
   nlohmann::json results = nlohmann::json::array();
-  for (const TradeoffResult& r : report.results) {
-    const std::optional<bool>& same = r.rerender_identical;
-    results.push_back({{"scene", r.scene},
-                       {"view", r.view},
-                       {"cubemaps", r.cubemaps},
-                       {"mode", std::string(ParallaxModeName(r.mode))},
-                       {"cubemap_size", r.cubemap_size},
-                       {"blend", r.blend},
-                       {"frame_ms", {{"min", r.frame_ms.min}, {"median", r.frame_ms.median}, {"max", r.frame_ms.max}}},
-                       {"rmse", r.error.rmse},
-                       {"psnr_db", r.error.psnr_db},
-                       {"max_error", r.error.max_error},
-                       {"reflective_pixels", r.error.pixels},
-                       {"seam_psnr_db", r.seam ? nlohmann::json(r.seam->psnr_db) : nlohmann::json(nullptr)},
-                       {"seam_jump", r.seam ? Optional(r.seam->jump) : nlohmann::json(nullptr)},
-                       {"seam_pixels", r.seam ? r.seam->pixels : 0},
-                       {"seam_pairs", r.seam ? r.seam->pairs : 0},
-                       {"rerender_identical", same ? nlohmann::json(*same) : nlohmann::json(nullptr)},
-                       {"slots", r.cost.slots},
-                       {"profile", r.cost.profile},
-                       {"notes", r.notes}});
-  }
+  for (const TradeoffResult& r : report.results) results.push_back(TradeoffRowJson(r));
   nlohmann::json shape = nlohmann::json::array();
   for (const ShapeCheck& c : CheckExpectedShape(report))
     shape.push_back({{"claim", c.claim}, {"measured", c.measured}, {"holds", c.holds ? nlohmann::json(*c.holds) : nlohmann::json(nullptr)}});
@@ -475,6 +513,56 @@ nlohmann::json TradeoffJson(const TradeoffReport& report) {
   if (report.prop_path) out["prop_path"] = PropPathJson(report);
   if (!report.captures.empty()) out["capture"] = CaptureJson(report);
   return out;
+}
+
+namespace {
+
+std::optional<double> OptionalFromJson(const nlohmann::json& j) { return j.is_null() ? std::nullopt : std::optional<double>(j.get<double>()); }
+
+PropPathResult PropPathFromJson(const nlohmann::json& j) {
+  PropPathResult p;
+  j.at("scene").get_to(p.scene), j.at("view").get_to(p.view), j.at("cubemap_size").get_to(p.cubemap_size);
+  j.at("blend").get_to(p.blend), j.at("steps").get_to(p.steps);
+  p.max_step = OptionalFromJson(j.at("max_step"));
+  if (p.max_step) j.at("max_step_at").get_to(p.max_at);
+  p.mean_step = OptionalFromJson(j.at("mean_step"));
+  for (const nlohmann::json& step : j.at("step_rmse")) p.step_rmse.push_back(OptionalFromJson(step));
+  j.at("prop_pixels").get_to(p.prop_pixels);
+  return p;
+}
+
+ReflectionError ErrorFromJson(const nlohmann::json& j) {
+  ReflectionError e;
+  j.at("rmse").get_to(e.rmse), j.at("psnr_db").get_to(e.psnr_db), j.at("max_error").get_to(e.max_error);
+  return e;
+}
+
+CaptureComparison CaptureFromJson(const nlohmann::json& j) {
+  CaptureComparison c;
+  j.at("sample").get_to(c.sample), j.at("size").get_to(c.size), j.at("baked").get_to(c.baked);
+  if (j.contains("problem")) {
+    j.at("problem").get_to(c.problem);
+    return c;
+  }
+  const nlohmann::json& faces = j.at("faces");
+  if (faces.size() != 6) throw std::invalid_argument("\"faces\" has " + std::to_string(faces.size()) + " entries, not 6");
+  for (std::size_t f = 0; f < 6; ++f) c.faces[f] = ErrorFromJson(faces[f]);
+  c.overall = ErrorFromJson(j);
+  return c;
+}
+
+}  // namespace
+
+TradeoffReport TradeoffReportFromJson(const nlohmann::json& j) {
+  TradeoffReport report;
+  for (const nlohmann::json& row : j.at("results")) report.results.push_back(TradeoffRowFromJson(row));
+  j.at("reference_cubemap_size").get_to(report.reference_size);
+  j.at("skipped").get_to(report.skipped);
+  if (j.contains("prop_path"))
+    for (const nlohmann::json& p : j.at("prop_path")) report.prop_path_results.push_back(PropPathFromJson(p));
+  if (j.contains("capture"))
+    for (const nlohmann::json& c : j.at("capture")) report.captures.push_back(CaptureFromJson(c));
+  return report;
 }
 
 std::string TradeoffMarkdown(const TradeoffReport& report, const std::string& command_line, const std::string& sheet_name,

@@ -11,11 +11,15 @@
 
 namespace p9 {
 
-// Writes PNG (8-bit, values clamped to 0..1, no transfer curve applied) or EXR (half float) by
+// Writes PNG (8-bit, values clamped to 0..1, no transfer curve applied) or EXR (`exr` below) by
 // the extension of `path`, to files.StagePath(path): the image replaces `path` when `files` is
 // committed, together with whatever else is staged there. Returns an empty string on success,
 // else an error naming `path`.
-[[nodiscard]] std::string StageImageFile(StagedFiles& files, const std::filesystem::path& path, const Image& image);
+// An EXR's channels: half float (the default: renders to look at) or 32-bit float, which reads
+// back bit for bit (a sweep's shard images, which the merged contact sheet is drawn from).
+enum class ExrPixels { kHalf, kFloat };
+[[nodiscard]] std::string StageImageFile(StagedFiles& files, const std::filesystem::path& path, const Image& image,
+                                         ExrPixels exr = ExrPixels::kHalf);
 
 // StageImageFile and Commit for one image. Empty string on success, else an error naming the path.
 [[nodiscard]] std::string WriteImageFile(const std::string& path, const Image& image);

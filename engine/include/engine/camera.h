@@ -103,6 +103,13 @@ struct DefaultCamera {
 // quoted. Several entities with the name: the first is used, with a warning.
 [[nodiscard]] std::optional<Camera> CameraFromEntity(const VmfMap& map, std::string_view name, Diagnostics& diagnostics);
 
+// Whether CameraFromEntity finds an entity for `name` (its keys unchecked): how tradeoff and
+// `sweep plan` decide which of the named views each of several maps takes.
+bool HasCameraEntity(const VmfMap& map, std::string_view name);
+// The map's camera entities for messages: "camera entities: point_camera 'view_main' id 57, ..."
+// (or that it has none).
+std::string AvailableCameras(const VmfMap& map);
+
 // Command-line forms: "X,Y,Z" (--camera) and "P,Y,R" (--angles): three finite numbers separated by
 // commas, spaces around each allowed. On failure nullopt and `error` says what is wrong, quoting
 // the value, e.g. "--camera '1,2' is not X,Y,Z (three numbers separated by commas)".
