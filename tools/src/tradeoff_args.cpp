@@ -57,6 +57,22 @@ std::string Absolute(const std::string& path) {
   return ec ? path : a.lexically_normal().string();
 }
 
+// A folder that is not a compile output (maps/<map>.json) stands for every .bsp and .vmf under it,
+// sorted; empty when it has none.
+std::vector<std::string> ExpandMapFolder(const std::string& folder) {
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(folder) / "maps", ec))
+    if (entry.path().extension() == ".json") return {folder};
+  std::vector<std::string> maps;
+  for (std::filesystem::recursive_directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+    std::string ext = it->path().extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](char c) { return static_cast<char>(std::tolower(static_cast<unsigned char>(c))); });
+    if (it->is_regular_file(ec) && (ext == ".bsp" || ext == ".vmf")) maps.push_back(it->path().string());
+  }
+  std::sort(maps.begin(), maps.end());
+  return maps;
+}
+
 }  // namespace
 
 void AddTradeoffOptions(CLI::App& sub, TradeoffArgs& a) {
@@ -99,8 +115,17 @@ std::string ParseTradeoffArgs(const TradeoffArgs& a, const std::filesystem::path
     options.inputs = BundledScenes();
     options.games = {BundledGame()};
   } else {
-    options.inputs.assign(a.inputs.begin(), a.inputs.end());
+    options.inputs.clear();
     options.games.clear();
+    for (const std::string& input : a.inputs) {
+      if (std::error_code ec; !std::filesystem::is_directory(input, ec)) {
+        options.inputs.emplace_back(input);
+        continue;
+      }
+      const std::vector<std::string> maps = ExpandMapFolder(input);
+      if (maps.empty()) return "the folder " + QuoteValue(input) + " is neither a compile output nor holds any .bsp or .vmf";
+      options.inputs.insert(options.inputs.end(), maps.begin(), maps.end());
+    }
   }
   options.games.insert(options.games.end(), a.games.begin(), a.games.end());
   if (!a.views.empty()) options.views = a.views;

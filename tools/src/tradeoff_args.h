@@ -24,7 +24,8 @@ struct TradeoffArgs {
 void AddTradeoffOptions(CLI::App& sub, TradeoffArgs& a);
 
 // Fills `options` (inputs, games, views, sizes, image size, blends, prop path, frames, cache) from
-// `a`: the bundled scenes and their game when `a` names no map; `default_cache` when --cache is
+// `a` — a folder that is not a compile output standing for every .bsp and .vmf under it, sorted —
+// the bundled scenes and their game when `a` names no map; `default_cache` when --cache is
 // not given. Empty when fine, else the problem naming the option and quoting its value.
 [[nodiscard]] std::string ParseTradeoffArgs(const TradeoffArgs& a, const std::filesystem::path& default_cache, TradeoffOptions& options);
 
