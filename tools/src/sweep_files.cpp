@@ -66,7 +66,7 @@ std::optional<std::vector<SweepJob>> ReadSweepPlan(const std::filesystem::path& 
   std::istringstream in(text);
   std::string line;
   for (int number = 1; std::getline(in, line); ++number) {
-    const SourceLocation where{plan.string(), number, 0};
+    const SourceLocation where{plan.string(), number, 1};  // the line as a whole
     nlohmann::json j;
     try {
       j = nlohmann::json::parse(line);

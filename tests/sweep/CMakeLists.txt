@@ -1,0 +1,41 @@
+# `parallax9 sweep` (issue 28): plan, run and merge against `parallax9 tradeoff` in one process,
+# jobs killed and failing, nonsense plan lines, two jobs sharing a cache. The test runs the tool as
+# child processes.
+p9_test(sweep_tests
+  SOURCES sweep_test.cpp
+  LIBS nlohmann_json::nlohmann_json
+  COST 60)
+target_compile_definitions(sweep_tests PRIVATE P9_PARALLAX9="$<TARGET_FILE:parallax9>")
+add_dependencies(sweep_tests parallax9)
+
+# The multi-map camera rule tradeoff and sweep plan share: each map takes the named cameras it has
+# (box_room has no view_hall, two_rooms has it); a name that no map has is the error, naming it and
+# each map's cameras.
+set(P9_SWEEP_CLI_OUT ${CMAKE_BINARY_DIR}/sweep_tests/cli)
+p9_cli_test(NAME tradeoff_cameras_per_map
+  CLEAN ${P9_SWEEP_CLI_OUT}/per_map
+  COMMAND $<TARGET_FILE:parallax9> tradeoff ${CMAKE_SOURCE_DIR}/scenes/box_room.vmf ${CMAKE_SOURCE_DIR}/scenes/two_rooms.vmf
+          --game ${CMAKE_SOURCE_DIR}/scenes/game --camera-entity view_hall --camera-entity view_corner --cubemap-sizes 8 --size 40x30
+          --frames 10 --warmup 0 --out ${P9_SWEEP_CLI_OUT}/per_map
+  OUTPUT "box_room view_corner cubemap 8 none" "two_rooms view_hall cubemap 8 none"
+  NOT_OUTPUT "error:|box_room view_hall|two_rooms view_corner")
+p9_cli_test(NAME tradeoff_camera_no_map_has EXIT 1
+  CLEAN ${P9_SWEEP_CLI_OUT}/no_map_has
+  COMMAND $<TARGET_FILE:parallax9> tradeoff ${CMAKE_SOURCE_DIR}/scenes/box_room.vmf ${CMAKE_SOURCE_DIR}/scenes/two_rooms.vmf
+          --game ${CMAKE_SOURCE_DIR}/scenes/game --camera-entity view_hall --camera-entity cam_nowhere --cubemap-sizes 8 --size 40x30
+          --frames 10 --warmup 0 --out ${P9_SWEEP_CLI_OUT}/no_map_has
+  OUTPUT "error: no map has a camera entity named 'cam_nowhere' .*box_room.vmf: camera entities: .*two_rooms.vmf: camera entities: ")
+p9_cli_test(NAME sweep_plan_camera_no_map_has EXIT 1
+  CLEAN ${P9_SWEEP_CLI_OUT}/plan_no_map_has
+  COMMAND $<TARGET_FILE:parallax9> sweep plan ${CMAKE_SOURCE_DIR}/scenes/box_room.vmf ${CMAKE_SOURCE_DIR}/scenes/two_rooms.vmf
+          --game ${CMAKE_SOURCE_DIR}/scenes/game --camera-entity view_hall --camera-entity cam_nowhere -o ${P9_SWEEP_CLI_OUT}/plan_no_map_has.jsonl
+  OUTPUT "error: no map has a camera entity named 'cam_nowhere'" "sweep plan: error: no plan written"
+  ABSENT ${P9_SWEEP_CLI_OUT}/plan_no_map_has.jsonl)
+# A folder of maps: every .vmf under it, sorted, each with the cameras it has.
+p9_cli_test(NAME sweep_plan_folder
+  CLEAN ${P9_SWEEP_CLI_OUT}/folder.jsonl
+  COMMAND $<TARGET_FILE:parallax9> sweep plan ${CMAKE_SOURCE_DIR}/scenes --game ${CMAKE_SOURCE_DIR}/scenes/game --camera-entity view_hall
+          --camera-entity view_box --cubemap-sizes 8,16 -o ${P9_SWEEP_CLI_OUT}/folder.jsonl
+  OUTPUT "wrote 2 jobs .2 maps." "each job up to 12 rows"
+  FILE_MATCHES ${P9_SWEEP_CLI_OUT}/folder.jsonl "\"index\":0,\"map\":\"[^\"]*/props_room.vmf\".*\"view\":\"view_box\""
+               ${P9_SWEEP_CLI_OUT}/folder.jsonl "\"index\":1,\"map\":\"[^\"]*/two_rooms.vmf\".*\"view\":\"view_hall\"")
