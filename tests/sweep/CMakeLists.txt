@@ -39,3 +39,18 @@ p9_cli_test(NAME sweep_plan_folder
   OUTPUT "wrote 2 jobs .2 maps." "each job up to 12 rows"
   FILE_MATCHES ${P9_SWEEP_CLI_OUT}/folder.jsonl "\"index\":0,\"map\":\"[^\"]*/props_room.vmf\".*\"view\":\"view_box\""
                ${P9_SWEEP_CLI_OUT}/folder.jsonl "\"index\":1,\"map\":\"[^\"]*/two_rooms.vmf\".*\"view\":\"view_hall\"")
+
+# The Slurm test (needs root, slurm-wlm and munge): built always, registered with CTest only with
+# -DP9_SLURM_TESTS=ON; scripts/test runs it when P9_SLURM_TESTS=1 (docs/sweep.md).
+option(P9_SLURM_TESTS "Register the test that starts a local Slurm cluster (root)" OFF)
+add_executable(sweep_slurm_tests sweep_slurm_test.cpp)
+target_link_libraries(sweep_slurm_tests PRIVATE nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
+target_compile_definitions(sweep_slurm_tests PRIVATE P9_TEST_SOURCE_DIR="${CMAKE_SOURCE_DIR}" P9_TEST_BINARY_DIR="${CMAKE_BINARY_DIR}"
+  P9_PARALLAX9="$<TARGET_FILE:parallax9>")
+target_include_directories(sweep_slurm_tests PRIVATE ${CMAKE_SOURCE_DIR}/tests/common)
+p9_warnings(sweep_slurm_tests)
+add_dependencies(sweep_slurm_tests parallax9)
+if(P9_SLURM_TESTS)
+  add_test(NAME sweep_slurm_tests COMMAND sweep_slurm_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(sweep_slurm_tests PROPERTIES ENVIRONMENT "P9_SOURCE_DIR=${CMAKE_SOURCE_DIR};P9_BINARY_DIR=${CMAKE_BINARY_DIR}")
+endif()
