@@ -5,8 +5,8 @@ p9_test(sweep_tests
   SOURCES sweep_test.cpp
   LIBS nlohmann_json::nlohmann_json
   COST 60)
-target_compile_definitions(sweep_tests PRIVATE P9_PARALLAX9="$<TARGET_FILE:parallax9>")
-add_dependencies(sweep_tests parallax9)
+target_compile_definitions(sweep_tests PRIVATE P9_PARALLAX9="$<TARGET_FILE:parallax9>" P9_MAKE_BSP_FIXTURE="$<TARGET_FILE:make_bsp_fixture>")
+add_dependencies(sweep_tests parallax9 make_bsp_fixture)
 
 # The multi-map camera rule tradeoff and sweep plan share: each map takes the named cameras it has
 # (box_room has no view_hall, two_rooms has it); a name that no map has is the error, naming it and
@@ -54,3 +54,11 @@ if(P9_SLURM_TESTS)
   add_test(NAME sweep_slurm_tests COMMAND sweep_slurm_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   set_tests_properties(sweep_slurm_tests PROPERTIES ENVIRONMENT "P9_SOURCE_DIR=${CMAKE_SOURCE_DIR};P9_BINARY_DIR=${CMAKE_BINARY_DIR}")
 endif()
+
+# A cubemap size listed twice would measure the same rows twice (and make the merge's blocks
+# ambiguous): a usage error, in tradeoff and sweep plan alike.
+p9_cli_test(NAME sweep_plan_size_twice EXIT 2
+  CLEAN ${P9_SWEEP_CLI_OUT}/size_twice.jsonl
+  COMMAND $<TARGET_FILE:parallax9> sweep plan ${CMAKE_SOURCE_DIR}/scenes/box_room.vmf --cubemap-sizes 16,32,16 -o ${P9_SWEEP_CLI_OUT}/size_twice.jsonl
+  OUTPUT "parallax9 sweep plan: error: --cubemap-sizes '16,32,16' is not a list of sizes 1..2048 separated by commas, each once"
+  ABSENT ${P9_SWEEP_CLI_OUT}/size_twice.jsonl)

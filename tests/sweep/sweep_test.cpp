@@ -71,6 +71,33 @@ TEST_F(SweepTest, PropPathRowsMergeLikeTradeoffs) {
   EXPECT_EQ(nlohmann::json::parse(Read(dir / "sweep" / "report.json")).at("prop_path").size(), 4u);  // 2 views x K 1, 2
 }
 
+// A compiled map: its rebuilt cubemaps at each size, then its baked ones (a block of their own), on
+// two views; the capture comparison (per map) comes from the map's first job only, as once in
+// tradeoff.
+TEST_F(SweepTest, BspBlocksAndCapturesMergeLikeTradeoffs) {
+  const fs::path dir = test::ScratchDir("sweep_tests", "bsp");
+  ASSERT_EQ(std::system(("'" + std::string(P9_MAKE_BSP_FIXTURE) + "' '" + (dir / "map").string() + "' > '" + (dir / "fixture.log").string() + "' 2>&1").c_str()), 0)
+      << Read(dir / "fixture.log");
+  const Study s{{(dir / "map" / "p9_box.bsp").string()},
+                {"--game", (dir / "map" / "game").string(), "--camera-entity", "view_main", "--camera-entity", "view_bumped", "--cubemap-sizes",
+                 "8,16", "--size", "40x30", "--frames", "10", "--warmup", "0"}};
+  const fs::path expected = Tradeoff(s, dir);
+  ASSERT_EQ(Plan(s, dir), 2);
+  for (int i = 0; i < 2; ++i) ASSERT_EQ(RunJob(dir, i), 0) << Read(dir / ("run" + std::to_string(i) + ".log"));
+  ASSERT_EQ(Merge(dir), 0) << Read(dir / "merge.log");
+  const nlohmann::json rows = Rows(dir / "sweep" / "report.json");
+  ExpectSameRows(Rows(expected), rows);
+  ExpectSameRest(expected, dir / "sweep" / "report.json");
+  std::vector<std::string> blocks;
+  for (const nlohmann::json& r : rows) {
+    const std::string b = r["cubemaps"].get<std::string>() + " " + std::to_string(r["cubemap_size"].get<int>()) + " " + r["view"].get<std::string>();
+    if (blocks.empty() || blocks.back() != b) blocks.push_back(b);
+  }
+  EXPECT_EQ(blocks, (std::vector<std::string>{"rebuilt 8 view_main", "rebuilt 8 view_bumped", "rebuilt 16 view_main", "rebuilt 16 view_bumped",
+                                              "baked 16 view_main", "baked 16 view_bumped"}));
+  EXPECT_EQ(nlohmann::json::parse(Read(dir / "sweep" / "report.json")).at("capture").size(), 1u);  // the fixture's one sample
+}
+
 // A job killed with SIGKILL part-way leaves no shard: merge names it; run again (the finished job
 // skipped), the merge is complete and equal.
 TEST_F(SweepTest, KilledJobLeavesNoShardAndRerunCompletesTheMerge) {
