@@ -103,7 +103,7 @@ TEST_F(SweepTest, BspBlocksAndCapturesMergeLikeTradeoffs) {
 TEST_F(SweepTest, KilledJobLeavesNoShardAndRerunCompletesTheMerge) {
   const fs::path dir = test::ScratchDir("sweep_tests", "killed");
   const Study s{{Scene("box_room.vmf"), Scene("two_rooms.vmf")},
-                {"--game", game, "--cubemap-sizes", "16,32", "--size", "160x120", "--frames", "10", "--warmup", "0"}};
+                {"--game", game, "--cubemap-sizes", "16,32", "--size", "80x60", "--frames", "10", "--warmup", "0"}};
   const fs::path expected = Tradeoff(s, dir);
   ASSERT_EQ(Plan(s, dir), 2);
   ASSERT_EQ(RunJob(dir, 0), 0);
