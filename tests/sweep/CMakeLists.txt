@@ -62,3 +62,28 @@ p9_cli_test(NAME sweep_plan_size_twice EXIT 2
   COMMAND $<TARGET_FILE:parallax9> sweep plan ${CMAKE_SOURCE_DIR}/scenes/box_room.vmf --cubemap-sizes 16,32,16 -o ${P9_SWEEP_CLI_OUT}/size_twice.jsonl
   OUTPUT "parallax9 sweep plan: error: --cubemap-sizes '16,32,16' is not a list of sizes 1..2048 separated by commas, each once"
   ABSENT ${P9_SWEEP_CLI_OUT}/size_twice.jsonl)
+
+# The job index from the engine's variable when --index is not given: Kubernetes' (job 0 runs) and
+# Slurm's out of range (named, with the variable it came from).
+p9_cli_test(NAME sweep_run_index_from_kubernetes
+  CLEAN ${P9_SWEEP_CLI_OUT}/k8s
+  BEFORE $<TARGET_FILE:parallax9> sweep plan ${CMAKE_SOURCE_DIR}/scenes/box_room.vmf --game ${CMAKE_SOURCE_DIR}/scenes/game
+         --cubemap-sizes 8 --size 40x30 -o ${P9_SWEEP_CLI_OUT}/k8s/plan.jsonl
+  COMMAND ${CMAKE_COMMAND} -E env --unset=SLURM_ARRAY_TASK_ID JOB_COMPLETION_INDEX=0
+          $<TARGET_FILE:parallax9> sweep run ${P9_SWEEP_CLI_OUT}/k8s/plan.jsonl --out ${P9_SWEEP_CLI_OUT}/k8s
+  OUTPUT "sweep run: job 0 .[^)]*box_room.vmf view_main. done"
+  FILES ${P9_SWEEP_CLI_OUT}/k8s/shards/0/shard.json ${P9_SWEEP_CLI_OUT}/k8s/shards/0/report.json)
+p9_cli_test(NAME sweep_run_index_from_slurm_out_of_range EXIT 2
+  CLEAN ${P9_SWEEP_CLI_OUT}/slurm_index
+  BEFORE $<TARGET_FILE:parallax9> sweep plan ${CMAKE_SOURCE_DIR}/scenes/box_room.vmf --game ${CMAKE_SOURCE_DIR}/scenes/game
+         --cubemap-sizes 8 --size 40x30 -o ${P9_SWEEP_CLI_OUT}/slurm_index/plan.jsonl
+  COMMAND ${CMAKE_COMMAND} -E env SLURM_ARRAY_TASK_ID=3 $<TARGET_FILE:parallax9> sweep run ${P9_SWEEP_CLI_OUT}/slurm_index/plan.jsonl
+          --out ${P9_SWEEP_CLI_OUT}/slurm_index
+  OUTPUT "parallax9 sweep run: error: .SLURM_ARRAY_TASK_ID '3' is not a job of '[^']*plan.jsonl' .0..0."
+  ABSENT ${P9_SWEEP_CLI_OUT}/slurm_index/shards)
+p9_cli_test(NAME sweep_run_no_index EXIT 2
+  CLEAN ${P9_SWEEP_CLI_OUT}/no_index
+  BEFORE $<TARGET_FILE:parallax9> sweep plan ${CMAKE_SOURCE_DIR}/scenes/box_room.vmf -o ${P9_SWEEP_CLI_OUT}/no_index/plan.jsonl
+  COMMAND ${CMAKE_COMMAND} -E env --unset=SLURM_ARRAY_TASK_ID --unset=JOB_COMPLETION_INDEX
+          $<TARGET_FILE:parallax9> sweep run ${P9_SWEEP_CLI_OUT}/no_index/plan.jsonl --out ${P9_SWEEP_CLI_OUT}/no_index
+  OUTPUT "error: no job index: give --index I, or run under a Slurm job array")
