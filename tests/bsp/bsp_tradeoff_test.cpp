@@ -9,6 +9,7 @@
 #include "bsp_fixture.h"
 #include "engine/bspmap.h"
 #include "reference/tradeoff.h"
+#include "reference/tradeoffjobs.h"
 #include "scratch_dir.h"
 
 namespace p9 {
@@ -39,6 +40,8 @@ TEST(BspTradeoff, BakedAndRebuiltCubemapsAreSeparateRows) {
   }
   const nlohmann::json json = TradeoffJson(report);
   EXPECT_EQ(json["results"][0]["cubemaps"], "rebuilt");
+  // Read back, the report writes the same JSON, captures included (sweep merge relies on it).
+  EXPECT_EQ(TradeoffJson(TradeoffReportFromJson(json)).dump(1), json.dump(1));
   // Like with like: the one sample's rebuilt cube against its baked HDR VTF, at the baked size.
   ASSERT_EQ(report.captures.size(), 1u);
   const CaptureComparison& c = report.captures[0];

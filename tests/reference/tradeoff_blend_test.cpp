@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "reference/tradeoff.h"
+#include "reference/tradeoffjobs.h"
 #include "reference_fixture.h"
 
 namespace p9 {
@@ -181,6 +182,12 @@ TEST(TradeoffBlend, TwoRoomsSeamAndPropPath) {
   const auto at_switch = k2->step_rmse.at(static_cast<std::size_t>(k1->max_at - 1));
   ASSERT_TRUE(at_switch.has_value());
   EXPECT_LT(*at_switch, 0.75 * *k1->max_step) << "K = 1 " << *k1->max_step << " at step " << k1->max_at << ", K = 2 " << *at_switch << " there";
+  // report.json read back (TradeoffReportFromJson) writes the same JSON: `sweep merge` joins shards
+  // through this pair, so a field written but not read fails here.
+  const nlohmann::json json = TradeoffJson(r);
+  TradeoffReport back = TradeoffReportFromJson(json);
+  back.prop_path = r.prop_path;  // the options', not the report's (sweep merge sets it the same way)
+  EXPECT_EQ(TradeoffJson(back).dump(1), json.dump(1));
 }
 
 }  // namespace
