@@ -87,3 +87,14 @@ p9_cli_test(NAME sweep_run_no_index EXIT 2
   COMMAND ${CMAKE_COMMAND} -E env --unset=SLURM_ARRAY_TASK_ID --unset=JOB_COMPLETION_INDEX
           $<TARGET_FILE:parallax9> sweep run ${P9_SWEEP_CLI_OUT}/no_index/plan.jsonl --out ${P9_SWEEP_CLI_OUT}/no_index
   OUTPUT "error: no job index: give --index I, or run under a Slurm job array")
+
+# scripts/sweep-local end to end with xargs -P (GNU parallel is optional): every job, then the merge.
+p9_cli_test(NAME sweep_local_xargs
+  CLEAN ${P9_SWEEP_CLI_OUT}/local
+  BEFORE $<TARGET_FILE:parallax9> sweep plan ${CMAKE_SOURCE_DIR}/scenes/box_room.vmf ${CMAKE_SOURCE_DIR}/scenes/two_rooms.vmf
+         --game ${CMAKE_SOURCE_DIR}/scenes/game --cubemap-sizes 8 --size 40x30 --frames 10 --warmup 0 -o ${P9_SWEEP_CLI_OUT}/local/plan.jsonl
+  COMMAND ${CMAKE_COMMAND} -E env P9_SWEEP_RUNNER=xargs P9_PARALLAX9=$<TARGET_FILE:parallax9>
+          ${CMAKE_SOURCE_DIR}/scripts/sweep-local ${P9_SWEEP_CLI_OUT}/local/plan.jsonl ${P9_SWEEP_CLI_OUT}/local/out -j 2
+  OUTPUT "sweep-local: 2 jobs, 2 at a time" "running them with xargs" "sweep merge: 2 shards into"
+  NOT_OUTPUT "error:"
+  FILES ${P9_SWEEP_CLI_OUT}/local/out/report.json ${P9_SWEEP_CLI_OUT}/local/out/contact_sheet.png)
