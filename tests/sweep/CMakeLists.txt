@@ -36,7 +36,8 @@ p9_cli_test(NAME sweep_plan_folder
   CLEAN ${P9_SWEEP_CLI_OUT}/folder.jsonl
   COMMAND $<TARGET_FILE:parallax9> sweep plan ${CMAKE_SOURCE_DIR}/scenes --game ${CMAKE_SOURCE_DIR}/scenes/game --camera-entity view_hall
           --camera-entity view_box --cubemap-sizes 8,16 -o ${P9_SWEEP_CLI_OUT}/folder.jsonl
-  OUTPUT "wrote 2 jobs .2 maps." "each job up to 12 rows"
+  OUTPUT "wrote 2 jobs .2 maps." "each job up to 12 rows .2 cubemap sizes x 6 modes x 1 blends., 2 reference images ray-traced and about 300 frames of 320x240"
+         "in all up to 24 rows, 600 frames .46.1 Mpixel."
   FILE_MATCHES ${P9_SWEEP_CLI_OUT}/folder.jsonl "\"index\":0,\"map\":\"[^\"]*/props_room.vmf\".*\"view\":\"view_box\""
                ${P9_SWEEP_CLI_OUT}/folder.jsonl "\"index\":1,\"map\":\"[^\"]*/two_rooms.vmf\".*\"view\":\"view_hall\"")
 

@@ -35,9 +35,9 @@ void PrintEstimate(const std::vector<SweepJob>& jobs, std::size_t maps, const Tr
   const std::size_t rows = jobs.size() * per_view_rows, frames = rows * frames_per_row;
   const double mpixels = static_cast<double>(frames) * o.width * o.height / 1e6;
   std::printf("parallax9 sweep plan: wrote %zu jobs (%zu maps) to %s\n", jobs.size(), maps, plan.c_str());
-  std::printf("parallax9 sweep plan: each job up to %zu rows (%zu cubemap sizes x %zu modes x %zu blends; a BSP adds its baked cubemaps), "
-              "%zu reference images ray-traced and about %zu frames of %dx%d rasterised\n",
-              per_view_rows, o.cubemap_sizes.size(), o.modes.size(), o.blends.size(), o.cubemap_sizes.size() + 1, per_view_rows * frames_per_row,
+  std::printf("parallax9 sweep plan: each job up to %zu rows (%zu cubemap sizes x %zu modes x %zu blends), %zu reference images "
+              "ray-traced and about %zu frames of %dx%d rasterised; a BSP adds a block for its baked cubemaps\n",
+              per_view_rows, o.cubemap_sizes.size(), o.modes.size(), o.blends.size(), o.cubemap_sizes.size(), per_view_rows * frames_per_row,
               o.width, o.height);
   std::printf("parallax9 sweep plan: in all up to %zu rows, %zu frames (%.1f Mpixel); run with scripts/sweep-local or scripts/sweep-slurm\n",
               rows, frames, mpixels);
