@@ -16,7 +16,7 @@ p9_cli_test(NAME tradeoff_cameras_per_map
   CLEAN ${P9_SWEEP_CLI_OUT}/per_map
   COMMAND $<TARGET_FILE:parallax9> tradeoff ${CMAKE_SOURCE_DIR}/scenes/box_room.vmf ${CMAKE_SOURCE_DIR}/scenes/two_rooms.vmf
           --game ${CMAKE_SOURCE_DIR}/scenes/game --camera-entity view_hall --camera-entity view_corner --cubemap-sizes 8 --size 40x30
-          --frames 10 --warmup 0 --out ${P9_SWEEP_CLI_OUT}/per_map
+          --frames 0 --out ${P9_SWEEP_CLI_OUT}/per_map
   OUTPUT "box_room view_corner cubemap 8 none" "two_rooms view_hall cubemap 8 none"
   NOT_OUTPUT "error:|box_room view_hall|two_rooms view_corner")
 p9_cli_test(NAME tradeoff_camera_no_map_has EXIT 1
@@ -93,7 +93,7 @@ p9_cli_test(NAME sweep_run_no_index EXIT 2
 p9_cli_test(NAME sweep_local_xargs
   CLEAN ${P9_SWEEP_CLI_OUT}/local
   BEFORE $<TARGET_FILE:parallax9> sweep plan ${CMAKE_SOURCE_DIR}/scenes/box_room.vmf ${CMAKE_SOURCE_DIR}/scenes/two_rooms.vmf
-         --game ${CMAKE_SOURCE_DIR}/scenes/game --cubemap-sizes 8 --size 40x30 --frames 10 --warmup 0 -o ${P9_SWEEP_CLI_OUT}/local/plan.jsonl
+         --game ${CMAKE_SOURCE_DIR}/scenes/game --cubemap-sizes 8 --size 40x30 --frames 0 -o ${P9_SWEEP_CLI_OUT}/local/plan.jsonl
   COMMAND ${CMAKE_COMMAND} -E env P9_SWEEP_RUNNER=xargs P9_PARALLAX9=$<TARGET_FILE:parallax9>
           ${CMAKE_SOURCE_DIR}/scripts/sweep-local ${P9_SWEEP_CLI_OUT}/local/plan.jsonl ${P9_SWEEP_CLI_OUT}/local/out -j 2
   OUTPUT "sweep-local: 2 jobs, 2 at a time" "running them with xargs" "sweep merge: 2 shards into"

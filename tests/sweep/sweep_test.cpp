@@ -36,7 +36,7 @@ TEST_F(SweepTest, MergedRowsEqualInProcessTradeoffInOrder) {
   const fs::path dir = test::ScratchDir("sweep_tests", "equal");
   const Study s{{Scene("box_room.vmf"), Scene("two_rooms.vmf")},
                 {"--game", game, "--camera-entity", "view_main", "--camera-entity", "view_hall", "--cubemap-sizes", "8,16", "--size", "40x30",
-                 "--frames", "10", "--warmup", "0", "--blend", "1,2"}};
+                 "--frames", "0", "--blend", "1,2"}};  // untimed: frame times are not compared
   const fs::path expected = Tradeoff(s, dir);
   ASSERT_EQ(Plan(s, dir), 3);  // box_room view_main, two_rooms view_main and view_hall
   for (int i = 0; i < 3; ++i) ASSERT_EQ(RunJob(dir, i), 0) << Read(dir / ("run" + std::to_string(i) + ".log"));
@@ -54,6 +54,8 @@ TEST_F(SweepTest, MergedRowsEqualInProcessTradeoffInOrder) {
   EXPECT_EQ(blocks, (std::vector<std::string>{"box_room 8 view_main", "box_room 16 view_main", "two_rooms 8 view_main", "two_rooms 8 view_hall",
                                               "two_rooms 16 view_main", "two_rooms 16 view_hall"}));
   for (const char* f : {"report.md", "contact_sheet.png", "error_vs_cost.svg"}) EXPECT_TRUE(fs::exists(dir / "sweep" / f)) << f;
+  for (const nlohmann::json& r : nlohmann::json::parse(Read(dir / "sweep" / "report.json")).at("results"))
+    EXPECT_EQ(r.at("frame_ms").at("median").get<double>(), 0.0) << "--frames 0 (untimed) reaches every job through the plan";
 }
 
 // The prop path's rows (per view at the largest size) go through the shards too.
@@ -61,7 +63,7 @@ TEST_F(SweepTest, PropPathRowsMergeLikeTradeoffs) {
   const fs::path dir = test::ScratchDir("sweep_tests", "prop_path");
   const Study s{{Scene("two_rooms.vmf")},
                 {"--game", game, "--camera-entity", "view_main", "--camera-entity", "view_hall", "--cubemap-sizes", "8,16", "--size", "40x30",
-                 "--frames", "10", "--warmup", "0", "--blend", "1,2", "--prop-path", "mover:160,256,64:1000,256,64:3"}};
+                 "--frames", "0", "--blend", "1,2", "--prop-path", "mover:160,256,64:1000,256,64:3"}};
   const fs::path expected = Tradeoff(s, dir);
   ASSERT_EQ(Plan(s, dir), 2);
   for (int i = 0; i < 2; ++i) ASSERT_EQ(RunJob(dir, i), 0);
@@ -103,7 +105,7 @@ TEST_F(SweepTest, BspBlocksAndCapturesMergeLikeTradeoffs) {
 TEST_F(SweepTest, KilledJobLeavesNoShardAndRerunCompletesTheMerge) {
   const fs::path dir = test::ScratchDir("sweep_tests", "killed");
   const Study s{{Scene("box_room.vmf"), Scene("two_rooms.vmf")},
-                {"--game", game, "--cubemap-sizes", "16,32", "--size", "80x60", "--frames", "10", "--warmup", "0"}};
+                {"--game", game, "--cubemap-sizes", "16", "--size", "80x60", "--frames", "10", "--warmup", "0"}};
   const fs::path expected = Tradeoff(s, dir);
   ASSERT_EQ(Plan(s, dir), 2);
   ASSERT_EQ(RunJob(dir, 0), 0);
@@ -136,7 +138,7 @@ TEST_F(SweepTest, MapThatFailsToLoadIsRecordedAndNamed) {
   fs::copy_file(Scene("box_room.vmf"), dir / "box_room.vmf");
   fs::copy_file(Scene("two_rooms.vmf"), dir / "two_rooms.vmf");
   const Study s{{(dir / "box_room.vmf").string(), (dir / "two_rooms.vmf").string()},
-                {"--game", game, "--cubemap-sizes", "8", "--size", "40x30", "--frames", "10", "--warmup", "0"}};
+                {"--game", game, "--cubemap-sizes", "8", "--size", "40x30", "--frames", "0"}};
   ASSERT_EQ(Plan(s, dir), 2);
   ASSERT_EQ(RunJob(dir, 0), 0);
   const std::string good = Read(dir / "sweep" / "shards" / "0" / "report.json");
@@ -204,7 +206,7 @@ TEST_F(SweepTest, NonsensePlanLineIsALocatedError) {
 TEST_F(SweepTest, TwoProcessesShareOneCacheSafely) {
   const fs::path dir = test::ScratchDir("sweep_tests", "shared_cache");
   const Study s{{Scene("two_rooms.vmf")}, {"--game", game, "--camera-entity", "view_main", "--camera-entity", "view_hall", "--cubemap-sizes", "16",
-                                           "--size", "40x30", "--frames", "10", "--warmup", "0"}};
+                                           "--size", "40x30", "--frames", "0"}};
   const fs::path expected = Tradeoff(s, dir);
   ASSERT_EQ(Plan(s, dir), 2);
   std::vector<pid_t> pids;

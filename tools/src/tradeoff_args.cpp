@@ -81,7 +81,22 @@ void AddTradeoffOptions(CLI::App& sub, TradeoffArgs& a) {
   sub.add_option("--camera-entity", a.views, "Views: camera entity targetnames (repeatable; default view_main); with several maps each map takes those it has");
   sub.add_option("--cubemap-sizes", a.sizes, "Cubemap face sizes, comma-separated, each once")->capture_default_str();
   sub.add_option("--size", a.image_size, "Image size WxH")->capture_default_str();
-  sub.add_option("--frames", a.frames, "Timed frames per mode (median, min, max)")->check(CLI::Range(10, 1000))->capture_default_str();
+  // 0: untimed (rows carry zero frame times and the plot shows slots), for accuracy studies and
+  // for sweeps over nodes whose speeds differ, where frame times would not compare.
+  const CLI::Validator frames(
+      [](std::string& value) -> std::string {
+        int n = -1;
+        try {
+          std::size_t used = 0;
+          n = std::stoi(value, &used);
+          if (used != value.size()) n = -1;
+        } catch (const std::exception&) {
+          n = -1;
+        }
+        return n == 0 || (n >= 10 && n <= 1000) ? std::string() : std::string("not 0 (untimed) or a number of frames 10..1000");
+      },
+      "0 or 10..1000");
+  sub.add_option("--frames", a.frames, "Timed frames per mode (median, min, max); 0: no timing")->check(frames)->capture_default_str();
   sub.add_option("--warmup", a.warmup, "Untimed frames before timing")->check(CLI::Range(0, 100))->capture_default_str();
   sub.add_option("--blend", a.blends, "Most cubemap samples blended per pixel, one row per K for every mode (1..4, comma-separated)")
       ->capture_default_str();
@@ -107,7 +122,8 @@ std::string ParseTradeoffArgs(const TradeoffArgs& a, const std::filesystem::path
   if (!(size_in >> options.width >> x >> options.height) || x != 'x' || size_in.peek() != EOF || options.width < 1 || options.height < 1 ||
       options.width > 4096 || options.height > 4096)
     return "--size " + QuoteValue(a.image_size) + " is not WxH";
-  if (a.frames < 10 || a.frames > 1000) return "--frames " + QuoteValue(std::to_string(a.frames)) + " is not in 10..1000";
+  if (a.frames != 0 && (a.frames < 10 || a.frames > 1000))
+    return "--frames " + QuoteValue(std::to_string(a.frames)) + " is not 0 (untimed) or a number of frames 10..1000";
   if (a.warmup < 0 || a.warmup > 100) return "--warmup " + QuoteValue(std::to_string(a.warmup)) + " is not in 0..100";
   for (const std::string& g : a.games)
     if (std::error_code ec; !std::filesystem::is_directory(g, ec)) return "--game " + QuoteValue(g) + " is not a folder";
@@ -129,7 +145,8 @@ std::string ParseTradeoffArgs(const TradeoffArgs& a, const std::filesystem::path
   }
   options.games.insert(options.games.end(), a.games.begin(), a.games.end());
   if (!a.views.empty()) options.views = a.views;
-  options.frames = a.frames;
+  options.time_frames = a.frames > 0;
+  options.frames = a.frames > 0 ? a.frames : options.frames;
   options.warmup_frames = a.warmup;
   options.cache = a.cache.empty() ? default_cache : std::filesystem::path(a.cache);
   return {};
