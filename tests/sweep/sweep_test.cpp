@@ -54,7 +54,8 @@ TEST_F(SweepTest, MergedRowsEqualInProcessTradeoffInOrder) {
   EXPECT_EQ(blocks, (std::vector<std::string>{"box_room 8 view_main", "box_room 16 view_main", "two_rooms 8 view_main", "two_rooms 8 view_hall",
                                               "two_rooms 16 view_main", "two_rooms 16 view_hall"}));
   for (const char* f : {"report.md", "contact_sheet.png", "error_vs_cost.svg"}) EXPECT_TRUE(fs::exists(dir / "sweep" / f)) << f;
-  for (const nlohmann::json& r : nlohmann::json::parse(Read(dir / "sweep" / "report.json")).at("results"))
+  const nlohmann::json merged = nlohmann::json::parse(Read(dir / "sweep" / "report.json"));
+  for (const nlohmann::json& r : merged.at("results"))
     EXPECT_EQ(r.at("frame_ms").at("median").get<double>(), 0.0) << "--frames 0 (untimed) reaches every job through the plan";
 }
 
