@@ -28,7 +28,7 @@ std::string Extension(const std::string& path) { return ToLower(std::filesystem:
 
 }  // namespace
 
-std::string StageImageFile(StagedFiles& files, const std::filesystem::path& path, const Image& image, const std::string& textureformat) {
+std::string StageImageFile(StagedFiles& files, const std::filesystem::path& path, const Image& image, const ImageWriteOptions& options) {
   const std::string ext = Extension(path.string());
   const bool is_float = ext == ".exr" || ext == ".hdr";
   const bool eight_bit = ext == ".png" || ext == ".tga" || ext == ".jpg" || ext == ".jpeg";
@@ -42,9 +42,10 @@ std::string StageImageFile(StagedFiles& files, const std::filesystem::path& path
   // The temporary keeps the extension, so OpenImageIO picks the format from it.
   const std::string temp = files.StagePath(path).string();
   OIIO::ImageSpec spec(image.width, image.height, channels,
-                       eight_bit ? OIIO::TypeDesc::UINT8 : ext == ".exr" ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::FLOAT);
+                       eight_bit ? OIIO::TypeDesc::UINT8
+                       : ext == ".exr" && options.exr == ExrPixels::kHalf ? OIIO::TypeDesc::HALF : OIIO::TypeDesc::FLOAT);
   if (ext == ".exr") spec.attribute("compression", "zip");
-  if (!textureformat.empty()) spec.attribute("textureformat", textureformat);
+  if (!options.textureformat.empty()) spec.attribute("textureformat", options.textureformat);
   auto out = OIIO::ImageOutput::create(temp);
   if (!out || !out->open(temp, spec)) return path.string() + ": cannot open for writing: " + OIIO::geterror();
   const std::size_t texels = static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height);

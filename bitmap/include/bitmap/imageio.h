@@ -13,13 +13,20 @@
 namespace p9 {
 
 // Writes by the extension of `path` (case-insensitive): PNG or TGA (8-bit RGBA), JPEG (8-bit RGB),
-// values clamped to 0..1 and rounded, no transfer curve applied; EXR (half float RGBA, zip) or
+// values clamped to 0..1 and rounded, no transfer curve applied; EXR (RGBA, zip; `options.exr`) or
 // Radiance HDR (float RGB). The file goes to files.StagePath(path): it replaces `path` when
-// `files` is committed, together with whatever else is staged there. `textureformat`, when given,
-// is OpenImageIO's attribute of that name (an EXR cube strip is "CubeFace Environment"). Returns
-// an empty string on success, else an error naming `path`.
+// `files` is committed, together with whatever else is staged there. Returns an empty string on
+// success, else an error naming `path`.
+// An EXR's channels: half float (the default: renders to look at) or 32-bit float, which reads
+// back bit for bit (a sweep's shard images, which the merged contact sheet is drawn from).
+enum class ExrPixels { kHalf, kFloat };
+struct ImageWriteOptions {
+  ExrPixels exr = ExrPixels::kHalf;
+  // OpenImageIO's attribute of that name when given (an EXR cube strip is "CubeFace Environment").
+  std::string textureformat;
+};
 [[nodiscard]] std::string StageImageFile(StagedFiles& files, const std::filesystem::path& path, const Image& image,
-                                         const std::string& textureformat = "");
+                                         const ImageWriteOptions& options = {});
 
 // StageImageFile and Commit for one image. Empty string on success, else an error naming the path.
 [[nodiscard]] std::string WriteImageFile(const std::string& path, const Image& image);
