@@ -29,7 +29,7 @@ std::string WriteCubeExr(const std::filesystem::path& path, const std::array<Ima
   strip.pixels.clear();
   for (const Image& f : faces) strip.pixels.insert(strip.pixels.end(), f.pixels.begin(), f.pixels.end());
   StagedFiles staged;
-  if (std::string error = StageImageFile(staged, path, strip, {.textureformat = "CubeFace Environment"}); !error.empty()) return error;
+  if (std::string error = StageImageFile(staged, path, strip, {ExrPixels::kHalf, "CubeFace Environment"}); !error.empty()) return error;
   return staged.Commit();
 }
 

@@ -16,7 +16,7 @@ Image Filled(int w, int h, float value) {
 // An EXR with OpenImageIO's "textureformat", which its OpenEXR writer stores as the envmap attribute.
 void WriteEnvExr(const std::string& path, const Image& image, const char* textureformat) {
   StagedFiles files;
-  ASSERT_EQ(StageImageFile(files, path, image, {.textureformat = textureformat}), "");
+  ASSERT_EQ(StageImageFile(files, path, image, {ExrPixels::kHalf, textureformat}), "");
   ASSERT_EQ(files.Commit(), "");
 }
 

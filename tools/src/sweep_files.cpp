@@ -129,15 +129,15 @@ std::string WriteShard(const std::filesystem::path& shard, const SweepJob& job, 
     for (std::size_t v = 0; v < part.views.size() && error.empty(); ++v) {
       const TradeoffView& view = part.views[v];
       nlohmann::json reflections = nlohmann::json::array();
-      error = StageImageFile(files, shard / ImageName(v, "reference"), view.reference, {.exr = ExrPixels::kFloat});
-      if (error.empty()) error = StageImageFile(files, shard / ImageName(v, "mask"), view.mask, {.exr = ExrPixels::kFloat});
+      error = StageImageFile(files, shard / ImageName(v, "reference"), view.reference, {ExrPixels::kFloat, {}});
+      if (error.empty()) error = StageImageFile(files, shard / ImageName(v, "mask"), view.mask, {ExrPixels::kFloat, {}});
       for (const auto& [mode, image] : view.reflections) {
         const std::string name(ParallaxModeName(mode));
-        if (error.empty()) error = StageImageFile(files, shard / ImageName(v, name), image, {.exr = ExrPixels::kFloat});
+        if (error.empty()) error = StageImageFile(files, shard / ImageName(v, name), image, {ExrPixels::kFloat, {}});
         reflections.push_back({{"mode", name}, {"image", ImageName(v, name)}});
       }
       const bool oracle = view.oracle.width > 0;  // a baked BSP scene has none
-      if (oracle && error.empty()) error = StageImageFile(files, shard / ImageName(v, "oracle"), view.oracle, {.exr = ExrPixels::kFloat});
+      if (oracle && error.empty()) error = StageImageFile(files, shard / ImageName(v, "oracle"), view.oracle, {ExrPixels::kFloat, {}});
       views.push_back({{"scene", view.scene},
                        {"view", view.view},
                        {"cubemap_size", view.cubemap_size},
