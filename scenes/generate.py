@@ -121,10 +121,36 @@ def axis_text(axis):
 class Face:
     """A side to write: its material and texture axes (None = Hammer's default axes)."""
 
-    def __init__(self, material, uaxis=None, vaxis=None):
+    def __init__(self, material, uaxis=None, vaxis=None, dispinfo=None):
         self.material = material
         self.uaxis = uaxis
         self.vaxis = vaxis
+        self.dispinfo = dispinfo  # a Displacement: the side becomes a displacement surface
+
+
+class Displacement:
+    """A side's dispinfo: power, start position (the corner the grid starts at), and per-vertex
+    distances along +z and alphas (0..255) as functions of (row, column), as Hammer writes them."""
+
+    def __init__(self, power, start, distance, alpha):
+        self.power, self.start, self.distance, self.alpha = power, start, distance, alpha
+
+    def lines(self, t):
+        n = (1 << self.power) + 1
+
+        def rows(name, value):
+            u = t + "\t"
+            out = [u + name, u + "{"]
+            out += [u + "\t\"row%d\" \"%s\"" % (r, " ".join(value(r, c) for c in range(n))) for r in range(n)]
+            return out + [u + "}"]
+
+        out = [t + "dispinfo", t + "{", t + "\t\"power\" \"%d\"" % self.power,
+               t + "\t\"startposition\" \"[%s]\"" % vec(self.start), t + "\t\"flags\" \"0\"",
+               t + "\t\"elevation\" \"0\"", t + "\t\"subdiv\" \"0\""]
+        out += rows("normals", lambda r, c: "0 0 1")
+        out += rows("distances", lambda r, c: num(self.distance(r, c)))
+        out += rows("alphas", lambda r, c: num(self.alpha(r, c)))
+        return out + [t + "}"]
 
 
 def plane_points(polygon, outward):
@@ -210,8 +236,10 @@ class Map:
                           t + "\t\t\"vaxis\" \"%s\"" % axis_text(vaxis),
                           t + "\t\t\"rotation\" \"0\"",
                           t + "\t\t\"lightmapscale\" \"16\"",
-                          t + "\t\t\"smoothing_groups\" \"0\"",
-                          t + "\t}"]
+                          t + "\t\t\"smoothing_groups\" \"0\""]
+                if face.dispinfo:
+                    lines += face.dispinfo.lines(t + "\t\t")
+                lines += [t + "\t}"]
             lines += [t + "\teditor", t + "\t{", t + "\t\t\"color\" \"0 180 205\"", t + "\t\t\"visgroupshown\" \"1\"",
                       t + "\t\t\"visgroupautoshown\" \"1\"", t + "\t}", t + "}"]
             return "\n".join(lines)
@@ -256,6 +284,7 @@ FLOOR_TILES = "PARALLAX9/FLOOR_TILES"
 FLOOR_PAINTED = "PARALLAX9/FLOOR_PAINTED"
 FLOOR_FRESNEL = "PARALLAX9/FLOOR_FRESNEL"
 FLOOR_GREY = "PARALLAX9/FLOOR_GREY"
+BLEND_PATCH = "PARALLAX9/BLEND_PATCH"
 
 
 def wall_material(label):
@@ -656,7 +685,9 @@ def materials_room():
     m = Map("materials_room", "the box room with its floor in four reflective materials, one per quadrant (issue 26): "
                               "$envmapmask tiles whose grout does not shine (south-west), $basealphaenvmapmask painted "
                               "metal (south-east), $fresnelreflection (north-east), $envmapcontrast and $envmapsaturation "
-                              "(north-west); a sphere whose VertexLitGeneric $envmapmask reflects in stripes")
+                              "(north-west); a sphere whose VertexLitGeneric $envmapmask reflects in stripes; a "
+                              "WorldVertexTransition displacement mound in the north-west corner, blended from one texture "
+                              "to the other along its diagonal")
     h = 256
     plan = rect(-256, -192, 256, 192)
     m.world_solids += walls(plan, h, ["S", "E", "N", "W"])
@@ -665,6 +696,11 @@ def materials_room():
                             (rect(0, 0, 256, 192), FLOOR_FRESNEL), (rect(-256, 0, 0, 192), FLOOR_GREY)):
         m.world_solids.append(prism(piece, -WALL, 0, {"default": Face(NODRAW), "top": Face(material, *axes)}))
     m.world_solids.append(ceiling_slab(plan, h, axes))
+    # The WorldVertexTransition mound: a power-2 displacement on a 4-unit slab, its alpha 0 at the
+    # corner (-240, 184) and 255 at (-112, 112), a 16-unit hill at its centre.
+    mound = Displacement(2, (-240, 184, 4), lambda r, c: 16 if (r, c) == (2, 2) else 8 if 1 <= r <= 3 and 1 <= c <= 3 else 0,
+                         lambda r, c: 255 * (r + c) / 8)
+    m.world_solids.append(prism(rect(-240, 112, -112, 184), 0, 4, {"default": Face(NODRAW), "top": Face(BLEND_PATCH, *axes, dispinfo=mound)}))
     m.entities.append(volume_entity("room_volume", [volume_solid(plan, h)]))
     sample = (-64, 64, 64)
     m.entities.append(cubemap(sample, "room_volume", size=8))
@@ -856,6 +892,24 @@ def stripes_mask_texture():
     return img
 
 
+def blend_first_texture():
+    """WorldVertexTransition's $basetexture: green with darker 8-texel squares."""
+    img = Image(64, 64, (70, 130, 50))
+    for y in range(0, 64, 16):
+        for x in range(0, 64, 16):
+            img.fill_rect(x, y, x + 8, y + 8, (45, 95, 35))
+    return img
+
+
+def blend_second_texture():
+    """Its $basetexture2: warm grey with light diagonal streaks."""
+    img = Image(64, 64, (150, 130, 110))
+    for k in range(0, 64, 16):
+        for i in range(64):
+            img.set((i + k) % 64, i, (205, 190, 170))
+    return img
+
+
 def ceiling_texture():
     img = Image(256, 256, (196, 196, 190))
     for k in (0, 128):
@@ -971,6 +1025,11 @@ def write_materials():
                        ("floor_fresnel", floor + [("$fresnelreflection", ".1")]),
                        ("floor_grey", floor + [("$envmaptint", "[.8 .8 .8]"), ("$envmapcontrast", ".5"), ("$envmapsaturation", "0")])):
         write_text(os.path.join(mat, "parallax9", name + ".vmt"), vmt("LightmappedGeneric", keys + [("$surfaceprop", "metal")]))
+    blend_first_texture().png(os.path.join(mat, "parallax9", "blend_grass.png"))
+    blend_second_texture().png(os.path.join(mat, "parallax9", "blend_rock.png"))
+    write_text(os.path.join(mat, "parallax9", "blend_patch.vmt"),
+               vmt("WorldVertexTransition", [("$basetexture", "parallax9/blend_grass"), ("$basetexture2", "parallax9/blend_rock"),
+                                             ("$envmap", "env_cubemap"), ("$envmaptint", "[.25 .25 .25]"), ("$surfaceprop", "dirt")]))
     write_text(os.path.join(mat, "parallax9", "prop_striped.vmt"),
                vmt("VertexLitGeneric", [("$basetexture", "parallax9/prop_sphere"), ("$envmap", "env_cubemap"),
                                         ("$envmapmask", "parallax9/stripes_mask"), ("$envmaptint", "[.8 .8 .8]"),

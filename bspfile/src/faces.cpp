@@ -121,7 +121,7 @@ bool BuildDisplacement(const FaceContext& c, const std::vector<glm::vec3>& polyg
       const glm::vec3 flat = a + (b - a) * (static_cast<float>(col) / n);
       const BspDispVert& v = c.file.disp_verts[static_cast<std::size_t>(d.disp_vert_start + r * s + col)];
       const glm::vec2 luxel(static_cast<float>(col) / n * static_cast<float>(size[0]), static_cast<float>(r) / n * static_cast<float>(size[1]));
-      out.vertices.push_back({flat + v.vec * v.dist, out.normal, TexCoord(c, flat), luxel});
+      out.vertices.push_back({flat + v.vec * v.dist, out.normal, TexCoord(c, flat), luxel, DisplacementBlend(v.alpha)});
     }
   }
   DispIndices(static_cast<std::uint32_t>(s), out.indices);
@@ -131,6 +131,8 @@ bool BuildDisplacement(const FaceContext& c, const std::vector<glm::vec3>& polyg
 }
 
 }  // namespace
+
+float DisplacementBlend(double alpha) { return alpha > 0.0 ? static_cast<float>(std::min(alpha, 255.0) / 255.0) : 0.0f; }
 
 bool IsBspToolMaterial(std::string_view material) {
   static const char* const kTools[] = {

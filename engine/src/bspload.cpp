@@ -154,7 +154,7 @@ std::vector<std::array<glm::vec2, 3>> BuildParts(const BspMap& map, const VmfMap
         for (const BspFaceVertex& v : face.vertices) {
           const glm::dvec3 normal = place.rotation * glm::dvec3(v.normal);  // the texinfo's axes turn with the model
           const glm::vec4 tangent = SideTangent(place.rotation * glm::dvec3(texinfo.texture_vecs[0]), place.rotation * glm::dvec3(texinfo.texture_vecs[1]), normal);
-          mesh.vertices.push_back({glm::vec3(place.rotation * glm::dvec3(v.position) + place.origin), glm::vec3(normal), v.uv, tangent});
+          mesh.vertices.push_back({glm::vec3(place.rotation * glm::dvec3(v.position) + place.origin), glm::vec3(normal), v.uv, tangent, v.alpha});
         }
         for (std::size_t i = 0; i + 2 < face.indices.size(); i += 3) {
           for (std::size_t k = 0; k < 3; ++k) mesh.indices.push_back(base + face.indices[i + k]);

@@ -24,9 +24,11 @@ namespace p9 {
 namespace {
 
 // Both carry the tangent frame $bumpmap is read in (ModelVertex::tangent, WorldVertex::tangent);
-// the world adds the lightmap coordinate.
+// the world adds the lightmap coordinate and its vertex colour (0, 0, 0, WorldVertex::alpha): the
+// displacement blend WorldVertexTransition reads in the alpha, as Source's does; the rgb is zero so
+// a VertexLitGeneric brush, which adds the colour as baked light, gets none.
 constexpr VertexFormat_t kModelFormat = VERTEX_POSITION | VERTEX_NORMAL | VERTEX_TANGENT | VERTEX_TEXCOORD_SIZE(0, 2);
-constexpr VertexFormat_t kWorldFormat = kModelFormat | VERTEX_TEXCOORD_SIZE(1, 2);
+constexpr VertexFormat_t kWorldFormat = kModelFormat | VERTEX_COLOR | VERTEX_TEXCOORD_SIZE(1, 2);
 // + a static prop's baked light (the vertex shader passes it on; other meshes read GL's default
 // attribute, (0, 0, 0, 1), and add no light).
 constexpr VertexFormat_t kVertexLitModelFormat = kModelFormat | VERTEX_COLOR;
@@ -106,7 +108,8 @@ MeshHandle UploadWorldBatch(IShaderAPI& api, const WorldMesh& mesh, const MeshBa
       if (added) {
         const WorldVertex& v = mesh.vertices[index];
         desc.vertices.insert(desc.vertices.end(), {v.position.x, v.position.y, v.position.z, v.normal.x, v.normal.y, v.normal.z, v.tangent.x,
-                                                   v.tangent.y, v.tangent.z, v.tangent.w, v.uv.x, v.uv.y, lightmap.x, lightmap.y});
+                                                   v.tangent.y, v.tangent.z, v.tangent.w, 0.0f, 0.0f, 0.0f, v.alpha, v.uv.x, v.uv.y,
+                                                   lightmap.x, lightmap.y});
       }
       desc.indices.push_back(it->second);
     }

@@ -11,6 +11,7 @@ IShader& UnlitGeneric();
 IShader& LightmappedGeneric();
 IShader& VertexLitGeneric();
 IShader& Sky();
+IShader& WorldVertexTransition();
 
 // The opcode of SET_ENV_CUBEMAP_PARALLAX, registered by the library's Connect.
 std::uint32_t EnvCubemapParallaxOpcode();

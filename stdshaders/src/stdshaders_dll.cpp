@@ -101,13 +101,14 @@ class StdShadersDLL final : public IShaderDLL {
     g_blend_opcode = blend.opcode;
     return blend.ok();
   }
-  int GetShaderCount() const override { return 4; }
+  int GetShaderCount() const override { return 5; }
   IShader* GetShader(int index) override {
     switch (index) {
       case 0: return &UnlitGeneric();
       case 1: return &LightmappedGeneric();
       case 2: return &VertexLitGeneric();
       case 3: return &Sky();
+      case 4: return &WorldVertexTransition();
       default: return nullptr;
     }
   }

@@ -2,7 +2,7 @@
 # data from the VMF to the constants, queued playback, cubemap face orientation.
 p9_test(render_tests
   SOURCES render_fixture.h vmf_text.h golden_test.cpp trace_test.cpp faces_test.cpp blend_test.cpp lightmap_test.cpp sky_output_test.cpp stamp_test.cpp
-          materials_test.cpp studio_prop_test.cpp
+          materials_test.cpp studio_prop_test.cpp worldvertextransition_test.cpp wvt_bsp.h wvt_bsp.cpp
   LIBS p9::engine p9::bitmap p9::shadercompile OpenImageIO::OpenImageIO p9::studio_writer)
 add_dependencies(render_tests stdshaders)
 target_link_libraries(render_tests PRIVATE p9::stdshaders_headers p9_stdshaders_programs_headers)

@@ -34,6 +34,8 @@ void AddDisplacement(const BrushSide& side, std::vector<std::uint32_t>& indices,
     v.normal = glm::vec3(surface->normals[i]);
     v.uv = SideTexCoord(side.uaxis, side.vaxis, surface->flat_positions[i], size);
     v.tangent = SideTangent(side.uaxis.axis, side.vaxis.axis, surface->normals[i]);
+    // LoadVmf checked the rows' lengths (one alpha per vertex); an empty array is an older map's.
+    if (i < side.dispinfo->alphas.size()) v.alpha = DisplacementBlend(side.dispinfo->alphas[i]);
     mesh.vertices.push_back(v);
   }
   for (const std::uint32_t index : surface->indices) indices.push_back(base + index);

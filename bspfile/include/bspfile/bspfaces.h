@@ -26,7 +26,15 @@ struct BspFaceVertex {
   // SurfComputeLightmapCoordinate). A displacement: its corners at (0, 0), (0, h), (w, h), (w, 0)
   // from corner 0, interpolated over the grid (Source: BuildDispSurfInit, CalcDispSurfCoords).
   glm::vec2 luxel{0.0f};
+  // A displacement vertex's CDispVert::m_flAlpha as DisplacementBlend makes it (0..1); 0 on a
+  // brush face. WorldVertexTransition blends its two textures by it (docs/stdshaders.md).
+  float alpha = 0.0f;
 };
+
+// A displacement alpha (0..255, as Hammer's "alphas" rows and VBSP's CDispVert::m_flAlpha hold
+// it) as the world vertex stream's 0..1 blend: clamped, as Source's vertex colour keeps it in a
+// byte (CDispInfo's colour alpha); a NaN reads 0. One rule for the VMF and BSP paths.
+float DisplacementBlend(double alpha);
 
 struct BspDrawFace {
   int face = -1;         // index into BspFile::faces

@@ -21,7 +21,12 @@ layout(binding = 2) uniform samplerCube EnvmapSampler;
 layout(binding = 5) uniform sampler2D GeometrySampler;
 #endif
 layout(location = 0) in vec3 v_worldPos;
+#ifdef P9_VERTEX_BLEND
+layout(location = 1) in vec4 v_worldNormalBlend;  // WorldVertexTransition: w = the vertex blend (common/vs_body.inc)
+#define v_worldNormal v_worldNormalBlend.xyz
+#else
 layout(location = 1) in vec3 v_worldNormal;
+#endif
 layout(location = 2) in vec2 v_texcoord;
 #ifdef LIGHTMAP
 #if LIGHTMAP
@@ -38,6 +43,14 @@ layout(location = 4) in vec2 v_envmapMaskCoord;  // LightmappedGeneric: $envmapm
 #define P9_ENVMAPMASK_COORD v_texcoord  // VertexLitGeneric reads the mask at the base uv
 #endif
 layout(location = 0) out vec4 out_color;
+// The texture reads a shader built on this one may replace (WorldVertexTransition's blended pair,
+// worldvertextransition_ps.inc): the base colour and the normal map texel, both at the base uv.
+#ifndef P9_SAMPLE_BASE
+#define P9_SAMPLE_BASE(uv) texture(BaseTexture, uv)
+#endif
+#ifndef P9_SAMPLE_BUMP
+#define P9_SAMPLE_BUMP(uv) texture(BumpmapSampler, uv)
+#endif
 
 #if ENVMAP
 #include "common/envmap_lookup.inc"
@@ -45,13 +58,13 @@ layout(location = 0) out vec4 out_color;
 
 void main() {
   vec3 n = normalize(v_worldNormal);
-  vec4 base = texture(BaseTexture, v_texcoord);
+  vec4 base = P9_SAMPLE_BASE(v_texcoord);
   vec3 lightingNormal = n;  // the diffuse keeps the face's normal: no bump-basis lightmaps yet
 #if BUMPMAP
   // The normal map in the surface's frame (Source: tangentSpaceTranspose; a brush face's is
   // mathlib/bumpvects.cpp's basis, a model's its vertices' tangents), read at the base uv as
   // LightmappedGeneric's GetBaseTextureAndNormal does.
-  vec3 bump = texture(BumpmapSampler, v_texcoord).xyz * 2.0 - 1.0;
+  vec3 bump = P9_SAMPLE_BUMP(v_texcoord).xyz * 2.0 - 1.0;
   vec3 tangent = normalize(v_tangent.xyz);
   n = normalize(tangent * bump.x + cross(n, tangent) * v_tangent.w * bump.y + n * bump.z);
 #endif
@@ -72,7 +85,7 @@ void main() {
   float alpha = base.a;
 #if NORMALMAPALPHAENVMAPMASK
   // LightmappedGeneric samples the normal map at the base uv (GetBaseTextureAndNormal).
-  specularFactor *= texture(BumpmapSampler, v_texcoord).a;
+  specularFactor *= P9_SAMPLE_BUMP(v_texcoord).a;
 #endif
 #if ENVMAPMASK
   specularFactor *= texture(EnvmapMaskSampler, P9_ENVMAPMASK_COORD).rgb;

@@ -19,6 +19,12 @@ layout(location = 5) out vec4 v_tangent;
 layout(location = 3) in vec4 in_color;
 layout(location = 7) out vec3 v_vertexLight;
 #endif
+#ifdef P9_VERTEX_BLEND
+// WorldVertexTransition: the displacement blend in the vertex colour's alpha (Source's
+// vertexBlendX_fogFactorW.r = vColor.a, lightmappedgeneric_vs20.fxc), passed on in the normal's w:
+// LightmappedGeneric's outputs already fill vs_2_0's ten.
+layout(location = 3) in vec4 in_color;
+#endif
 #ifdef LIGHTMAP
 // LightmappedGeneric's and the blended vertex shaders: the lightmap coordinate (texcoord 1), after
 // the influences in the blended ones. Meshes without one read GL's default attribute (0, 0), which
@@ -42,7 +48,12 @@ layout(std140, binding = 0) uniform VSConstants {
 layout(location = 4) out vec2 v_envmapMaskCoord;
 #endif
 layout(location = 0) out vec3 v_worldPos;
+#ifdef P9_VERTEX_BLEND
+layout(location = 1) out vec4 v_worldNormalBlend;  // xyz the normal, w the blend
+#define v_worldNormal v_worldNormalBlend.xyz
+#else
 layout(location = 1) out vec3 v_worldNormal;
+#endif
 #if defined(BLEND) && defined(LIGHTMAP)
 layout(location = 2) out vec4 v_texcoord;  // the base uv, then the lightmap's (vs_3_0 has no output left for it)
 #else
@@ -67,6 +78,9 @@ void main() {
   v_worldPos = vec3(dot(cModel[0], p), dot(cModel[1], p), dot(cModel[2], p));
 #ifdef P9_VERTEX_LIGHT
   v_vertexLight = in_color.rgb;
+#endif
+#ifdef P9_VERTEX_BLEND
+  v_worldNormalBlend.w = in_color.a;
 #endif
   // Normals by the model matrix's 3x3: props are rotated and uniformly scaled, never sheared.
   v_worldNormal = vec3(dot(cModel[0].xyz, in_normal), dot(cModel[1].xyz, in_normal), dot(cModel[2].xyz, in_normal));

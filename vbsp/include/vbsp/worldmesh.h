@@ -21,6 +21,10 @@ struct WorldVertex {
   glm::vec3 normal{0.0f};
   glm::vec2 uv{0.0f};  // base texture coordinates (u right, v down, in texture widths/heights)
   glm::vec4 tangent{0.0f};  // SideTangent: the tangent frame $bumpmap is read in
+  // WorldVertexTransition's blend, 0..1 ($basetexture at 0, $basetexture2 at 1): a displacement
+  // vertex's alpha / 255 (VMF "alphas", BSP CDispVert::m_flAlpha; DisplacementBlend), 0 on brush faces. The stream
+  // carries it as the vertex colour's alpha, where Source's shader reads it (docs/stdshaders.md).
+  float alpha = 0.0f;
 };
 
 struct MeshBatch {
