@@ -12,6 +12,7 @@
 #include <functional>
 
 #include "../materialsystem/vtf_writer.h"
+#include "materialsystem/textureflags.h"
 #include "render_fixture.h"
 #include "scratch_dir.h"
 #include "vmf_text.h"
@@ -45,11 +46,11 @@ class WorldVertexTransitionTest : public ::testing::Test {
   }
   std::filesystem::path Materials() const { return dir_ / "game" / "materials" / "test"; }
 
-  void Texture(const std::string& name, std::uint32_t r, std::uint32_t g, std::uint32_t b) {
+  void Texture(const std::string& name, std::uint32_t r, std::uint32_t g, std::uint32_t b, std::uint32_t a = 255) {
     test::VtfSpec spec;
     spec.width = spec.height = 2;
     test::Bytes texels;
-    for (int i = 0; i < 4; ++i) texels.U8(r), texels.U8(g), texels.U8(b), texels.U8(255);
+    for (int i = 0; i < 4; ++i) texels.U8(r), texels.U8(g), texels.U8(b), texels.U8(a);
     test::SaveBytes((Materials() / (name + ".vtf")).string(), test::WriteVtf(spec, texels.data));
   }
   void Material(const std::string& keys) {
@@ -119,6 +120,19 @@ class WorldVertexTransitionTest : public ::testing::Test {
       }
   }
 
+  // A cube of one colour (bytes 204, 102, 51, read as stored), so the reflection is that colour
+  // whatever its direction; flat normal maps whose alphas are 0 ($bumpmap) and 255 ($bumpmap2).
+  void ReflectionTextures() {
+    test::VtfSpec cube;
+    cube.width = cube.height = 1;
+    cube.flags = TEXTUREFLAGS_ENVMAP;
+    test::Bytes faces;
+    for (int f = 0; f < 6; ++f) faces.U8(204), faces.U8(102), faces.U8(51), faces.U8(255);
+    test::SaveBytes((Materials() / "cube.vtf").string(), test::WriteVtf(cube, faces.data));
+    Texture("flat0", 128, 128, 255, 0);
+    Texture("flat255", 128, 128, 255, 255);
+  }
+
   std::filesystem::path dir_;
 };
 
@@ -160,6 +174,28 @@ TEST_F(WorldVertexTransitionTest, BlendModulateTextureFollowsTheSdkFormula) {
   // Above g + r = 0.6 the blend is all $basetexture2 (the linear blend would not be).
   ASSERT_GT(PixelAlpha(50, 50), 0.65);
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(image.At(50, 50)[k], SrgbDecode(kSecond[k]), 2e-3);
+}
+
+// $bumpmap2 with $normalmapalphaenvmapmask: the SDK blends the normal maps' alphas (the mask) only
+// under FANCY_BLENDING ($blendmodulatetexture); without it the mask stays $bumpmap's (0 here: no
+// reflection anywhere), with it the mask is the modulated blend factor.
+TEST_F(WorldVertexTransitionTest, Bumpmap2BlendsTheNormalAlphaMaskOnlyWithBlendModulation) {
+  ReflectionTextures();
+  const std::string keys = "\t\"$envmap\" \"test/cube\"\n\t\"$bumpmap\" \"test/flat0\"\n\t\"$bumpmap2\" \"test/flat255\"\n"
+                           "\t\"$normalmapalphaenvmapmask\" \"1\"\n";
+  Material(keys);
+  ExpectBlend(Render(false), Linear, "$bumpmap2 without modulation: no reflection");
+  Material(keys + "\t\"$blendmodulatetexture\" \"test/modulate\"\n");
+  const Image image = Render(false);
+  const double cube[3] = {0.8, 0.4, 0.2};
+  for (int y = 1; y < kSize; y += 6)
+    for (int x = 1; x < kSize; x += 6) {
+      const double f = Modulated(PixelAlpha(x, y));
+      for (int k = 0; k < 3; ++k) {
+        const double expected = SrgbDecode(kFirst[k]) * (1.0 - f) + SrgbDecode(kSecond[k]) * f + cube[k] * f;
+        EXPECT_NEAR(image.At(x, y)[k], expected, 6e-3) << "modulated mask at pixel " << x << "," << y << " channel " << k;
+      }
+    }
 }
 
 }  // namespace

@@ -49,9 +49,9 @@ p9_scene(props_room "16 entities, 15 solids (15 compiled), 90 sides, 2 cubemap s
 p9_scene(two_rooms "12 entities, 14 solids (14 compiled), 84 sides, 2 cubemap samples"
   "14 brushes, 2 cubemap samples, 0 geometry rows, 1 patched materials"
   "c256_256_128: aabb" "c848_256_96: aabb")
-# Issue 26's materials: four masked / fresnel floor materials (patched once each) and a striped prop.
-p9_scene(materials_room "8 entities, 10 solids (10 compiled), 60 sides, 1 cubemap samples"
-  "10 brushes, 1 cubemap samples, 0 geometry rows, 4 patched materials"
+# Issue 26's materials: four masked / fresnel floor materials and a WorldVertexTransition mound (patched once each) and a striped prop.
+p9_scene(materials_room "8 entities, 11 solids (11 compiled), 66 sides, 1 cubemap samples"
+  "11 brushes, 1 cubemap samples, 0 geometry rows, 5 patched materials"
   "c-64_64_64: aabb")
 
 # The props' models: every `usemtl` names an installed material with its texture.
