@@ -697,10 +697,10 @@ def materials_room():
         m.world_solids.append(prism(piece, -WALL, 0, {"default": Face(NODRAW), "top": Face(material, *axes)}))
     m.world_solids.append(ceiling_slab(plan, h, axes))
     # The WorldVertexTransition mound: a power-2 displacement on a 4-unit slab, its alpha 0 at the
-    # corner (-240, 184) and 255 at (-112, 112), a 16-unit hill at its centre.
-    mound = Displacement(2, (-240, 184, 4), lambda r, c: 16 if (r, c) == (2, 2) else 8 if 1 <= r <= 3 and 1 <= c <= 3 else 0,
+    # corner (-240, 184) and 255 at (-80, 72), a 24-unit hill at its centre.
+    mound = Displacement(2, (-240, 184, 4), lambda r, c: 24 if (r, c) == (2, 2) else 12 if 1 <= r <= 3 and 1 <= c <= 3 else 0,
                          lambda r, c: 255 * (r + c) / 8)
-    m.world_solids.append(prism(rect(-240, 112, -112, 184), 0, 4, {"default": Face(NODRAW), "top": Face(BLEND_PATCH, *axes, dispinfo=mound)}))
+    m.world_solids.append(prism(rect(-240, 72, -80, 184), 0, 4, {"default": Face(NODRAW), "top": Face(BLEND_PATCH, *axes, dispinfo=mound)}))
     m.entities.append(volume_entity("room_volume", [volume_solid(plan, h)]))
     sample = (-64, 64, 64)
     m.entities.append(cubemap(sample, "room_volume", size=8))

@@ -74,19 +74,28 @@ TEST(MaterialsRoomSheet, MatchesTheGoldenSheet) {
   auto view = [&](const char* camera, std::optional<ParallaxMode> mode) {
     return DisplayEncode(renderer->Render(test::SceneCamera(*renderer, camera), mode, false).image);
   };
+  // The mound (north-west corner) from (-40 0 110), looking at (-160 128 8): no camera entity shows it close.
+  auto mound = [&] {
+    Camera c = test::SceneCamera(*renderer, "view_main");
+    c.origin = {-40, 0, 110};
+    c.angles = {30.2, 133.2, 0};
+    return DisplayEncode(renderer->Render(c, std::nullopt, false).image);
+  };
   ContactSheetLayout layout;
-  layout.title = "materials_room: reflections shaped by the material (LightmappedGeneric floor quadrants, VertexLitGeneric sphere)";
+  layout.title = "materials_room: reflections shaped by the material (LightmappedGeneric floor quadrants, VertexLitGeneric sphere, WorldVertexTransition mound)";
   layout.columns = 3;
   layout.text_px = 12;
   layout.panels = {{view("view_main", std::nullopt), {"view_main, aabb correction"}},
                    {view("view_main", ParallaxMode::kNone), {"view_main, no correction"}},
-                   {view("view_grazing", std::nullopt), {"view_grazing: fresnel (NE, far right) rises towards grazing"}}};
+                   {view("view_grazing", std::nullopt), {"view_grazing: fresnel (NE, far right) rises towards grazing"}},
+                   {mound(), {"the WorldVertexTransition mound from above the room's centre"}}};
   layout.key.title = "Floor quadrants (view_main: south at the bottom)";
   layout.key.lines = {"SW (front left): $envmapmask, black grout does not reflect",
                       "SE (front right): $basealphaenvmapmask, painted patches (alpha 255) do not reflect, bare metal does",
                       "NE (back right): $fresnelreflection .1: weak at normal incidence, strong at grazing",
                       "NW (back left): $envmapcontrast .5, $envmapsaturation 0: a grey, darker reflection",
-                      "sphere: VertexLitGeneric $envmapmask at the base uv: stripes"};
+                      "sphere: VertexLitGeneric $envmapmask at the base uv: stripes",
+                      "NW corner mound: WorldVertexTransition, grass (alpha 0, by the walls) to rock (alpha 255) along its diagonal"};
   const ContactSheet sheet = RenderContactSheet(layout);
   ASSERT_EQ(sheet.error, "");
   const auto golden = test::SourceDir() / "tests" / "golden" / "sheets" / "materials_room.png";
