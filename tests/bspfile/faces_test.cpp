@@ -2,6 +2,8 @@
 // and on a displacement whose vertices are computed here from the CDispInfo rules.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <glm/geometric.hpp>
 
 #include "bsp_builders.h"
@@ -86,6 +88,24 @@ TEST(BspFaces, DisplacementVerticesFromCornerNearestStartPosition) {
             (std::vector<std::uint32_t>{0, 5, 6, 0, 6, 1, 1, 6, 2, 2, 6, 7}));
   ExpectClockwise(disp);
   for (const BspFaceVertex& v : disp.vertices) EXPECT_GT(v.normal.z, 0.5f);
+}
+
+// CDispVert::m_flAlpha reaches the drawn vertex as alpha / 255 (WorldVertexTransition's blend),
+// in the grid's order, clamped to 0..1 (a NaN reads 0); a brush face's is 0.
+TEST(BspFaces, DisplacementAlphaBecomesTheVertexBlend) {
+  BspFile file = test::Displacement();
+  for (std::size_t k = 0; k < file.disp_verts.size(); ++k) file.disp_verts[k].alpha = static_cast<float>(10 * k);  // 0..240
+  file.disp_verts[24].alpha = 300.0f;
+  const std::vector<BspDrawFace> faces = FacesAfterRoundTrip(file);
+  ASSERT_EQ(faces.size(), 1u);
+  ASSERT_EQ(faces[0].vertices.size(), 25u);
+  for (std::size_t k = 0; k < 24; ++k) EXPECT_FLOAT_EQ(faces[0].vertices[k].alpha, 10.0f * static_cast<float>(k) / 255.0f) << k;
+  EXPECT_EQ(faces[0].vertices[24].alpha, 1.0f) << "300 clamps to 255";
+  EXPECT_EQ(DisplacementBlend(-4.0), 0.0f);
+  EXPECT_EQ(DisplacementBlend(std::nan("")), 0.0f);
+  EXPECT_EQ(DisplacementBlend(127.5), 0.5f);
+  for (const BspDrawFace& face : FacesAfterRoundTrip(test::BoxRoom()))
+    for (const BspFaceVertex& v : face.vertices) EXPECT_EQ(v.alpha, 0.0f) << "brush face " << face.face;
 }
 
 TEST(BspFaces, ToolMaterialsAreRecognised) {

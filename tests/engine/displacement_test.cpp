@@ -25,6 +25,7 @@ struct Disp {
   std::function<glm::dvec3(int, int)> normal = [](int, int) { return glm::dvec3(0, 0, 1); };
   std::function<double(int, int)> distance = [](int, int) { return 0.0; };
   std::function<glm::dvec3(int, int)> offset = [](int, int) { return glm::dvec3(0.0); };
+  std::function<double(int, int)> alpha = [](int, int) { return 0.0; };
   std::string cut_side;  // an extra side that clips the box, making the top a pentagon
 };
 
@@ -61,7 +62,11 @@ std::string Vmf(const Disp& d) {
   });
   dispinfo += Rows("offsets", [&](int r, int c) { return Vec(d.offset(r, c)); });
   dispinfo += Rows("offset_normals", [&](int, int) { return std::string("0 0 1"); });
-  dispinfo += Rows("alphas", [&](int, int) { return std::string("0"); });
+  dispinfo += Rows("alphas", [&](int r, int c) {
+    std::ostringstream out;
+    out << d.alpha(r, c);
+    return out.str();
+  });
   dispinfo += "triangle_tags { \"row0\" \"9 9 9 9 9 9 9 9\" }\nallowed_verts { \"10\" \"-1 -1 -1 -1 -1 -1 -1 -1 -1 -1\" }\n}\n";
   std::string solid = "solid { \"id\" \"2\"\n";
   solid += side(1, "(0 64 16) (64 64 16) (64 0 16)", "nature/blendrockgrass", "[1 0 0 0] 0.25", "[0 -1 0 0] 0.25", dispinfo);
@@ -236,6 +241,22 @@ TEST(Displacement, VertexNormalsFollowTheDisplacedSurface) {
   ASSERT_EQ(s.normals.size(), 25u);
   const glm::dvec3 expected = glm::normalize(glm::dvec3(-1, 0, 4));
   for (const glm::dvec3& n : s.normals) ExpectNear(n, expected, "ramp normal");
+}
+
+// The "alphas" rows reach the world vertices as alpha / 255 (WorldVertexTransition's blend), in
+// the grid's order, clamped to 0..1 as DisplacementBlend does.
+TEST(Displacement, AlphasBecomeTheWorldVertexBlend) {
+  Disp d;
+  d.alpha = [](int r, int c) { return r == 4 && c == 4 ? 300.0 : r == 0 && c == 1 ? -20.0 : 10.0 * (5 * r + c); };
+  Compiled c;
+  Compile(Vmf(d), c);
+  ASSERT_FALSE(c.diagnostics.HasErrors()) << c.diagnostics.ToString();
+  const WorldMesh mesh = BuildWorldMesh(c.brushes);
+  ASSERT_EQ(mesh.vertices.size(), 25u);
+  for (std::size_t k = 2; k < 24; ++k) EXPECT_FLOAT_EQ(mesh.vertices[k].alpha, 10.0f * static_cast<float>(k) / 255.0f) << k;
+  EXPECT_EQ(mesh.vertices[0].alpha, 0.0f);
+  EXPECT_EQ(mesh.vertices[1].alpha, 0.0f) << "-20 clamps to 0";
+  EXPECT_EQ(mesh.vertices[24].alpha, 1.0f) << "300 clamps to 255";
 }
 
 TEST(Displacement, WorldMeshDrawsOnlyTheDisplacementOfADisplacedBrush) {
