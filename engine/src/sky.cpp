@@ -15,7 +15,7 @@ namespace p9 {
 namespace {
 
 constexpr VertexFormat_t kSkyFormat = VERTEX_POSITION | VERTEX_NORMAL | VERTEX_TEXCOORD_SIZE(0, 2);
-constexpr VertexFormat_t kRoomFormat = kSkyFormat | VERTEX_TANGENT | VERTEX_TEXCOORD_SIZE(1, 2);  // + the tangent and lightmap coordinate, as the world's
+constexpr VertexFormat_t kRoomFormat = kSkyFormat | VERTEX_TANGENT | VERTEX_COLOR | VERTEX_TEXCOORD_SIZE(1, 2);  // + the tangent, colour (the displacement blend) and lightmap coordinate, as the world's
 constexpr std::int32_t kContentsSolid = 1;  // CONTENTS_SOLID (public/bspflags.h)
 
 // The six materials of `name`, or the first that is missing.
@@ -143,7 +143,7 @@ Skybox3D BuildSkybox3D(const SkyCamera& camera, const std::vector<BspDrawFace>& 
     for (const std::size_t f : by_material[material]) {
       const BspDrawFace& face = faces[f];
       const auto base = static_cast<std::uint32_t>(mesh.vertices.size());
-      for (const BspFaceVertex& v : face.vertices) mesh.vertices.push_back({v.position, v.normal, v.uv});
+      for (const BspFaceVertex& v : face.vertices) mesh.vertices.push_back({v.position, v.normal, v.uv, glm::vec4(0.0f), v.alpha});
       for (std::size_t i = 0; i + 2 < face.indices.size(); i += 3) {
         for (std::size_t k = 0; k < 3; ++k) mesh.indices.push_back(base + face.indices[i + k]);
         if (page != nullptr && f < page->uvs.size())
@@ -251,7 +251,7 @@ void SkyBox::UploadFaces() {
   }
 }
 
-// One mesh per material batch in the world's vertex layout (position, normal, tangent, uv, lightmap uv).
+// One mesh per material batch in the world's vertex layout (position, normal, tangent, colour (0, 0, 0, blend), uv, lightmap uv).
 void SkyBox::UploadRoom(std::shared_ptr<const Skybox3D> room) {
   const WorldMesh& mesh = room->mesh;
   for (const MeshBatch& batch : mesh.batches) {
@@ -261,7 +261,7 @@ void SkyBox::UploadRoom(std::shared_ptr<const Skybox3D> room) {
       const WorldVertex& v = mesh.vertices[mesh.indices[i]];
       const glm::vec2 lm = room->lightmap_uvs.empty() ? glm::vec2(0.0f) : room->lightmap_uvs[i / 3][i % 3];
       desc.vertices.insert(desc.vertices.end(), {v.position.x, v.position.y, v.position.z, v.normal.x, v.normal.y, v.normal.z, v.tangent.x, v.tangent.y,
-                                                 v.tangent.z, v.tangent.w, v.uv.x, v.uv.y, lm.x, lm.y});
+                                                 v.tangent.z, v.tangent.w, 0.0f, 0.0f, 0.0f, v.alpha, v.uv.x, v.uv.y, lm.x, lm.y});
       desc.indices.push_back(i - batch.first_index);
     }
     IMaterial* material = materials_.FindMaterial(batch.material, TEXTURE_GROUP_WORLD);
