@@ -162,8 +162,11 @@ class WorldVertexTransitionShader final : public IShader {
         if (parallax.geometry != INVALID_SHADERAPI_TEXTURE_HANDLE) data.static_commands.BindTexture(kGeometrySampler, parallax.geometry);
       }
       const WvtCombos wvt = ResolveWvt(params, masks);
-      if (params[kBaseTexture2]->IsTexture())
-        data.static_commands.BindTexture(kBaseTexture2Sampler, params[kBaseTexture2]->GetTextureValue()->GetTextureHandle());
+      // Without $basetexture2 the SDK draws LightmappedGeneric's BASETEXTURE2 0 combo: the blend
+      // of $basetexture with itself is that.
+      const int second = params[kBaseTexture2]->IsTexture() ? kBaseTexture2 : kBaseTexture;
+      if (params[second]->IsTexture())
+        data.static_commands.BindTexture(kBaseTexture2Sampler, params[second]->GetTextureValue()->GetTextureHandle());
       if (wvt.bump2) data.static_commands.BindTexture(kBumpmap2Sampler, params[kBumpmap2]->GetTextureValue()->GetTextureHandle());
       if (wvt.modulate)
         data.static_commands.BindTexture(kBlendModulateSampler, params[kBlendModulateTexture]->GetTextureValue()->GetTextureHandle());

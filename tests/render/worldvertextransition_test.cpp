@@ -176,6 +176,12 @@ TEST_F(WorldVertexTransitionTest, BlendModulateTextureFollowsTheSdkFormula) {
   for (int k = 0; k < 3; ++k) EXPECT_NEAR(image.At(50, 50)[k], SrgbDecode(kSecond[k]), 2e-3);
 }
 
+// Without $basetexture2 the material draws $basetexture alone, as the SDK's BASETEXTURE2 0 combo.
+TEST_F(WorldVertexTransitionTest, WithoutBaseTexture2DrawsTheBaseTextureAlone) {
+  WriteText(Materials() / "blend.vmt", "\"WorldVertexTransition\"\n{\n\t\"$basetexture\" \"test/first\"\n}\n");
+  ExpectBlend(Render(false), [](double) { return 0.0; }, "no $basetexture2");
+}
+
 // $bumpmap2 with $normalmapalphaenvmapmask: the SDK blends the normal maps' alphas (the mask) only
 // under FANCY_BLENDING ($blendmodulatetexture); without it the mask stays $bumpmap's (0 here: no
 // reflection anywhere), with it the mask is the modulated blend factor.
