@@ -12,6 +12,7 @@ IShader& LightmappedGeneric();
 IShader& VertexLitGeneric();
 IShader& Sky();
 IShader& Refract();
+IShader& WorldVertexTransition();
 
 // The opcode of SET_ENV_CUBEMAP_PARALLAX, registered by the library's Connect.
 std::uint32_t EnvCubemapParallaxOpcode();

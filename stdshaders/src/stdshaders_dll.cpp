@@ -107,7 +107,7 @@ class StdShadersDLL final : public IShaderDLL {
     g_blend_opcode = blend.opcode;
     return blend.ok();
   }
-  int GetShaderCount() const override { return 5; }
+  int GetShaderCount() const override { return 6; }
   IShader* GetShader(int index) override {
     switch (index) {
       case 0: return &UnlitGeneric();
@@ -115,6 +115,7 @@ class StdShadersDLL final : public IShaderDLL {
       case 2: return &VertexLitGeneric();
       case 3: return &Sky();
       case 4: return &Refract();
+      case 5: return &WorldVertexTransition();
       default: return nullptr;
     }
   }
