@@ -128,8 +128,6 @@ bool BuildDisplacement(const FaceContext& c, const std::vector<glm::vec3>& polyg
 
 }  // namespace
 
-float DisplacementBlend(double alpha) { return alpha > 0.0 ? static_cast<float>(std::min(alpha, 255.0) / 255.0) : 0.0f; }
-
 std::vector<BspDrawFace> BuildBspFaces(const BspFile& file) {
   std::vector<BspDrawFace> faces;
   for (std::size_t i = 0; i < file.faces.size(); ++i) {

@@ -7,6 +7,7 @@
 #include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 
+#include "tier1/dispblend.h"
 #include "tier1/toolmaterials.h"
 #include "vbsp/displacement.h"
 #include "tier1/strtools.h"

@@ -13,6 +13,7 @@
 #include <glm/vec3.hpp>
 
 #include "bspfile/bspfile.h"
+#include "tier1/dispblend.h"  // DisplacementBlend, shared with vbsp
 
 namespace p9 {
 
@@ -31,10 +32,6 @@ struct BspFaceVertex {
   float alpha = 0.0f;
 };
 
-// A displacement alpha (0..255, as Hammer's "alphas" rows and VBSP's CDispVert::m_flAlpha hold
-// it) as the world vertex stream's 0..1 blend: clamped, as Source's vertex colour keeps it in a
-// byte (CDispInfo's colour alpha); a NaN reads 0. One rule for the VMF and BSP paths.
-float DisplacementBlend(double alpha);
 
 struct BspDrawFace {
   int face = -1;         // index into BspFile::faces
