@@ -298,7 +298,10 @@ void MeasureScene(Renderer& renderer, const std::string& scene, const std::strin
   const std::vector<std::optional<CubeMips>> reference_mips = ReadCubeMips(renderer, reference_cubes, cube_error);
   // A BSP's baked cubes are VTFs in its pakfile, not EXRs: such a scene has no oracle columns.
   const bool oracle = cube_error.empty();
-  if (!oracle) report.skipped.push_back(scene + ": no oracle (" + cube_error + ")");
+  // The note names no cache path, so a sweep's merged report reads as the in-process one.
+  if (!oracle)
+    report.skipped.push_back(scene + ": no oracle (" +
+                             (cubemaps == "baked" ? std::string("its cubemaps are the map's baked VTFs, which the oracle does not read") : cube_error) + ")");
   const int previous_blend = renderer.GetScene().Blend();
   std::vector<Camera> cameras;
   std::vector<std::string> views;

@@ -36,10 +36,11 @@ p9_cli_test(NAME sweep_plan_folder
   CLEAN ${P9_SWEEP_CLI_OUT}/folder.jsonl
   COMMAND $<TARGET_FILE:parallax9> sweep plan ${CMAKE_SOURCE_DIR}/scenes --game ${CMAKE_SOURCE_DIR}/scenes/game --camera-entity view_hall
           --camera-entity view_box --cubemap-sizes 8,16 -o ${P9_SWEEP_CLI_OUT}/folder.jsonl
-  OUTPUT "wrote 2 jobs .2 maps." "each job up to 12 rows .2 cubemap sizes x 6 modes x 1 blends., 2 reference images ray-traced and about 300 frames of 320x240"
-         "in all up to 24 rows, 600 frames .46.1 Mpixel."
+  OUTPUT "wrote 3 jobs .3 maps." "each job up to 12 rows .2 cubemap sizes x 6 modes x 1 blends., 2 reference images ray-traced and about 300 frames of 320x240"
+         "in all up to 36 rows, 900 frames .69.1 Mpixel."
   FILE_MATCHES ${P9_SWEEP_CLI_OUT}/folder.jsonl "\"index\":0,\"map\":\"[^\"]*/props_room.vmf\".*\"view\":\"view_box\""
-               ${P9_SWEEP_CLI_OUT}/folder.jsonl "\"index\":1,\"map\":\"[^\"]*/two_rooms.vmf\".*\"view\":\"view_hall\"")
+               ${P9_SWEEP_CLI_OUT}/folder.jsonl "\"index\":1,\"map\":\"[^\"]*/split_rooms.vmf\".*\"view\":\"view_hall\""
+               ${P9_SWEEP_CLI_OUT}/folder.jsonl "\"index\":2,\"map\":\"[^\"]*/two_rooms.vmf\".*\"view\":\"view_hall\"")
 
 # The Slurm test (needs root, slurm-wlm and munge): built always, registered with CTest only with
 # -DP9_SLURM_TESTS=ON; scripts/test runs it when P9_SLURM_TESTS=1 (docs/sweep.md).
