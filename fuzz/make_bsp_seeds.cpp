@@ -4,19 +4,9 @@
 // Usage: p9_fuzz_make_bsp_seeds CORPUS_DIR (writes bsp/).
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 
 #include "bsp_builders.h"
-
-namespace {
-
-bool Save(const std::filesystem::path& path, const std::vector<std::byte>& bytes) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-  return static_cast<bool>(out);
-}
-
-}  // namespace
+#include "seed_file.h"
 
 int main(int argc, char** argv) {
   if (argc != 2) {
@@ -32,14 +22,14 @@ int main(int argc, char** argv) {
   disp.static_props = p9::test::Props(11, p9::StaticPropV10Layout::kCsgo);
   const std::set<int> lzma = {p9::kLumpEntities, p9::kLumpPlanes, p9::kLumpFaces, p9::kLumpGameLump, p9::kLumpTexdataStringData};
   bool ok = true;
-  ok &= Save(dir / "room_v19.bsp", p9::WriteBsp(room, {.version = 19, .l4d2_header = false, .compress = {}}));
-  ok &= Save(dir / "room_v20_lzma.bsp", p9::WriteBsp(room, {.version = 20, .l4d2_header = false, .compress = lzma}));
-  ok &= Save(dir / "room_v21_l4d2.bsp", p9::WriteBsp(room, {.version = 21, .l4d2_header = true, .compress = {}}));
-  ok &= Save(dir / "disp_v21.bsp", p9::WriteBsp(disp, {.version = 21, .l4d2_header = false, .compress = {}}));
+  ok &= p9::fuzz::SaveSeed(dir / "room_v19.bsp", p9::WriteBsp(room, {.version = 19, .l4d2_header = false, .compress = {}}));
+  ok &= p9::fuzz::SaveSeed(dir / "room_v20_lzma.bsp", p9::WriteBsp(room, {.version = 20, .l4d2_header = false, .compress = lzma}));
+  ok &= p9::fuzz::SaveSeed(dir / "room_v21_l4d2.bsp", p9::WriteBsp(room, {.version = 21, .l4d2_header = true, .compress = {}}));
+  ok &= p9::fuzz::SaveSeed(dir / "disp_v21.bsp", p9::WriteBsp(disp, {.version = 21, .l4d2_header = false, .compress = {}}));
   // The tree and lighting lumps: LitBoxRoom as Source 2013 writes it (LZMA on some), and the other
   // layouts: version-0 leaves with inline cubes, CS:GO's 100-byte world lights, per-leaf cubes.
   const p9::BspFile lit = p9::test::LitBoxRoom();
-  ok &= Save(dir / "lit_v20_lzma.bsp", p9::WriteBsp(lit, {.version = 20, .l4d2_header = false,
+  ok &= p9::fuzz::SaveSeed(dir / "lit_v20_lzma.bsp", p9::WriteBsp(lit, {.version = 20, .l4d2_header = false,
                                                           .compress = {p9::kLumpLeafs, p9::kLumpLighting, p9::kLumpLeafAmbientLighting}}));
   p9::BspFile old_layouts = lit;
   old_layouts.leaf_version = 0;
@@ -48,13 +38,13 @@ int main(int argc, char** argv) {
   old_layouts.hdr.leaf_ambient_index.clear();
   old_layouts.hdr.leaf_ambient_lighting.resize(old_layouts.leafs.size());  // one cube per leaf
   old_layouts.lumps[p9::kLumpWorldlights].version = 1;
-  ok &= Save(dir / "lit_v19_old_layouts.bsp", p9::WriteBsp(old_layouts, {.version = 19, .l4d2_header = false, .compress = {}}));
+  ok &= p9::fuzz::SaveSeed(dir / "lit_v19_old_layouts.bsp", p9::WriteBsp(old_layouts, {.version = 19, .l4d2_header = false, .compress = {}}));
   // Cubemap sizes Pixels() cannot shift (1 << 31, 1 << 38) and the first one over 15: validation's
   // "is over 15" error, never the shift (issue 29).
   p9::BspFile sizes = p9::test::BoxRoom();
   sizes.cubemaps = {{{0, 0, 64}, 16}, {{0, 0, 64}, 32}, {{0, 0, 64}, 39}, {{0, 0, 64}, 255}, {{0, 0, 64}, 15}};
-  ok &= Save(dir / "cubemap_sizes_v20.bsp", p9::WriteBsp(sizes, {.version = 20, .l4d2_header = false, .compress = {}}));
-  ok &= Save(dir / "disp_v20_lzma.bsp", p9::WriteBsp(disp, {.version = 20, .l4d2_header = false, .compress = {p9::kLumpDispVerts, p9::kLumpGameLump}}));
+  ok &= p9::fuzz::SaveSeed(dir / "cubemap_sizes_v20.bsp", p9::WriteBsp(sizes, {.version = 20, .l4d2_header = false, .compress = {}}));
+  ok &= p9::fuzz::SaveSeed(dir / "disp_v20_lzma.bsp", p9::WriteBsp(disp, {.version = 20, .l4d2_header = false, .compress = {p9::kLumpDispVerts, p9::kLumpGameLump}}));
   if (!ok) std::fprintf(stderr, "make_bsp_seeds: cannot write into %s\n", dir.string().c_str());
   return ok ? 0 : 1;
 }

@@ -1,25 +1,14 @@
 // Writes the studio model seeds of the fuzz corpus with the tests' fixture writer
 // (tests/studio/studio_writer.h): the cube, two body parts with two skins, two bones, a LOD fixup
-// table, a model without tangents, the later branches' VTX records; each file into its target's folder.
+// table, a model without tangents, the later branches' VTX records; each file into its target's folder;
 // and the block model's static prop lighting (tests/bsp/bsp_studio_fixture.h) for fuzz_vhv.
 // Usage: p9_fuzz_make_studio_seeds CORPUS_DIR (writes mdl/, vvd/, vtx/, vhv/).
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 
 #include "bsp_studio_fixture.h"
+#include "seed_file.h"
 #include "studio_writer.h"
-
-namespace {
-
-bool Save(const std::filesystem::path& path, const std::vector<std::byte>& bytes) {
-  std::filesystem::create_directories(path.parent_path());
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
-  return static_cast<bool>(out);
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   if (argc != 2) {
@@ -43,11 +32,11 @@ int main(int argc, char** argv) {
   bool ok = true;
   for (const auto& [name, desc] : models) {
     const p9::test::StudioFixture f = p9::test::WriteStudioModel(desc);
-    ok &= Save(dir / "mdl" / (std::string(name) + ".mdl"), f.mdl);
-    ok &= Save(dir / "vvd" / (std::string(name) + ".vvd"), f.vvd);
-    ok &= Save(dir / "vtx" / (std::string(name) + ".dx90.vtx"), f.vtx);
+    ok &= p9::fuzz::SaveSeed(dir / "mdl" / (std::string(name) + ".mdl"), f.mdl);
+    ok &= p9::fuzz::SaveSeed(dir / "vvd" / (std::string(name) + ".vvd"), f.vvd);
+    ok &= p9::fuzz::SaveSeed(dir / "vtx" / (std::string(name) + ".dx90.vtx"), f.vtx);
   }
-  ok &= Save(dir / "vhv" / "block.vhv", p9::test::BlockVhv());
+  ok &= p9::fuzz::SaveSeed(dir / "vhv" / "block.vhv", p9::test::BlockVhv());
   if (!ok) std::fprintf(stderr, "make_studio_seeds: cannot write into %s\n", dir.string().c_str());
   return ok ? 0 : 1;
 }

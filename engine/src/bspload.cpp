@@ -174,11 +174,7 @@ std::vector<std::array<glm::vec2, 3>> BuildParts(const BspMap& map, const VmfMap
 
 std::optional<MapSource> LoadBspMapSource(BspMap& map, const BspLoadOptions& options, IMaterialSystem& materials, Diagnostics& diagnostics) {
   FileSystem& files = materials.GetFileSystem();
-  if (map.pakfile)
-    if (const std::string e = files.AddPakfile(map.file.pakfile, map.path.string() + " pakfile"); !e.empty()) {
-      diagnostics.Error({map.path.string(), 0, 0}, e);
-      return std::nullopt;
-    }
+  if (map.pakfile) files.AddPakfile(map.pakfile);  // the archive ReadBspMap opened, shared, not a second copy
   if (!options.rebuilt.empty())
     if (const std::string e = files.AddDirectory(options.rebuilt, FileSystem::kHead); !e.empty()) {
       diagnostics.Error({options.rebuilt.string(), 0, 0}, e);

@@ -145,13 +145,6 @@ FileData FileSystem::ReadFile(std::string_view relative) const {
   return {};
 }
 
-std::optional<std::filesystem::path> FileSystem::LoosePath(std::string_view relative) const {
-  for (const auto& path : paths_)
-    if (!path->vpk && !path->zip)
-      if (auto loose = ResolveCaseInsensitive(path->directory, relative)) return loose;
-  return std::nullopt;
-}
-
 std::size_t FileSystem::SearchPathCount() const { return paths_.size(); }
 
 std::vector<std::string> FileSystem::SearchPaths() const {

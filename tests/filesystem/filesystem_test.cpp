@@ -77,11 +77,12 @@ TEST(FileSystem, CaseInsensitiveEitherSlashInEveryKind) {
   EXPECT_EQ(ResolveCaseInsensitive(base / "mod", "MATERIALS/shared/BOTH.vmt"), base / "mod/materials/Shared/Both.vmt");
 }
 
-TEST(FileSystem, LoosePathSkipsArchives) {
+TEST(FileSystem, FindNamesTheLooseFileOnlyForALooseFolder) {
   const auto base = test::MakeGame("fs_loosepath");
   const FileSystem fs = MountGame(base / "mod");
-  EXPECT_EQ(fs.LoosePath("materials/vpk_only.vmt"), std::nullopt);
-  EXPECT_EQ(fs.LoosePath("materials/shared/both.vmt"), base / "mod/materials/Shared/Both.vmt");
+  const auto loose = fs.Find("materials/shared/both.vmt");
+  ASSERT_TRUE(loose);
+  EXPECT_EQ(loose->loose, base / "mod/materials/Shared/Both.vmt");
   const auto found = fs.Find("materials/vpk_only.vmt");
   ASSERT_TRUE(found);
   EXPECT_EQ(found->search_path, 3u);

@@ -67,9 +67,6 @@ class FileSystem {
   [[nodiscard]] std::optional<FileLocation> Find(std::string_view relative) const;
   [[nodiscard]] std::optional<FileLocation> FindIn(std::size_t search_path, std::string_view relative) const;
   bool Exists(std::string_view relative) const { return Find(relative).has_value(); }
-  // The first loose folder holding `relative` (for readers that need a path, e.g. OpenImageIO);
-  // VPKs and pakfiles are skipped.
-  [[nodiscard]] std::optional<std::filesystem::path> LoosePath(std::string_view relative) const;
 
   std::size_t SearchPathCount() const;
   // One line per path, in search order: "dir:/games/hl2", "vpk:/games/hl2/x_dir.vpk", "pak:maps/x.bsp".
