@@ -17,6 +17,10 @@
 # DEPENDS lists files the shaders include, so editing one recompiles them. When DEPENDS is not
 # given, every *.inc / *.glsl file under the INCLUDE_DIRS is a dependency (CONFIGURE_DEPENDS glob).
 set(P9_SHADERCOMPILE_JOBS 0 CACHE STRING "Threads per p9-shadercompile run (0 = all cores)")
+# The sanitizer build compiles its combos with the plain build's compiler (scripts/test): the
+# archives are the same bytes, and under ASan at -O0 the validator made the combo step 7 times
+# slower (128 s against 18 s on 2 cores). Empty: this build's own p9-shadercompile.
+set(P9_SHADERCOMPILE_TOOL "" CACHE FILEPATH "An already built p9-shadercompile to compile the shader combos with")
 
 function(p9_compile_shaders)
   cmake_parse_arguments(ARG "" "TARGET;PROFILE;OUTPUT_DIR" "SOURCES;INCLUDE_DIRS;DEPENDS" ${ARGN})
@@ -40,6 +44,10 @@ function(p9_compile_shaders)
       list(APPEND include_depends ${found})
     endif()
   endforeach()
+  set(tool p9-shadercompile)
+  if(P9_SHADERCOMPILE_TOOL)
+    set(tool ${P9_SHADERCOMPILE_TOOL})
+  endif()
   set(outputs)
   foreach(source ${ARG_SOURCES})
     get_filename_component(path ${source} ABSOLUTE)
@@ -48,9 +56,9 @@ function(p9_compile_shaders)
     set(header ${ARG_OUTPUT_DIR}/include/${stem}.inc)
     add_custom_command(
       OUTPUT ${archive} ${header}
-      COMMAND p9-shadercompile ${path} -o ${ARG_OUTPUT_DIR} --header-dir ${ARG_OUTPUT_DIR}/include
+      COMMAND ${tool} ${path} -o ${ARG_OUTPUT_DIR} --header-dir ${ARG_OUTPUT_DIR}/include
               -j ${P9_SHADERCOMPILE_JOBS} ${profile_args} ${include_args}
-      DEPENDS ${path} ${include_depends} p9-shadercompile
+      DEPENDS ${path} ${include_depends} ${tool}
       COMMENT "Compiling shader combos of ${stem}"
       VERBATIM)
     list(APPEND outputs ${archive} ${header})

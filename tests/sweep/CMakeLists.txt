@@ -7,6 +7,13 @@ p9_test(sweep_tests
   COST 60)
 target_compile_definitions(sweep_tests PRIVATE P9_PARALLAX9="$<TARGET_FILE:parallax9>" P9_MAKE_BSP_FIXTURE="$<TARGET_FILE:make_bsp_fixture>")
 add_dependencies(sweep_tests parallax9 make_bsp_fixture)
+# Under the sanitizers only the fault cases run (a killed job, a map that fails, nonsense plan
+# lines: the shard and plan code paths). The equality cases render every row twice, in tradeoff
+# and in the jobs, which took 213 s under ASan against 45 s for the whole suite in the GCC run,
+# where they all run (CI's 20-minute budget, docs/performance.md "CI").
+if(P9_SANITIZE AND NOT P9_TEST_PER_CASE)
+  set_property(TEST sweep_tests APPEND PROPERTY ENVIRONMENT "GTEST_FILTER=SweepTest.Killed*:SweepTest.MapThatFails*:SweepTest.Nonsense*")
+endif()
 
 # The multi-map camera rule tradeoff and sweep plan share: each map takes the named cameras it has
 # (box_room has no view_hall, two_rooms has it); a name that no map has is the error, naming it and
