@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 #include <optional>
 
 #include "bsp_fixture.h"
@@ -86,23 +87,39 @@ std::optional<Hit> PixelHit(const Camera& c, int x, int y) {
   return centre;
 }
 
-test::BspFixture StudioFixture(const std::filesystem::path& dir) {
+struct StudioMap {
+  std::filesystem::path dir;
+  test::BspFixture fx;
+  Diagnostics d;
+  std::unique_ptr<Renderer> renderer;
+};
+
+// The fixture with the studio blocks, VRAD's lighting and the tree, written into a scratch folder
+// of its own and opened as `parallax9 render MAP.bsp --game GAME` opens it; `rebuild`: with its
+// cubemaps built by parallax9's buildcubemaps at 128 texels.
+std::unique_ptr<StudioMap> OpenStudioMap(const std::string& name, bool rebuild = false) {
+  auto m = std::make_unique<StudioMap>();
+  m->dir = test::ScratchDir("bsp_tests", name);
   test::BspFixtureOptions o;
   o.studio = true;
   o.lighting = test::FixtureLighting::kBoth;
   o.tree = true;
-  return test::WriteBspFixture(dir, o);
+  m->fx = test::WriteBspFixture(m->dir, o);
+  RenderSetup setup = test::FixtureSetup(m->fx, m->dir / "cache");
+  setup.rebuild_cubemaps = rebuild;
+  if (rebuild) setup.cubemap_size = 128;
+  m->renderer = Renderer::Open(setup, m->d);
+  return m;
 }
 
 TEST(BspStudio, StaticPropsStandAtTheirOriginsAndAnglesAsAngleMatrixTurnsThem) {
-  const auto dir = test::ScratchDir("bsp_tests", "studio_turns");
-  const test::BspFixture fx = StudioFixture(dir);
-  Diagnostics d;
-  auto renderer = Renderer::Open(test::FixtureSetup(fx, dir / "cache"), d);
-  ASSERT_NE(renderer, nullptr) << d.ToString();
+  const auto map = OpenStudioMap("studio_turns");
+  ASSERT_NE(map->renderer, nullptr) << map->d.ToString();
+  Renderer& renderer = *map->renderer;
+  const Diagnostics& d = map->d;
   EXPECT_FALSE(d.HasErrors()) << d.ToString();
   EXPECT_EQ(d.ToString().find("not drawn"), std::string::npos) << d.ToString();
-  const auto triangles = renderer->GetScene().Triangles();
+  const auto triangles = renderer.GetScene().Triangles();
   for (std::size_t b = 0; b < kBoxes.size(); ++b) {
     glm::dvec3 lo(1e30), hi(-1e30);
     int corners = 0;
@@ -119,15 +136,13 @@ TEST(BspStudio, StaticPropsStandAtTheirOriginsAndAnglesAsAngleMatrixTurnsThem) {
 }
 
 TEST(BspStudio, TheirPixelsAreTheirProjectedSilhouettes) {
-  const auto dir = test::ScratchDir("bsp_tests", "studio_silhouette");
-  const test::BspFixture fx = StudioFixture(dir);
-  Diagnostics d;
-  auto renderer = Renderer::Open(test::FixtureSetup(fx, dir / "cache"), d);
-  ASSERT_NE(renderer, nullptr) << d.ToString();
+  const auto map = OpenStudioMap("studio_silhouette");
+  ASSERT_NE(map->renderer, nullptr) << map->d.ToString();
+  Renderer& renderer = *map->renderer;
   std::array<int, 3> covered{};
   for (int view = 0; view < 3; ++view) {
-    const Camera camera = CameraOf(*renderer, "view_prop" + std::to_string(view), 128, 96);
-    const Image positions = renderer->Render(camera, std::nullopt, false, nullptr, RenderOutput::kWorldPosition).image;
+    const Camera camera = CameraOf(renderer, "view_prop" + std::to_string(view), 128, 96);
+    const Image positions = renderer.Render(camera, std::nullopt, false, nullptr, RenderOutput::kWorldPosition).image;
     int checked = 0;
     for (int y = 0; y < camera.height; ++y)
       for (int x = 0; x < camera.width; ++x) {
@@ -152,15 +167,14 @@ TEST(BspStudio, TheirPixelsAreTheirProjectedSilhouettes) {
 }
 
 TEST(BspStudio, APropVradLitShowsItsHdrVertexColours) {
-  const auto dir = test::ScratchDir("bsp_tests", "studio_vhv");
-  const test::BspFixture fx = StudioFixture(dir);
-  Diagnostics d;
-  auto renderer = Renderer::Open(test::FixtureSetup(fx, dir / "cache"), d);
-  ASSERT_NE(renderer, nullptr) << d.ToString();
+  const auto map = OpenStudioMap("studio_vhv");
+  ASSERT_NE(map->renderer, nullptr) << map->d.ToString();
+  Renderer& renderer = *map->renderer;
+  const Diagnostics& d = map->d;
   // Props 1 and 2 have no .vhv of their own.
   EXPECT_NE(d.ToString().find("2 static props have no sp_hdr_N.vhv vertex light in the pakfile"), std::string::npos) << d.ToString();
-  const Camera camera = CameraOf(*renderer, "view_prop0", 64, 48);
-  const Image image = renderer->Render(camera, std::nullopt, false).image;
+  const Camera camera = CameraOf(renderer, "view_prop0", 64, 48);
+  const Image image = renderer.Render(camera, std::nullopt, false).image;
   int faces_seen = 0;
   std::array<bool, 6> seen{};
   for (int y = 0; y < camera.height; ++y)
@@ -179,12 +193,10 @@ TEST(BspStudio, APropVradLitShowsItsHdrVertexColours) {
 }
 
 TEST(BspStudio, TheSkinPicksTheMaterialAndTheChromeOneReflectsItsSample) {
-  const auto dir = test::ScratchDir("bsp_tests", "studio_skin");
-  const test::BspFixture fx = StudioFixture(dir);
-  Diagnostics d;
-  auto renderer = Renderer::Open(test::FixtureSetup(fx, dir / "cache"), d);
-  ASSERT_NE(renderer, nullptr) << d.ToString();
-  const RenderedView view = renderer->Render(CameraOf(*renderer, "view_main", 32, 24), std::nullopt, true);
+  const auto map = OpenStudioMap("studio_skin");
+  ASSERT_NE(map->renderer, nullptr) << map->d.ToString();
+  Renderer& renderer = *map->renderer;
+  const RenderedView view = renderer.Render(CameraOf(renderer, "view_main", 32, 24), std::nullopt, true);
   std::map<int, std::string> material_of;  // static prop index -> its draw's material
   for (std::size_t i = 0; i < view.draws.size(); ++i) {
     const SceneDraw& draw = view.draws[i];
@@ -193,7 +205,7 @@ TEST(BspStudio, TheSkinPicksTheMaterialAndTheChromeOneReflectsItsSample) {
     const TracedTexture* cube = test::CubeTexture(view.trace[i]);
     if (draw.material == "models/p9/block_chrome") {
       ASSERT_NE(cube, nullptr) << "the chrome skin samples a cubemap";
-      EXPECT_NE(cube->name.find(fx.cubemap), std::string::npos) << cube->name;
+      EXPECT_NE(cube->name.find(map->fx.cubemap), std::string::npos) << cube->name;
       const TracedConstant* origin = test::PixelConstant(view.trace[i], 21);  // c21: the sample's origin
       ASSERT_NE(origin, nullptr);
       EXPECT_NEAR(origin->value[0], 0, 1e-4);
@@ -209,14 +221,9 @@ TEST(BspStudio, TheSkinPicksTheMaterialAndTheChromeOneReflectsItsSample) {
 }
 
 TEST(BspStudio, BuildcubemapsCapturesTheStaticProps) {
-  const auto dir = test::ScratchDir("bsp_tests", "studio_capture");
-  const test::BspFixture fx = StudioFixture(dir);
-  RenderSetup setup = test::FixtureSetup(fx, dir / "cache");
-  setup.rebuild_cubemaps = true;
-  setup.cubemap_size = 128;
-  Diagnostics d;
-  auto renderer = Renderer::Open(setup, d);
-  ASSERT_NE(renderer, nullptr) << d.ToString();
+  const auto map = OpenStudioMap("studio_capture", true);
+  ASSERT_NE(map->renderer, nullptr) << map->d.ToString();
+  const std::filesystem::path& dir = map->dir;
   std::string error;
   const auto cube = CubeImage::Read(dir / "cache" / "cubemaps" / "c0_0_64.exr", &error);
   ASSERT_TRUE(cube) << error;
