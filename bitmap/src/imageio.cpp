@@ -57,9 +57,8 @@ std::string StageImageFile(StagedFiles& files, const std::filesystem::path& path
       bytes[i] = static_cast<unsigned char>(std::lround(std::clamp(image.pixels[i / n * 4 + i % n], 0.0f, 1.0f) * 255.0f));
     ok = out->write_image(OIIO::TypeDesc::UINT8, bytes.data());
   } else {
-    std::vector<float> values(texels * n);
-    for (std::size_t i = 0; i < values.size(); ++i) values[i] = image.pixels[i / n * 4 + i % n];
-    ok = out->write_image(OIIO::TypeDesc::FLOAT, values.data());
+    // The first `n` of each pixel's four floats, read in place (OpenImageIO's pixel stride).
+    ok = out->write_image(OIIO::TypeDesc::FLOAT, image.pixels.data(), static_cast<OIIO::stride_t>(4 * sizeof(float)));
   }
   ok = out->close() && ok;
   if (!ok) {
@@ -109,10 +108,10 @@ std::string ReadImageFile(const std::string& path, Image& image, ImageFileInfo* 
   std::vector<float> raw(texels * n);
   if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, raw.data())) return path + ": " + in->geterror();
   image = Image(spec.width, spec.height);
+  const bool grey = channels <= 2;
   for (std::size_t i = 0; i < texels; ++i) {
     const float* src = &raw[i * n];
     float* dst = &image.pixels[i * 4];
-    const bool grey = channels <= 2;
     dst[0] = src[0];
     dst[1] = grey ? src[0] : src[1];
     dst[2] = grey ? src[0] : src[2];

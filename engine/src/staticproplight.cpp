@@ -1,5 +1,6 @@
 #include "engine/staticproplight.h"
 
+#include <array>
 #include <cmath>
 #include <cstring>
 
@@ -21,7 +22,15 @@ std::uint32_t U32(std::span<const std::byte> bytes, std::size_t at) {
 
 }  // namespace
 
-float VhvByteToLinear(std::uint8_t c) { return std::pow(2.0f * static_cast<float>(c) / 255.0f, 2.2f); }
+float VhvByteToLinear(std::uint8_t c) {
+  // 256 possible bytes, three per vertex of every static prop: computed once.
+  static const std::array<float, 256> table = [] {
+    std::array<float, 256> t{};
+    for (std::size_t i = 0; i < t.size(); ++i) t[i] = std::pow(2.0f * static_cast<float>(i) / 255.0f, 2.2f);
+    return t;
+  }();
+  return table[c];
+}
 
 std::optional<VhvFile> ReadVhv(std::span<const std::byte> bytes, const std::string& file, Diagnostics& diagnostics) {
   auto fail = [&](const std::string& message) {
